@@ -1,0 +1,17 @@
+add_library(shadelab_common STATIC
+    src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/gl.c src/log.c src/mesh.c src/par.c
+    src/rt.c src/scene.c src/shd.c src/tex.c
+    src/image.cpp src/gltf.cpp src/ui.cpp
+    ${CMAKE_BINARY_DIR}/generated/gl_loader.c)
+target_include_directories(shadelab_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(shadelab_common PUBLIC PkgConfig::CGLM m
+    PRIVATE glfw PkgConfig::OIIO TinyGLTF::TinyGLTF embree PkgConfig::IMGUI)
+target_compile_definitions(shadelab_common PUBLIC GLFW_INCLUDE_NONE)
+if(OSMESA_FOUND)
+    target_link_libraries(shadelab_common PRIVATE PkgConfig::OSMESA)
+    target_compile_definitions(shadelab_common PRIVATE SHADELAB_HAVE_OSMESA)
+endif()
+if(EGL_FOUND)
+    target_link_libraries(shadelab_common PRIVATE PkgConfig::EGL)
+    target_compile_definitions(shadelab_common PRIVATE SHADELAB_HAVE_EGL)
+endif()

@@ -1,0 +1,157 @@
+/* app — the lab runner.
+ *
+ * A lab declares itself as data with LAB_MAIN(...) and writes only what is
+ * particular to its topic: init, frame, cleanup. The app owns main(), the
+ * common command line, the context, parameters, camera, debug views, the UI,
+ * screenshots, hot reload, headless output and --bench.
+ *
+ * Tests drive the same lab through app_open()/app_render() without main():
+ * a lab's lab.c compiled with LAB_NO_MAIN defines only its lab_def_t. */
+#ifndef SHADELAB_APP_H
+#define SHADELAB_APP_H
+
+#include <stdbool.h>
+
+#include <cglm/cglm.h>
+
+#include "shadelab/cam.h"
+#include "shadelab/ctx.h"
+#include "shadelab/dbg.h"
+#include "shadelab/img.h"
+#include "shadelab/par.h"
+#include "shadelab/scene.h"
+#include "shadelab/shd.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct app_t app_t;
+
+typedef struct lab_def_t {
+    const char *name;   /* "01_shadow_mapping" */
+    const char *title;  /* "Shadow mapping" */
+    const char *summary; /* one line for --help and the lab table */
+    const par_def_t *params;
+    int param_count;
+    const dbg_view_def_t *views;
+    int view_count;
+    const cam_preset_t *presets; /* the first is the default camera */
+    int preset_count;
+    bool (*init)(app_t *app);    /* create resources; false = failed (message logged) */
+    void (*frame)(app_t *app);   /* render app_view(app) into the target */
+    void (*cleanup)(app_t *app);
+    void (*ui)(app_t *app);      /* optional lines in the panel (window mode) */
+    /* Filled in by LAB_MAIN from the build: where this variant's files live. */
+    const char *variant_dir, *lab_dir, *root_dir;
+    bool is_solution;
+} lab_def_t;
+
+#define LAB_COUNT(array) ((int)(sizeof(array) / sizeof((array)[0])))
+
+#ifndef SHADELAB_VARIANT_DIR
+#define SHADELAB_VARIANT_DIR "."
+#define SHADELAB_LAB_DIR "."
+#define SHADELAB_ROOT_DIR "."
+#endif
+#ifndef SHADELAB_IS_SOLUTION
+#define SHADELAB_IS_SOLUTION 0
+#endif
+
+#define LAB_DEF(...)                                                                                      \
+    const lab_def_t lab_def = {__VA_ARGS__, .variant_dir = SHADELAB_VARIANT_DIR, .lab_dir = SHADELAB_LAB_DIR, \
+                               .root_dir = SHADELAB_ROOT_DIR, .is_solution = SHADELAB_IS_SOLUTION}
+#ifdef LAB_NO_MAIN
+#define LAB_MAIN(...) LAB_DEF(__VA_ARGS__)
+#else
+#define LAB_MAIN(...)                                                                                     \
+    LAB_DEF(__VA_ARGS__);                                                                                 \
+    int main(int argc, char **argv) { return app_main(&lab_def, argc, argv); }
+#endif
+
+/* The common command line (see `--help`). */
+typedef struct app_opts_t {
+    ctx_backend_t backend;  /* --headless / --backend NAME; default auto */
+    int width, height;      /* --size WxH; default 960x540 */
+    const char *view;       /* --view NAME|all; default: all headless, the first in a window */
+    const char *out_dir;    /* --out DIR; default out/<lab name> */
+    const char *sets[64];   /* --set NAME=VALUE, in order */
+    int set_count;
+    const char *camera;     /* --camera PRESET */
+    const char *model;      /* --model FILE.gltf */
+    const char *env;        /* --env FILE.exr */
+    int bench;              /* --bench N: frames to time; 0 = off */
+    bool list, help, solution;
+    bool quiet;             /* --quiet: only errors */
+    bool hidden;            /* --hidden: invisible window (tests under Xvfb) */
+    int frames;             /* --frames N: window mode quits after N frames (tests) */
+} app_opts_t;
+
+/* Parses argv into opts. Returns false with a message for an unknown option
+ * or a malformed value. Lab-specific checks (names of views, presets and
+ * parameters) happen in app_open(). */
+bool app_parse_args(app_opts_t *opts, int argc, char **argv);
+void app_print_help(const lab_def_t *lab);
+void app_print_list(const lab_def_t *lab);
+
+int app_main(const lab_def_t *lab, int argc, char **argv);
+
+/* Creates the context and runs the lab's init with the options applied.
+ * Returns NULL (message logged) on any bad input. */
+app_t *app_open(const lab_def_t *lab, const app_opts_t *opts);
+void app_close(app_t *app);
+
+/* Renders one frame of view `view` and reads it back (RGBA). */
+bool app_render(app_t *app, int view, img_t *out);
+/* After app_render: the target's depth buffer as 1-channel [0,1] window depth,
+ * top row first. */
+bool app_read_depth(app_t *app, img_t *out);
+
+int app_find_view(const app_t *app, const char *name); /* -1 if none */
+bool app_set(app_t *app, const char *assignment);      /* "name=value" */
+bool app_set_camera(app_t *app, const char *preset);
+
+/* ---- for labs ---------------------------------------------------------- */
+
+const lab_def_t *app_lab(const app_t *app);
+par_set_t *app_params(app_t *app);
+dbg_t *app_dbg(app_t *app);
+int app_view(const app_t *app);
+const char *app_view_name(const app_t *app);
+bool app_is_window(const app_t *app);
+void app_size(const app_t *app, int *width, int *height);
+double app_time(const app_t *app);
+/* Optional files from --model / --env (NULL when not given). */
+const char *app_model_path(const app_t *app);
+const char *app_env_path(const app_t *app);
+/* An asset's path under assets/ (static buffer, valid until the next call). */
+const char *app_asset(const app_t *app, const char *name);
+
+/* The eye camera of this frame. */
+typedef struct app_camera_t {
+    mat4 view, proj, view_proj, inv_view_proj;
+    vec3 eye;
+    float znear, zfar;
+} app_camera_t;
+const app_camera_t *app_camera(const app_t *app);
+cam_t *app_cam(app_t *app);
+
+/* Builds a program from the lab's shader search path (variant, lab, common)
+ * and registers it for hot reload in window mode. */
+bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const char *defines);
+
+/* Binds the final target (after the lab's own passes into FBOs). */
+void app_bind_target(app_t *app);
+
+/* The lab's scene, for the oracles (tests read its world-space triangles). */
+void app_set_scene(app_t *app, scene_t *scene);
+scene_t *app_scene(const app_t *app);
+
+/* Named pass timings for --bench (CPU time around glFinish). */
+void app_pass_begin(app_t *app, const char *name);
+void app_pass_end(app_t *app);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

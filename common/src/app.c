@@ -1,0 +1,671 @@
+#include "shadelab/app.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#ifndef GLFW_INCLUDE_NONE
+#define GLFW_INCLUDE_NONE
+#endif
+#include <GLFW/glfw3.h>
+
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+#include "shadelab/tex.h"
+#include "shadelab/ui.h"
+
+#define APP_MAX_SHADERS 32
+#define APP_MAX_PASSES 16
+#define APP_MAX_BENCH 4096
+
+struct app_t {
+    const lab_def_t *lab;
+    app_opts_t opts;
+    ctx_t *ctx;
+    dbg_t *dbg;
+    par_set_t params;
+    cam_t cam;
+    int preset;
+    int view;
+    app_camera_t camera;
+    char dirs_storage[3][SHD_PATH_MAX];
+    shd_t *shaders[APP_MAX_SHADERS];
+    int shader_count;
+    scene_t *scene;
+    double start_time, time;
+    bool lab_ready;
+    /* --bench */
+    const char *pass_names[APP_MAX_PASSES];
+    double *pass_samples[APP_MAX_PASSES];
+    int pass_count, sample_count, current_pass;
+    double pass_start;
+    bool benching;
+    /* window state */
+    bool show_help;
+    int reference_mode; /* 0 = own image, 1 = reference, 2 = difference */
+    tex_t reference;
+    char reference_key[256];
+    char asset_path[SHD_PATH_MAX];
+};
+
+static double now_seconds(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* ---- command line -------------------------------------------------------- */
+
+static bool parse_int(const char *s, int lo, int hi, int *out) {
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || errno || v < lo || v > hi) return false;
+    *out = (int)v;
+    return true;
+}
+
+bool app_parse_args(app_opts_t *o, int argc, char **argv) {
+    memset(o, 0, sizeof *o);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        /* Options that take a value accept "--opt value" and "--opt=value". */
+        const char *value = NULL;
+        char name[64];
+        const char *eq = strncmp(a, "--", 2) == 0 ? strchr(a, '=') : NULL;
+        if (eq && (size_t)(eq - a) < sizeof name) {
+            snprintf(name, sizeof name, "%.*s", (int)(eq - a), a);
+            value = eq + 1;
+        } else {
+            snprintf(name, sizeof name, "%s", a);
+        }
+#define NEED_VALUE()                                                                                \
+    do {                                                                                            \
+        if (!value) {                                                                               \
+            if (i + 1 >= argc) {                                                                    \
+                log_error("option %s needs a value (see --help)", name);                            \
+                return false;                                                                       \
+            }                                                                                       \
+            value = argv[++i];                                                                      \
+        }                                                                                           \
+    } while (0)
+        if (!strcmp(name, "--headless")) o->backend = CTX_HEADLESS;
+        else if (!strcmp(name, "--help") || !strcmp(name, "-h")) o->help = true;
+        else if (!strcmp(name, "--list")) o->list = true;
+        else if (!strcmp(name, "--solution")) o->solution = true;
+        else if (!strcmp(name, "--quiet")) o->quiet = true;
+        else if (!strcmp(name, "--hidden")) o->hidden = true;
+        else if (!strcmp(name, "--backend")) {
+            NEED_VALUE();
+            if (!strcmp(value, "window")) o->backend = CTX_WINDOW;
+            else if (!strcmp(value, "osmesa")) o->backend = CTX_OSMESA;
+            else if (!strcmp(value, "egl")) o->backend = CTX_EGL;
+            else if (!strcmp(value, "headless")) o->backend = CTX_HEADLESS;
+            else {
+                log_error("--backend %s: unknown backend; use window, headless, osmesa or egl", value);
+                return false;
+            }
+        } else if (!strcmp(name, "--size")) {
+            NEED_VALUE();
+            int w = 0, h = 0, n = 0;
+            if (sscanf(value, "%dx%d%n", &w, &h, &n) != 2 || value[n] || w < 16 || h < 16 || w > 8192 || h > 8192) {
+                log_error("--size %s: expected WIDTHxHEIGHT with each side in 16..8192, e.g. --size 960x540", value);
+                return false;
+            }
+            o->width = w;
+            o->height = h;
+        } else if (!strcmp(name, "--view")) { NEED_VALUE(); o->view = value; }
+        else if (!strcmp(name, "--out")) { NEED_VALUE(); o->out_dir = value; }
+        else if (!strcmp(name, "--camera")) { NEED_VALUE(); o->camera = value; }
+        else if (!strcmp(name, "--model")) { NEED_VALUE(); o->model = value; }
+        else if (!strcmp(name, "--env")) { NEED_VALUE(); o->env = value; }
+        else if (!strcmp(name, "--set")) {
+            NEED_VALUE();
+            if (o->set_count >= (int)(sizeof o->sets / sizeof o->sets[0])) {
+                log_error("too many --set options (at most 64)");
+                return false;
+            }
+            o->sets[o->set_count++] = value;
+        } else if (!strcmp(name, "--bench") || !strcmp(name, "--frames")) {
+            NEED_VALUE();
+            int n;
+            if (!parse_int(value, 1, 100000, &n)) {
+                log_error("%s %s: expected a number of frames in 1..100000", name, value);
+                return false;
+            }
+            if (!strcmp(name, "--bench")) o->bench = n;
+            else o->frames = n;
+        } else {
+            log_error("unknown option \"%s\"; run with --help for the list of options", a);
+            return false;
+        }
+#undef NEED_VALUE
+    }
+    return true;
+}
+
+void app_print_help(const lab_def_t *lab) {
+    printf("%s — %s\n%s%s\n", lab->name, lab->title, lab->summary ? lab->summary : "", lab->summary ? "\n" : "");
+    printf("usage: %s [options]\n"
+           "  --headless          render offscreen (the default when there is no display)\n"
+           "  --backend NAME      window | headless | osmesa | egl\n"
+           "  --size WxH          framebuffer size (default 960x540)\n"
+           "  --view NAME|all     debug view(s) to show or write (see --list)\n"
+           "  --out DIR           where headless images go (default out/%s)\n"
+           "  --set NAME=VALUE    set a parameter (repeatable; see --list)\n"
+           "  --camera PRESET     start from a named camera preset\n"
+           "  --model FILE.gltf   replace the default model\n"
+           "  --env FILE.exr      replace the default environment map\n"
+           "  --bench N           time N frames and print per-pass median ms\n"
+           "  --list              print parameters, views and camera presets\n"
+           "  --quiet             print only errors\n"
+           "  --help              this text\n"
+           "In a window: 1-9 pick a view, H help, P screenshot, C next camera preset, mouse drag orbits,\n"
+           "scroll zooms, R/D show the reference image / the difference where one exists, Esc quits.\n",
+           lab->name, lab->name);
+}
+
+void app_print_list(const lab_def_t *lab) {
+    par_set_t set;
+    if (par_init(&set, lab->params, lab->param_count)) {
+        char text[8192];
+        par_describe(&set, text, sizeof text);
+        printf("parameters (--set NAME=VALUE):\n%s", text);
+    }
+    printf("views (--view NAME, or keys 1-9):\n");
+    for (int i = 0; i < lab->view_count; i++)
+        printf("  %d %-20s %s\n", i + 1, lab->views[i].name, lab->views[i].help ? lab->views[i].help : "");
+    printf("camera presets (--camera NAME):\n");
+    for (int i = 0; i < lab->preset_count; i++)
+        printf("  %-22s %s\n", lab->presets[i].name, lab->presets[i].help ? lab->presets[i].help : "");
+}
+
+/* ---- lifetime ----------------------------------------------------------- */
+
+static bool check_readable(const char *what, const char *path) {
+    FILE *f = path ? fopen(path, "rb") : NULL;
+    if (!f && path) {
+        log_error("%s %s: cannot open the file (%s); check the path", what, path, strerror(errno));
+        return false;
+    }
+    if (f) fclose(f);
+    return true;
+}
+
+static int find_view(const lab_def_t *lab, const char *name) {
+    for (int i = 0; i < lab->view_count; i++)
+        if (!strcmp(lab->views[i].name, name)) return i;
+    return -1;
+}
+
+static void list_names(char *out, size_t size, int count, const char *(*get)(const lab_def_t *, int),
+                       const lab_def_t *lab) {
+    out[0] = '\0';
+    for (int i = 0; i < count; i++) {
+        size_t len = strlen(out);
+        snprintf(out + len, size - len, "%s%s", i ? ", " : "", get(lab, i));
+    }
+}
+static const char *view_name_at(const lab_def_t *l, int i) { return l->views[i].name; }
+static const char *preset_name_at(const lab_def_t *l, int i) { return l->presets[i].name; }
+
+bool app_set_camera(app_t *app, const char *name) {
+    const lab_def_t *lab = app->lab;
+    for (int i = 0; i < lab->preset_count; i++)
+        if (!strcmp(lab->presets[i].name, name)) {
+            app->preset = i;
+            cam_from_preset(&app->cam, &lab->presets[i]);
+            return true;
+        }
+    char names[1024];
+    list_names(names, sizeof names, lab->preset_count, preset_name_at, lab);
+    log_error("--camera %s: unknown camera preset; this lab has: %s", name, names);
+    return false;
+}
+
+bool app_set(app_t *app, const char *assignment) { return par_set_string(&app->params, assignment); }
+
+int app_find_view(const app_t *app, const char *name) { return find_view(app->lab, name); }
+
+app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
+    app_t *app = calloc(1, sizeof *app);
+    if (!app) return NULL;
+    app->lab = lab;
+    app->opts = *opts;
+    log_set_quiet(opts->quiet);
+    if (lab->view_count < 1 || !lab->frame) {
+        log_error("lab %s declares no views or no frame function", lab->name);
+        goto fail;
+    }
+    /* Everything the user typed is checked before any window opens. */
+    if (!par_init(&app->params, lab->params, lab->param_count)) goto fail;
+    for (int i = 0; i < opts->set_count; i++)
+        if (!par_set_string(&app->params, opts->sets[i])) goto fail;
+    if (lab->preset_count > 0) cam_from_preset(&app->cam, &lab->presets[0]);
+    else app->cam = (cam_t){.distance = 6.0f, .pitch = 25.0f};
+    if (opts->camera && !app_set_camera(app, opts->camera)) goto fail;
+    if (opts->view && strcmp(opts->view, "all") != 0) {
+        app->view = find_view(lab, opts->view);
+        if (app->view < 0) {
+            char names[1024];
+            list_names(names, sizeof names, lab->view_count, view_name_at, lab);
+            log_error("--view %s: unknown view; this lab has: %s, or all", opts->view, names);
+            goto fail;
+        }
+    }
+    if (!check_readable("--model", opts->model) || !check_readable("--env", opts->env)) goto fail;
+
+    app->ctx = ctx_create(&(ctx_desc_t){.backend = opts->backend, .width = opts->width, .height = opts->height,
+                                        .title = lab->title, .hidden = opts->hidden});
+    if (!app->ctx) goto fail;
+    snprintf(app->dirs_storage[0], SHD_PATH_MAX, "%s/shaders", lab->variant_dir);
+    snprintf(app->dirs_storage[1], SHD_PATH_MAX, "%s/shaders", lab->lab_dir);
+    snprintf(app->dirs_storage[2], SHD_PATH_MAX, "%s/common/shaders", lab->root_dir);
+    app->dbg = dbg_create(app->dirs_storage[2]);
+    if (!app->dbg) goto fail;
+    app->start_time = now_seconds();
+    if (lab->init && !lab->init(app)) {
+        log_error("lab %s could not start (see the messages above)", lab->name);
+        goto fail;
+    }
+    app->lab_ready = true;
+    return app;
+fail:
+    app_close(app);
+    return NULL;
+}
+
+void app_close(app_t *app) {
+    if (!app) return;
+    if (app->lab_ready && app->lab->cleanup) app->lab->cleanup(app);
+    tex_destroy(&app->reference);
+    dbg_destroy(app->dbg);
+    for (int i = 0; i < APP_MAX_PASSES; i++) free(app->pass_samples[i]);
+    ctx_destroy(app->ctx);
+    free(app);
+}
+
+/* ---- lab-facing --------------------------------------------------------- */
+
+const lab_def_t *app_lab(const app_t *app) { return app->lab; }
+par_set_t *app_params(app_t *app) { return &app->params; }
+dbg_t *app_dbg(app_t *app) { return app->dbg; }
+int app_view(const app_t *app) { return app->view; }
+const char *app_view_name(const app_t *app) { return app->lab->views[app->view].name; }
+bool app_is_window(const app_t *app) { return ctx_is_window(app->ctx); }
+void app_size(const app_t *app, int *w, int *h) { ctx_size(app->ctx, w, h); }
+double app_time(const app_t *app) { return app->time; }
+const char *app_model_path(const app_t *app) { return app->opts.model; }
+const char *app_env_path(const app_t *app) { return app->opts.env; }
+const app_camera_t *app_camera(const app_t *app) { return &app->camera; }
+cam_t *app_cam(app_t *app) { return &app->cam; }
+void app_set_scene(app_t *app, scene_t *scene) { app->scene = scene; }
+scene_t *app_scene(const app_t *app) { return app->scene; }
+
+const char *app_asset(const app_t *app, const char *name) {
+    snprintf(((app_t *)app)->asset_path, SHD_PATH_MAX, "%s/assets/%s", app->lab->root_dir, name);
+    return app->asset_path;
+}
+
+bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const char *defines) {
+    shd_desc_t d = {.vs = vs, .fs = fs, .defines = defines,
+                    .dirs = {app->dirs_storage[0], app->dirs_storage[1], app->dirs_storage[2]}};
+    bool ok = shd_create(shd, &d);
+    if (ok && app->shader_count < APP_MAX_SHADERS) app->shaders[app->shader_count++] = shd;
+    return ok;
+}
+
+void app_bind_target(app_t *app) { ctx_bind_target(app->ctx); }
+
+void app_pass_begin(app_t *app, const char *name) {
+    if (!app->benching) return;
+    glFinish();
+    int i = 0;
+    while (i < app->pass_count && strcmp(app->pass_names[i], name) != 0) i++;
+    if (i == app->pass_count && i < APP_MAX_PASSES) {
+        app->pass_names[i] = name;
+        app->pass_samples[i] = calloc(APP_MAX_BENCH, sizeof(double));
+        app->pass_count++;
+    }
+    app->current_pass = i < APP_MAX_PASSES ? i : -1;
+    app->pass_start = now_seconds();
+}
+
+void app_pass_end(app_t *app) {
+    if (!app->benching || app->current_pass < 0) return;
+    glFinish();
+    if (app->sample_count < APP_MAX_BENCH && app->pass_samples[app->current_pass])
+        app->pass_samples[app->current_pass][app->sample_count] += (now_seconds() - app->pass_start) * 1000.0;
+    app->current_pass = -1;
+}
+
+/* ---- rendering ---------------------------------------------------------- */
+
+static void update_camera(app_t *app) {
+    int w, h;
+    ctx_size(app->ctx, &w, &h);
+    app_camera_t *c = &app->camera;
+    cam_view(&app->cam, c->view);
+    cam_proj(&app->cam, (float)w / (float)(h > 0 ? h : 1), c->proj);
+    glm_mat4_mul(c->proj, c->view, c->view_proj);
+    glm_mat4_inv(c->view_proj, c->inv_view_proj);
+    cam_eye(&app->cam, c->eye);
+    c->znear = app->cam.znear > 0 ? app->cam.znear : 0.1f;
+    c->zfar = app->cam.zfar > 0 ? app->cam.zfar : 100.0f;
+}
+
+static void render_frame(app_t *app) {
+    int w, h;
+    ctx_size(app->ctx, &w, &h);
+    app->time = now_seconds() - app->start_time;
+    update_camera(app);
+    ctx_bind_target(app->ctx);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    dbg_begin(app->dbg, w, h);
+    app->lab->frame(app);
+    ctx_bind_target(app->ctx);
+}
+
+bool app_render(app_t *app, int view, img_t *out) {
+    if (view < 0 || view >= app->lab->view_count) {
+        log_error("app_render: view %d does not exist (the lab has %d)", view, app->lab->view_count);
+        return false;
+    }
+    app->view = view;
+    render_frame(app);
+    return gl_check("rendering a frame") && (!out || ctx_read_rgba(app->ctx, out));
+}
+
+bool app_read_depth(app_t *app, img_t *out) {
+    int w, h;
+    ctx_size(app->ctx, &w, &h);
+    if (!img_alloc(out, w, h, 1)) return false;
+    float *tmp = malloc(sizeof(float) * (size_t)w * (size_t)h);
+    if (!tmp) return false;
+    ctx_bind_target(app->ctx);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, tmp);
+    for (int y = 0; y < h; y++)
+        memcpy(out->data + (size_t)y * (size_t)w, tmp + (size_t)(h - 1 - y) * (size_t)w, sizeof(float) * (size_t)w);
+    free(tmp);
+    return gl_check("reading the depth buffer");
+}
+
+/* ---- headless ----------------------------------------------------------- */
+
+static bool make_dirs(const char *path) {
+    char tmp[SHD_PATH_MAX];
+    snprintf(tmp, sizeof tmp, "%s", path);
+    for (char *p = tmp + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            mkdir(tmp, 0755);
+            *p = '/';
+        }
+    if (mkdir(tmp, 0755) != 0 && errno != EEXIST) {
+        log_error("--out %s: cannot create the directory (%s)", path, strerror(errno));
+        return false;
+    }
+    return true;
+}
+
+static int run_headless(app_t *app) {
+    const lab_def_t *lab = app->lab;
+    char out_dir[SHD_PATH_MAX];
+    snprintf(out_dir, sizeof out_dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
+    if (!out_dir[0]) snprintf(out_dir, sizeof out_dir, "out/%s", lab->name);
+    if (!make_dirs(out_dir)) return 1;
+    bool all = !app->opts.view || !strcmp(app->opts.view, "all");
+    int first = all ? 0 : app->view, last = all ? lab->view_count - 1 : app->view;
+    img_t images[32] = {0};
+    const char *labels[32];
+    int n = 0;
+    bool ok = true;
+    for (int v = first; v <= last && n < 32; v++) {
+        char path[SHD_PATH_MAX + 64];
+        snprintf(path, sizeof path, "%s/%s.png", out_dir, lab->views[v].name);
+        if (!app_render(app, v, &images[n]) || !img_write(&images[n], path)) {
+            ok = false;
+            break;
+        }
+        labels[n] = lab->views[v].name;
+        printf("wrote %s\n", path);
+        n++;
+    }
+    if (ok && all && n > 1) {
+        img_t sheet = {0};
+        char path[SHD_PATH_MAX + 64];
+        snprintf(path, sizeof path, "%s/contact_sheet.png", out_dir);
+        ok = dbg_contact_sheet(images, labels, n, n <= 4 ? 2 : 3, &sheet) && img_write(&sheet, path);
+        if (ok) printf("wrote %s\n", path);
+        img_free(&sheet);
+    }
+    for (int i = 0; i < n; i++) img_free(&images[i]);
+    return ok ? 0 : 1;
+}
+
+static int compare_double(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static int run_bench(app_t *app) {
+    int frames = app->opts.bench < APP_MAX_BENCH ? app->opts.bench : APP_MAX_BENCH;
+    app_render(app, app->view, NULL); /* warm-up: shader compilation, first uploads */
+    app->benching = true;
+    double *totals = calloc((size_t)frames, sizeof(double));
+    for (int f = 0; f < frames; f++) {
+        app->sample_count = f;
+        double t0 = now_seconds();
+        app_render(app, app->view, NULL);
+        glFinish();
+        totals[f] = (now_seconds() - t0) * 1000.0;
+    }
+    app->benching = false;
+    int w, h;
+    ctx_size(app->ctx, &w, &h);
+    printf("bench %s: view %s, %dx%d, %d frames, %s\n", app->lab->name, app_view_name(app), w, h, frames,
+           (const char *)glGetString(GL_RENDERER));
+    qsort(totals, (size_t)frames, sizeof(double), compare_double);
+    double frame_ms = totals[frames / 2];
+    printf("  %-24s %10s %8s\n", "pass", "median ms", "share");
+    for (int p = 0; p < app->pass_count; p++) {
+        qsort(app->pass_samples[p], (size_t)frames, sizeof(double), compare_double);
+        double m = app->pass_samples[p][frames / 2];
+        printf("  %-24s %10.3f %7.1f%%\n", app->pass_names[p], m, 100.0 * m / frame_ms);
+    }
+    printf("  %-24s %10.3f\n", "frame", frame_ms);
+    free(totals);
+    return 0;
+}
+
+/* ---- window ------------------------------------------------------------- */
+
+typedef struct input_t {
+    bool keys[GLFW_KEY_LAST + 1];
+    double mouse_x, mouse_y;
+    float scroll;
+} input_t;
+
+static input_t input;
+
+static void scroll_cb(GLFWwindow *w, double dx, double dy) {
+    (void)w;
+    (void)dx;
+    input.scroll += (float)dy;
+}
+
+static bool pressed(GLFWwindow *w, int key) {
+    bool down = glfwGetKey(w, key) == GLFW_PRESS;
+    bool edge = down && !input.keys[key];
+    input.keys[key] = down;
+    return edge && !ui_wants_keyboard();
+}
+
+static void screenshot(app_t *app) {
+    static int count;
+    char dir[SHD_PATH_MAX], path[SHD_PATH_MAX + 64];
+    snprintf(dir, sizeof dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
+    if (!dir[0]) snprintf(dir, sizeof dir, "out/%s", app->lab->name);
+    img_t img = {0};
+    if (make_dirs(dir) && ctx_read_rgba(app->ctx, &img)) {
+        snprintf(path, sizeof path, "%s/screenshot_%s_%03d.png", dir, app_view_name(app), count++);
+        if (img_write(&img, path)) log_info("saved %s", path);
+    }
+    img_free(&img);
+}
+
+/* Loads tests/golden/<lab>/<preset>__<view>.png for R/D, if it exists. */
+static bool load_reference(app_t *app) {
+    char key[256], path[SHD_PATH_MAX + 256];
+    const char *preset = app->lab->preset_count ? app->lab->presets[app->preset].name : "default";
+    snprintf(key, sizeof key, "%s__%s", preset, app_view_name(app));
+    if (!strcmp(key, app->reference_key)) return app->reference.id != 0;
+    snprintf(app->reference_key, sizeof app->reference_key, "%s", key);
+    tex_destroy(&app->reference);
+    snprintf(path, sizeof path, "%s/tests/golden/%s/%s.png", app->lab->root_dir, app->lab->name, key);
+    FILE *f = fopen(path, "rb");
+    if (!f) return false;
+    fclose(f);
+    img_t img = {0};
+    bool ok = img_read(&img, path) && tex_create(&app->reference, &(tex_desc_t){.width = img.width,
+                                                                                .height = img.height,
+                                                                                .image = &img});
+    img_free(&img);
+    return ok;
+}
+
+static void draw_help(app_t *app) {
+    const lab_def_t *lab = app->lab;
+    char text[4096];
+    int used = snprintf(text, sizeof text, "%s\n\nviews:\n", lab->title);
+    for (int i = 0; i < lab->view_count && used < (int)sizeof text; i++)
+        used += snprintf(text + used, sizeof text - (size_t)used, " %d  %s: %s\n", i + 1, lab->views[i].name,
+                         lab->views[i].help ? lab->views[i].help : "");
+    for (int i = 0; i < lab->param_count && used < (int)sizeof text; i++)
+        if (lab->params[i].key)
+            used += snprintf(text + used, sizeof text - (size_t)used, " %c  toggles %s\n", lab->params[i].key,
+                             lab->params[i].name);
+    snprintf(text + used, sizeof text - (size_t)used,
+             "\n H help   P screenshot   C next camera   R reference   D difference   Esc quit\n"
+             " mouse drag: orbit   scroll: zoom");
+    dbg_text(app->dbg, 360, 20, 2.0f, (vec3){1, 1, 1}, text);
+}
+
+static void handle_keys(app_t *app, GLFWwindow *w) {
+    const lab_def_t *lab = app->lab;
+    for (int i = 0; i < lab->view_count && i < 9; i++)
+        if (pressed(w, GLFW_KEY_1 + i)) app->view = i;
+    if (pressed(w, GLFW_KEY_H)) app->show_help = !app->show_help;
+    if (pressed(w, GLFW_KEY_P)) screenshot(app);
+    if (pressed(w, GLFW_KEY_R)) app->reference_mode = app->reference_mode == 1 ? 0 : 1;
+    if (pressed(w, GLFW_KEY_D)) app->reference_mode = app->reference_mode == 2 ? 0 : 2;
+    if (pressed(w, GLFW_KEY_C) && lab->preset_count)
+        app_set_camera(app, lab->presets[(app->preset + 1) % lab->preset_count].name);
+    if (pressed(w, GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(w, GLFW_TRUE);
+    for (int i = 0; i < app->params.count; i++) {
+        const par_def_t *d = &app->params.defs[i];
+        if (!d->key || d->key > GLFW_KEY_LAST || !pressed(w, d->key)) continue;
+        float v[3] = {app->params.values[i][0], 0, 0};
+        int items = 0;
+        while (items < PAR_MAX_ITEMS && d->items[items]) items++;
+        v[0] = d->type == PAR_BOOL ? 1.0f - v[0] : d->type == PAR_ENUM ? (float)(((int)v[0] + 1) % items) : v[0];
+        par_set_value(&app->params, i, v);
+    }
+    double x, y;
+    glfwGetCursorPos(w, &x, &y);
+    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !ui_wants_mouse())
+        cam_orbit(&app->cam, (float)(input.mouse_x - x) * 0.3f, (float)(y - input.mouse_y) * 0.3f);
+    input.mouse_x = x;
+    input.mouse_y = y;
+    if (input.scroll != 0.0f && !ui_wants_mouse()) cam_zoom(&app->cam, powf(0.9f, input.scroll));
+    input.scroll = 0.0f;
+}
+
+static void draw_panel(app_t *app) {
+    const lab_def_t *lab = app->lab;
+    ui_panel_begin(lab->title);
+    const char *views[32], *presets[32];
+    for (int i = 0; i < lab->view_count && i < 32; i++) views[i] = lab->views[i].name;
+    for (int i = 0; i < lab->preset_count && i < 32; i++) presets[i] = lab->presets[i].name;
+    ui_choice("view", views, lab->view_count < 32 ? lab->view_count : 32, &app->view);
+    ui_text("%s", lab->views[app->view].help ? lab->views[app->view].help : "");
+    if (lab->preset_count > 0) {
+        int p = app->preset;
+        if (ui_choice("camera", presets, lab->preset_count < 32 ? lab->preset_count : 32, &p))
+            app_set_camera(app, presets[p]);
+    }
+    ui_separator();
+    ui_params(&app->params);
+    ui_separator();
+    if (lab->ui) lab->ui(app);
+    for (int i = 0; i < app->shader_count; i++)
+        if (app->shaders[i]->error[0]) ui_error_text(app->shaders[i]->error);
+    if (app->reference_mode) ui_text(app->reference_mode == 1 ? "showing: reference (R)" : "showing: difference (D)");
+    ui_text("H: keys and help");
+    ui_panel_end();
+}
+
+static int run_window(app_t *app) {
+    GLFWwindow *w = ctx_glfw_window(app->ctx);
+    glfwSetScrollCallback(w, scroll_cb); /* before ImGui, which chains to it */
+    if (!ui_init(w)) {
+        log_error("the ImGui interface could not start");
+        return 1;
+    }
+    glfwGetCursorPos(w, &input.mouse_x, &input.mouse_y);
+    int frame = 0;
+    while (!ctx_should_close(app->ctx)) {
+        for (int i = 0; i < app->shader_count; i++)
+            if (shd_reload(app->shaders[i])) log_info("reloaded %s + %s", app->shaders[i]->desc.vs, app->shaders[i]->desc.fs);
+        handle_keys(app, w);
+        app->view = app->view < app->lab->view_count ? app->view : 0;
+        render_frame(app);
+        if (app->reference_mode && load_reference(app)) {
+            int fw, fh;
+            ctx_size(app->ctx, &fw, &fh);
+            dbg_draw_texture(app->dbg, &app->reference, NULL);
+        } else if (app->reference_mode) {
+            dbg_text(app->dbg, 360, 20, 2.0f, (vec3){1, 0.6f, 0.4f}, "no reference image for this view and camera");
+        }
+        if (app->show_help) draw_help(app);
+        ui_frame_begin();
+        draw_panel(app);
+        ui_frame_end();
+        ctx_swap_and_poll(app->ctx);
+        if (app->opts.frames && ++frame >= app->opts.frames) break;
+    }
+    ui_shutdown();
+    return 0;
+}
+
+int app_main(const lab_def_t *lab, int argc, char **argv) {
+    app_opts_t opts;
+    if (!app_parse_args(&opts, argc, argv)) return 2;
+    if (opts.help) {
+        app_print_help(lab);
+        return 0;
+    }
+    if (opts.list) {
+        app_print_list(lab);
+        return 0;
+    }
+    if (opts.solution && !lab->is_solution) {
+        log_error("--solution: this is the student build of %s; run `./lab run %.2s --solution` for the reference",
+                  lab->name, lab->name);
+        return 2;
+    }
+    app_t *app = app_open(lab, &opts);
+    if (!app) return 1;
+    int rc;
+    if (opts.bench) rc = run_bench(app);
+    else if (app_is_window(app)) rc = run_window(app);
+    else rc = run_headless(app);
+    app_close(app);
+    return rc;
+}

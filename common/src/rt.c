@@ -1,0 +1,97 @@
+#include "shadelab/rt.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <embree3/rtcore.h>
+
+#include "shadelab/log.h"
+
+struct rt_scene_t {
+    RTCDevice device;
+    RTCScene scene;
+};
+
+static void on_error(void *user, enum RTCError code, const char *str) {
+    (void)user;
+    log_error("Embree error %d: %s", (int)code, str ? str : "");
+}
+
+rt_scene_t *rt_create(const mesh_cpu_t *m) {
+    if (!m || m->index_count < 3) {
+        log_error("rt_create: the scene has no triangles");
+        return NULL;
+    }
+    rt_scene_t *s = calloc(1, sizeof *s);
+    if (!s) return NULL;
+    s->device = rtcNewDevice(NULL);
+    if (!s->device) {
+        log_error("Embree could not create a device (CPU without SSE2?)");
+        free(s);
+        return NULL;
+    }
+    rtcSetDeviceErrorFunction(s->device, on_error, NULL);
+    s->scene = rtcNewScene(s->device);
+    RTCGeometry g = rtcNewGeometry(s->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    float *v = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                       (size_t)m->vertex_count);
+    unsigned *idx = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                            (size_t)m->index_count / 3);
+    if (!v || !idx) {
+        rtcReleaseGeometry(g);
+        rt_destroy(s);
+        return NULL;
+    }
+    memcpy(v, m->positions, sizeof(float) * 3 * (size_t)m->vertex_count);
+    memcpy(idx, m->indices, sizeof(unsigned) * (size_t)m->index_count);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(s->scene, g);
+    rtcReleaseGeometry(g);
+    rtcSetSceneBuildQuality(s->scene, RTC_BUILD_QUALITY_HIGH);
+    rtcCommitScene(s->scene);
+    return s;
+}
+
+void rt_destroy(rt_scene_t *s) {
+    if (!s) return;
+    if (s->scene) rtcReleaseScene(s->scene);
+    if (s->device) rtcReleaseDevice(s->device);
+    free(s);
+}
+
+static void make_ray(struct RTCRay *r, const vec3 o, const vec3 d, float tnear, float tfar) {
+    r->org_x = o[0];
+    r->org_y = o[1];
+    r->org_z = o[2];
+    r->dir_x = d[0];
+    r->dir_y = d[1];
+    r->dir_z = d[2];
+    r->tnear = tnear;
+    r->tfar = tfar;
+    r->mask = 0xFFFFFFFFu;
+    r->flags = 0;
+    r->time = 0.0f;
+}
+
+bool rt_occluded(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float tfar) {
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    struct RTCRay r;
+    make_ray(&r, o, d, tnear, tfar);
+    rtcOccluded1(s->scene, &ctx, &r);
+    return r.tfar == -INFINITY; /* Embree marks a hit this way */
+}
+
+float rt_intersect(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float tfar, int *tri) {
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    struct RTCRayHit rh;
+    make_ray(&rh.ray, o, d, tnear, tfar);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(s->scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return INFINITY;
+    if (tri) *tri = (int)rh.hit.primID;
+    return rh.ray.tfar;
+}

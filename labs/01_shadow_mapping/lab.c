@@ -1,0 +1,260 @@
+/* Lab 01 — Shadow mapping
+ *
+ * What it shows: the two-pass algorithm. Pass 1 renders the scene's depth
+ * from the light into a depth texture (the shadow map). Pass 2 renders from
+ * the eye; each fragment is projected into the light's view and its depth is
+ * compared with the stored one: farther means something else is nearer to the
+ * light, so the fragment is in shadow.
+ *
+ * Student code: light_matrices() in student.c (the light's camera) and
+ * shadow_coord() / shadow_lit() in shaders/shadow.glsl (the test).
+ *
+ * Controls: 1-6 views, L light type, K casters on/off, mouse orbits,
+ * H help. Parameters: see `params` below or --list. */
+#include <math.h>
+#include <string.h>
+
+#include "lab.h"
+#include "shadelab/gl.h"
+#include "shadelab/tex.h"
+
+static const par_def_t params[] = {
+    {"shadow_map_size", PAR_ENUM, .def = 2, .items = {"512", "1024", "2048", "4096"},
+     .help = "shadow-map resolution in texels per side"},
+    {"bias", PAR_FLOAT, .def = 0.002f, .min = 0.0f, .max = 0.05f,
+     .help = "constant depth offset added to the stored depth in the comparison (depth units, [0,1])"},
+    {"light_type", PAR_ENUM, .def = 0, .items = {"directional", "spot"}, .key = 'L',
+     .help = "directional (sun, orthographic map) or spot (perspective map)"},
+    {"light_azimuth", PAR_FLOAT, .def = 300.0f, .min = 0.0f, .max = 360.0f,
+     .help = "directional light: compass angle of the light in degrees"},
+    {"light_elevation", PAR_FLOAT, .def = 40.0f, .min = 5.0f, .max = 90.0f,
+     .help = "directional light: height above the horizon in degrees"},
+    {"spot_position", PAR_VEC3, .def3 = {3.5f, 6.0f, 3.0f}, .min = -10.0f, .max = 10.0f,
+     .help = "spot light: position in world units (it aims at the scene's centre)"},
+    {"spot_angle", PAR_FLOAT, .def = 70.0f, .min = 10.0f, .max = 150.0f,
+     .help = "spot light: full cone angle in degrees (illumination only)"},
+    {"casters", PAR_BOOL, .def = 1, .key = 'K', .help = "show the shadow casters (off: only the ground)"},
+};
+
+static const dbg_view_def_t views[] = {
+    {"final", "the lit scene with shadows"},
+    {"shadow_map", "depth seen from the light, linearised (near = dark)"},
+    {"light_view", "the scene through the light's camera"},
+    {"shadow_mask", "1 = lit, 0 = in shadow: what the grader checks"},
+    {"depth_difference", "fragment depth - stored depth in light space (red: behind an occluder)"},
+    {"light_frustum", "the eye view with the light's frustum drawn in"},
+};
+
+static const cam_preset_t presets[] = {
+    {"overview", "the whole scene from above and aside", {0.0f, 0.4f, 0.0f}, 30.0f, 30.0f, 8.5f},
+    {"low", "low and across the ground: long shadows on the receivers", {0.3f, 0.4f, 0.0f}, 130.0f, 12.0f, 7.5f},
+    {"top", "straight down from above", {0.0f, 0.0f, 0.0f}, 0.0f, 80.0f, 9.5f},
+    {"contact", "close to where casters touch the ground", {-1.5f, 0.4f, 0.2f}, -35.0f, 22.0f, 4.5f},
+};
+
+static struct {
+    scene_t scene;
+    shd_t scene_prog, depth_prog, sky_prog;
+    tex_t shadow_map;
+    fbo_t shadow_fbo;
+    int shadow_size;
+    light_t light;
+    mat4 light_view, light_proj, light_view_proj;
+    float light_near, light_far;
+} state;
+
+/* ---- scene ------------------------------------------------------------- */
+
+static void add(const char *name, mesh_cpu_t *mesh, vec3 pos, float yaw_deg, vec3 color, bool caster) {
+    mat4 m;
+    glm_translate_make(m, pos);
+    glm_rotate_y(m, glm_rad(yaw_deg), m);
+    scene_add(&state.scene, name, mesh, m, color, caster);
+}
+
+static void build_scene(void) {
+    mesh_cpu_t m;
+    mesh_plane(&m, &(mesh_plane_desc_t){.size = {8.0f, 8.0f}, .segments = 8});
+    /* The ground is drawn into the shadow map too: it shadows nothing, but the
+     * depth views then show the whole scene as the light sees it. */
+    add("ground", &m, (vec3){0, 0, 0}, 0, (vec3){0.72f, 0.70f, 0.66f}, true);
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.6f, 1.0f}});
+    add("box", &m, (vec3){-1.5f, 0.8f, 0.0f}, 20, (vec3){0.80f, 0.35f, 0.25f}, true);
+    mesh_box(&m, &(mesh_box_desc_t){.size = {2.2f, 0.35f, 1.4f}});
+    add("slab", &m, (vec3){1.9f, 0.175f, -0.9f}, -10, (vec3){0.35f, 0.55f, 0.75f}, true);
+    mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.55f, .slices = 48, .stacks = 24});
+    add("sphere", &m, (vec3){1.6f, 1.35f, -0.8f}, 0, (vec3){0.85f, 0.75f, 0.30f}, true);
+    mesh_cylinder(&m, &(mesh_cylinder_desc_t){.radius = 0.22f, .height = 2.6f, .slices = 40});
+    add("pillar", &m, (vec3){0.1f, 1.3f, 1.6f}, 0, (vec3){0.55f, 0.70f, 0.45f}, true);
+    mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.45f, .tube_radius = 0.16f});
+    add("torus", &m, (vec3){-0.3f, 0.16f, -1.9f}, 0, (vec3){0.65f, 0.45f, 0.75f}, true);
+    mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.35f, .tube_radius = 0.12f});
+    mat4 t;
+    glm_translate_make(t, (vec3){-1.5f, 2.1f, 0.0f});
+    glm_rotate_x(t, glm_rad(70.0f), t);
+    scene_add(&state.scene, "ring", &m, t, (vec3){0.90f, 0.90f, 0.92f}, true);
+}
+
+/* ---- light ------------------------------------------------------------- */
+
+void lab01_light(const par_set_t *p, light_t *l) {
+    memset(l, 0, sizeof *l);
+    l->type = (light_type_t)par_i(p, "light_type");
+    float az = glm_rad(par_f(p, "light_azimuth")), el = glm_rad(par_f(p, "light_elevation"));
+    glm_vec3_copy((vec3){cosf(el) * sinf(az), sinf(el), cosf(el) * cosf(az)}, l->direction);
+    glm_vec3_copy((float *)par_v3(p, "spot_position"), l->position);
+    glm_vec3_copy((vec3){0.0f, 0.5f, 0.0f}, l->target);
+}
+
+void lab01_light_camera(mat4 view, mat4 proj) {
+    glm_mat4_copy(state.light_view, view);
+    glm_mat4_copy(state.light_proj, proj);
+}
+
+mesh_bounds_t lab01_bounds(void) { return scene_bounds(&state.scene, false); }
+
+/* ---- passes ------------------------------------------------------------ */
+
+static bool ensure_shadow_map(int size) {
+    if (state.shadow_size == size) return true;
+    fbo_destroy(&state.shadow_fbo);
+    tex_destroy(&state.shadow_map);
+    state.shadow_size = size;
+    return tex_create(&state.shadow_map, &(tex_desc_t){.kind = TEX_DEPTH, .width = size, .height = size,
+                                                        .nearest = true, .border_white = true}) &&
+           fbo_create(&state.shadow_fbo, &(fbo_desc_t){.depth = &state.shadow_map});
+}
+
+static void depth_pass(app_t *app) {
+    par_set_t *p = app_params(app);
+    lab01_light(p, &state.light);
+    mesh_bounds_t bounds = lab01_bounds();
+    light_matrices(&state.light, &bounds, state.light_view, state.light_proj);
+    glm_mat4_mul(state.light_proj, state.light_view, state.light_view_proj);
+    /* Near/far of the light's projection, for linearising the depth view. */
+    state.light_near = (state.light_proj[3][2] + 1.0f) / state.light_proj[2][2];
+    state.light_far = (state.light_proj[3][2] - 1.0f) / state.light_proj[2][2];
+    if (state.light.type == LIGHT_SPOT) {
+        state.light_near = state.light_proj[3][2] / (state.light_proj[2][2] - 1.0f);
+        state.light_far = state.light_proj[3][2] / (state.light_proj[2][2] + 1.0f);
+    }
+
+    app_pass_begin(app, "shadow depth");
+    ensure_shadow_map(512 << par_i(p, "shadow_map_size"));
+    fbo_bind(&state.shadow_fbo);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    shd_use(&state.depth_prog);
+    shd_set_mat4(&state.depth_prog, "u_view_proj", (float *)state.light_view_proj);
+    scene_draw(&state.scene, &state.depth_prog, true);
+    app_pass_end(app);
+}
+
+static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 eye) {
+    const shd_t *s = &state.scene_prog;
+    par_set_t *p = app_params(app);
+    glEnable(GL_DEPTH_TEST);
+    shd_use(s);
+    shd_set_int(s, "u_mode", mode);
+    shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
+    shd_set_mat4(s, "u_light_view_proj", (float *)state.light_view_proj);
+    shd_set_float(s, "u_bias", par_f(p, "bias"));
+    shd_set_float(s, "u_diff_range", 0.02f);
+    shd_set_int(s, "u_light_type", state.light.type);
+    shd_set_vec3(s, "u_light_dir", state.light.direction);
+    shd_set_vec3(s, "u_light_pos", state.light.position);
+    vec3 axis;
+    glm_vec3_sub(state.light.target, state.light.position, axis);
+    glm_vec3_normalize(axis);
+    shd_set_vec3(s, "u_spot_axis", axis);
+    shd_set_float(s, "u_spot_cos", cosf(glm_rad(0.5f * par_f(p, "spot_angle"))));
+    shd_set_vec3(s, "u_eye", eye);
+    tex_bind(&state.shadow_map, 0);
+    shd_set_int(s, "u_shadow_map", 0);
+    scene_draw(&state.scene, s, false);
+}
+
+static void draw_sky(void) {
+    glDisable(GL_DEPTH_TEST);
+    shd_use(&state.sky_prog);
+    mesh_draw_fullscreen();
+}
+
+/* The shadow map drawn as a square (full height, or an inset in a corner). */
+static void show_shadow_map(app_t *app, dbg_rect_t rect) {
+    dbg_draw_texture(app_dbg(app), &state.shadow_map,
+                     &(dbg_tex_view_t){.mode = DBG_TEX_DEPTH, .znear = state.light_near, .zfar = state.light_far,
+                                       .orthographic = state.light.type == LIGHT_DIRECTIONAL, .rect = rect});
+}
+
+/* ---- lab ----------------------------------------------------------------- */
+
+static bool init(app_t *app) {
+    memset(&state, 0, sizeof state);
+    build_scene();
+    app_set_scene(app, &state.scene);
+    return app_shader(app, &state.scene_prog, "scene.vert", "scene.frag", NULL) &&
+           app_shader(app, &state.depth_prog, "depth.vert", "depth.frag", NULL) &&
+           app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL) &&
+           ensure_shadow_map(512 << par_i(app_params(app), "shadow_map_size"));
+}
+
+static void frame(app_t *app) {
+    for (int i = 1; i < state.scene.count; i++) state.scene.objects[i].hidden = !par_b(app_params(app), "casters");
+    depth_pass(app);
+    app_bind_target(app);
+    const app_camera_t *cam = app_camera(app);
+    const char *view = app_view_name(app);
+    int w, h;
+    app_size(app, &w, &h);
+    dbg_t *dbg = app_dbg(app);
+
+    app_pass_begin(app, "eye pass");
+    if (!strcmp(view, "shadow_map")) {
+        show_shadow_map(app, (dbg_rect_t){(w - h) / 2, 0, h, h});
+    } else if (!strcmp(view, "light_view")) {
+        draw_sky();
+        mat4 inv;
+        glm_mat4_inv(state.light_view, inv);
+        draw_scene(app, 1, state.light_view_proj, inv[3]);
+    } else {
+        int mode = !strcmp(view, "shadow_mask") ? 2 : !strcmp(view, "depth_difference") ? 3 : 0;
+        /* Data views get a flat slate background, distinct from black = shadow. */
+        glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        if (mode == 0) draw_sky();
+        draw_scene(app, mode, cam->view_proj, cam->eye);
+    }
+    app_pass_end(app);
+
+    if (!strcmp(view, "depth_difference"))
+        dbg_legend(dbg, (dbg_rect_t){w - 260, h - 60, 220, 16}, DBG_CMAP_DIVERGING, -0.02f, 0.02f,
+                   "fragment - stored depth");
+    if (!strcmp(view, "light_frustum")) {
+        mat4 inv;
+        glm_mat4_inv(state.light_view_proj, inv);
+        dbg_frustum(dbg, inv, (vec3){1.0f, 0.85f, 0.2f});
+        vec3 c = {0, 0.5f, 0}, tip;
+        glm_vec3_scale(state.light.direction, 2.5f, tip);
+        glm_vec3_add(c, tip, tip);
+        dbg_line(dbg, c, state.light.type == LIGHT_SPOT ? state.light.position : tip, (vec3){1, 1, 1});
+        dbg_flush_lines(dbg, cam->view_proj, false);
+    }
+    if (app_is_window(app) && !strcmp(view, "final")) show_shadow_map(app, (dbg_rect_t){w - 210, 10, 200, 200});
+}
+
+static void cleanup(app_t *app) {
+    (void)app;
+    scene_destroy(&state.scene);
+    shd_destroy(&state.scene_prog);
+    shd_destroy(&state.depth_prog);
+    shd_destroy(&state.sky_prog);
+    fbo_destroy(&state.shadow_fbo);
+    tex_destroy(&state.shadow_map);
+}
+
+LAB_MAIN(.name = "01_shadow_mapping", .title = "Lab 01 - Shadow mapping",
+         .summary = "Two-pass shadow mapping for a directional and a spot light.",
+         .params = params, .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views),
+         .presets = presets, .preset_count = LAB_COUNT(presets), .init = init, .frame = frame,
+         .cleanup = cleanup);

@@ -1,0 +1,40 @@
+/* Lab 01 — shadow mapping: the functions you write in student.c.
+ *
+ * Conventions: right-handed world, y up, matrices as in cglm/GLM (column
+ * major, GL clip space with z in [-1, 1]). */
+#ifndef LAB01_STUDENT_H
+#define LAB01_STUDENT_H
+
+#include <cglm/cglm.h>
+
+#include "shadelab/mesh.h"
+
+typedef enum light_type_t { LIGHT_DIRECTIONAL = 0, LIGHT_SPOT = 1 } light_type_t;
+
+typedef struct light_t {
+    light_type_t type;
+    vec3 direction;   /* DIRECTIONAL: unit vector from the scene towards the light */
+    vec3 position;    /* SPOT: where the light is */
+    vec3 target;      /* SPOT: the point it is aimed at (the spot's axis) */
+} light_t;
+
+/* The light's camera for the depth pass.
+ *
+ * view: a look-at matrix from the light. For a directional light, look along
+ *       -direction at the centre of `bounds`, from far enough away that the
+ *       whole box is in front of the eye. For a spot light, look from
+ *       `position` at `target`. Choose an up vector that is not parallel to
+ *       the viewing direction (the light may be straight overhead).
+ * proj: a projection whose clip volume contains every corner of `bounds`
+ *       (so every vertex of the scene lands inside the shadow map and inside
+ *       [near, far]), and is tight: the box should fill the map, not a corner
+ *       of it.
+ *       DIRECTIONAL: orthographic, from the box's extent in light view space.
+ *       SPOT: symmetric perspective (aspect 1) along the spot's axis, with the
+ *       field of view wide enough for every corner, near > 0 and far beyond
+ *       the farthest corner. (The box is never behind the spot light.)
+ *
+ * bounds: the world-space box around everything that casts or receives. */
+void light_matrices(const light_t *light, const mesh_bounds_t *bounds, mat4 view, mat4 proj);
+
+#endif

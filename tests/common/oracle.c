@@ -1,0 +1,201 @@
+#include "oracle.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <criterion/criterion.h>
+
+#include "shadelab/log.h"
+#include "shadelab/rt.h"
+
+app_t *test_open(const lab_def_t *lab, int width, int height, const char *camera, const char *const *sets) {
+    app_opts_t o = {.backend = CTX_HEADLESS, .width = width, .height = height, .camera = camera, .quiet = true};
+    for (int i = 0; sets && sets[i]; i++) o.sets[o.set_count++] = sets[i];
+    app_t *app = app_open(lab, &o);
+    cr_assert(app, "the lab did not start: %s", log_last_error());
+    return app;
+}
+
+void test_render(app_t *app, const char *view, img_t *out) {
+    int v = app_find_view(app, view);
+    cr_assert(v >= 0, "the lab has no view \"%s\"", view);
+    cr_assert(app_render(app, v, out), "rendering view %s failed: %s", view, log_last_error());
+}
+
+void oracle_unproject(const app_t *app, int x, int y, float depth, int w, int h, vec3 out) {
+    const app_camera_t *c = app_camera(app);
+    vec4 ndc = {2.0f * ((float)x + 0.5f) / (float)w - 1.0f, 1.0f - 2.0f * ((float)y + 0.5f) / (float)h,
+                2.0f * depth - 1.0f, 1.0f};
+    vec4 p;
+    glm_mat4_mulv((vec4 *)c->inv_view_proj, ndc, p);
+    glm_vec3_scale(p, 1.0f / p[3], out);
+}
+
+bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out) {
+    mesh_cpu_t world;
+    if (!scene_world_mesh(app_scene(app), false, &world)) return false;
+    rt_scene_t *rt = rt_create(&world);
+    mesh_bounds_t b = mesh_bounds(&world);
+    mesh_free(&world);
+    if (!rt || !img_alloc(out, depth->width, depth->height, 1)) {
+        rt_destroy(rt);
+        return false;
+    }
+    float scale = glm_vec3_distance(b.min, b.max);
+    /* Start the shadow ray a little off the surface: the reconstructed point
+     * carries depth-buffer quantisation, and the ray must not hit the very
+     * triangle it starts on. */
+    float t_min = 2e-3f * scale;
+    for (int y = 0; y < depth->height; y++)
+        for (int x = 0; x < depth->width; x++) {
+            float d = *img_px(depth, x, y);
+            float *o = img_px(out, x, y);
+            if (d >= 1.0f) {
+                *o = -1.0f;
+                continue;
+            }
+            vec3 p, dir;
+            oracle_unproject(app, x, y, d, depth->width, depth->height, p);
+            float t_max = INFINITY;
+            if (light.directional) {
+                glm_vec3_normalize_to(light.dir_or_pos, dir);
+            } else {
+                glm_vec3_sub(light.dir_or_pos, p, dir);
+                t_max = glm_vec3_norm(dir) - t_min;
+                glm_vec3_normalize(dir);
+            }
+            *o = rt_occluded(rt, p, dir, t_min, t_max) ? 0.0f : 1.0f;
+        }
+    rt_destroy(rt);
+    return true;
+}
+
+void oracle_edge_band(const img_t *truth, int r, img_t *band) {
+    img_alloc(band, truth->width, truth->height, 1);
+    for (int y = 0; y < truth->height; y++)
+        for (int x = 0; x < truth->width; x++) {
+            float v = *img_px(truth, x, y);
+            bool edge = false;
+            for (int dy = -r; dy <= r && !edge; dy++)
+                for (int dx = -r; dx <= r && !edge; dx++) {
+                    int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= truth->width || ny >= truth->height) continue;
+                    if (*img_px(truth, nx, ny) != v) edge = true;
+                }
+            *img_px(band, x, y) = edge ? 1.0f : 0.0f;
+        }
+}
+
+static const char *report_dir(void) {
+    const char *d = getenv("SHADELAB_REPORT_DIR");
+    return d && *d ? d : NULL;
+}
+
+void report_image(const char *name, const char *suffix, const img_t *img) {
+    const char *dir = report_dir();
+    if (!dir) return;
+    mkdir(dir, 0755);
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s_%s.png", dir, name, suffix);
+    img_write(img, path);
+}
+
+/* Truth/actual as pictures: lit white, shadow black, background blue; and a
+ * difference image with wrong shadow red, wrong light green, band grey. */
+static void write_mask_report(const char *name, const img_t *truth, const img_t *band, const img_t *actual) {
+    img_t e = {0}, a = {0}, d = {0};
+    int w = truth->width, h = truth->height;
+    img_alloc(&e, w, h, 3);
+    img_alloc(&a, w, h, 3);
+    img_alloc(&d, w, h, 3);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            float t = *img_px(truth, x, y), v = img_px(actual, x, y)[0];
+            float *pe = img_px(&e, x, y), *pa = img_px(&a, x, y), *pd = img_px(&d, x, y);
+            bool bg = t < 0.0f;
+            for (int c = 0; c < 3; c++) {
+                pe[c] = bg ? (c == 2 ? 0.5f : 0.15f) : t;
+                pa[c] = bg ? (c == 2 ? 0.5f : 0.15f) : (v > 0.5f ? 1.0f : 0.0f);
+                pd[c] = 0.0f;
+            }
+            if (bg) continue;
+            bool lit = v > 0.5f;
+            if (*img_px(band, x, y) > 0.0f) pd[0] = pd[1] = pd[2] = 0.25f;
+            else if (lit && t == 0.0f) pd[1] = 1.0f;
+            else if (!lit && t == 1.0f) pd[0] = 1.0f;
+            else pd[0] = pd[1] = pd[2] = t * 0.5f;
+        }
+    report_image(name, "expected", &e);
+    report_image(name, "actual", &a);
+    report_image(name, "difference", &d);
+    img_free(&e);
+    img_free(&a);
+    img_free(&d);
+}
+
+mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const img_t *actual, double required,
+                                 const char *name) {
+    mask_stats_t s = {0};
+    for (int y = 0; y < truth->height; y++)
+        for (int x = 0; x < truth->width; x++) {
+            float t = *img_px(truth, x, y);
+            if (t < 0.0f || *img_px(band, x, y) > 0.0f) continue;
+            bool lit = img_px(actual, x, y)[0] > 0.5f;
+            s.compared++;
+            if (lit == (t > 0.5f)) s.agree++;
+            else if (lit) s.wrongly_lit++;
+            else s.wrongly_shadowed++;
+        }
+    s.agreement = s.compared ? (double)s.agree / s.compared : 0.0;
+    if (s.agreement < required) write_mask_report(name, truth, band, actual);
+    return s;
+}
+
+double oracle_golden(const char *golden_dir, const char *name, const img_t *actual, double threshold, char *msg,
+                     int size) {
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s.png", golden_dir, name);
+    const char *update = getenv("SHADELAB_UPDATE_GOLDEN");
+    if (update && !strcmp(update, "1")) {
+        mkdir(golden_dir, 0755);
+        img_write(actual, path);
+        snprintf(msg, (size_t)size, "wrote %s", path);
+        return 0.0;
+    }
+    img_t golden = {0};
+    if (!img_read(&golden, path)) {
+        snprintf(msg, (size_t)size, "no reference image %s: regenerate with ./lab golden", path);
+        return 1.0;
+    }
+    /* Compare RGB only (the goldens are stored as RGB). */
+    img_t rgb = {0};
+    img_alloc(&rgb, actual->width, actual->height, 3);
+    for (int i = 0; i < actual->width * actual->height; i++)
+        for (int c = 0; c < 3; c++) rgb.data[i * 3 + c] = actual->data[i * actual->channels + c];
+    img_t g3 = {0};
+    img_alloc(&g3, golden.width, golden.height, 3);
+    for (int i = 0; i < golden.width * golden.height; i++)
+        for (int c = 0; c < 3; c++) g3.data[i * 3 + c] = golden.data[i * golden.channels + (c < golden.channels ? c : 0)];
+    img_compare_t cmp = img_compare(&g3, &rgb, threshold, 99.0);
+    double fraction = cmp.ok ? cmp.fraction_over : 1.0;
+    if (!cmp.ok)
+        snprintf(msg, (size_t)size, "the image is %dx%d but the reference %s is %dx%d", actual->width, actual->height,
+                 path, golden.width, golden.height);
+    else
+        snprintf(msg, (size_t)size, "%.2f%% of pixels differ from the reference by more than %.3f (99th percentile error %.3f)",
+                 100.0 * fraction, threshold, cmp.p_error);
+    if (fraction > 0.0) {
+        img_t diff = {0};
+        report_image(name, "expected", &g3);
+        report_image(name, "actual", &rgb);
+        if (cmp.ok && img_diff(&g3, &rgb, 4.0f, &diff)) report_image(name, "difference", &diff);
+        img_free(&diff);
+    }
+    img_free(&golden);
+    img_free(&g3);
+    img_free(&rgb);
+    return fraction;
+}

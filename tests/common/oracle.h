@@ -1,0 +1,64 @@
+/* oracle — ground truth and comparisons shared by the graded tests.
+ *
+ * Oracles are computed independently of the lab's solution: shadow masks by
+ * ray casting the lab's own world-space triangles (Embree), image checks by
+ * comparing with references rendered from solutions/ (the second line). Every
+ * failed comparison writes expected / actual / difference PNGs into
+ * $SHADELAB_REPORT_DIR so the report can point at them. */
+#ifndef SHADELAB_ORACLE_H
+#define SHADELAB_ORACLE_H
+
+#include <stdbool.h>
+
+#include "shadelab/app.h"
+#include "shadelab/img.h"
+
+/* Opens a lab headless (asserting that it opens), at a size, a camera preset
+ * (NULL = default) and NULL-terminated --set assignments (may be NULL). */
+app_t *test_open(const lab_def_t *lab, int width, int height, const char *camera, const char *const *sets);
+
+/* Renders a view by name (asserting that it exists and renders). */
+void test_render(app_t *app, const char *view, img_t *out);
+
+/* World-space position of pixel (x, y) (top-left origin) from a window-space
+ * depth value and the camera of the last frame. */
+void oracle_unproject(const app_t *app, int x, int y, float depth, int width, int height, vec3 out);
+
+typedef struct oracle_light_t {
+    bool directional;
+    vec3 dir_or_pos; /* towards the light (directional) or its position */
+} oracle_light_t;
+
+/* Ray-cast shadow mask over the depth buffer of the last frame: 1 = lit,
+ * 0 = shadowed, -1 = background (depth 1). Rays go from each visible point
+ * to the light against the scene's visible triangles. */
+bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out);
+
+/* 1 where a pixel lies within `radius` pixels of a change in `truth` (a
+ * true shadow edge or a silhouette against the background), else 0. */
+void oracle_edge_band(const img_t *truth, int radius, img_t *band);
+
+typedef struct mask_stats_t {
+    int compared;       /* pixels outside the band and not background */
+    int agree;
+    int wrongly_shadowed, wrongly_lit;
+    double agreement;   /* agree / compared */
+} mask_stats_t;
+
+/* Compares a rendered mask (channel 0, > 0.5 = lit) with the truth outside
+ * the band; writes report images named `name` when agreement < required. */
+mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const img_t *actual, double required,
+                                 const char *name);
+
+/* Compares a rendered image with tests/golden/<lab>/<name>.png: passes when
+ * at most `max_fraction` of pixels differ by more than `threshold`. With
+ * SHADELAB_UPDATE_GOLDEN=1 in the environment it writes the golden instead.
+ * Returns the fraction of differing pixels (or 1 when the golden is missing)
+ * and fills `message`. */
+double oracle_golden(const char *golden_dir, const char *name, const img_t *actual, double threshold,
+                     char *message, int message_size);
+
+/* Writes <report dir>/<name>_<suffix>.png (no-op without a report dir). */
+void report_image(const char *name, const char *suffix, const img_t *img);
+
+#endif
