@@ -46,7 +46,8 @@ function(shadelab_lab_variant lab variant variant_dir)
         file(GLOB test_sources "${CMAKE_SOURCE_DIR}/tests/${lab}/*.c")
         add_executable(test_${lab}${suffix} ${test_sources} "${lab_dir}/lab.c")
         target_compile_definitions(test_${lab}${suffix} PRIVATE ${defs} LAB_NO_MAIN
-            SHADELAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden/${lab}")
+            SHADELAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden/${lab}"
+            SHADELAB_TESTS_SHADER_DIR="${CMAKE_SOURCE_DIR}/tests/${lab}/shaders")
         target_include_directories(test_${lab}${suffix} PRIVATE "${CMAKE_SOURCE_DIR}/tests/common")
         target_link_libraries(test_${lab}${suffix} PRIVATE ${lab}${suffix}_student shadelab_testlib
                               PkgConfig::CRITERION)

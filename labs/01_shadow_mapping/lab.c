@@ -49,7 +49,7 @@ static const cam_preset_t presets[] = {
     {"overview", "the whole scene from above and aside", {0.0f, 0.4f, 0.0f}, 30.0f, 30.0f, 8.5f},
     {"low", "low and across the ground: long shadows on the receivers", {0.3f, 0.4f, 0.0f}, 130.0f, 12.0f, 7.5f},
     {"top", "straight down from above", {0.0f, 0.0f, 0.0f}, 0.0f, 80.0f, 9.5f},
-    {"contact", "close to where casters touch the ground", {-1.5f, 0.4f, 0.2f}, -35.0f, 22.0f, 4.5f},
+    {"contact", "close to where casters touch the ground", {-0.6f, 0.3f, -0.6f}, 75.0f, 24.0f, 4.5f},
 };
 
 static struct {

@@ -154,14 +154,19 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
     return s;
 }
 
-double oracle_golden(const char *golden_dir, const char *name, const img_t *actual, double threshold, char *msg,
-                     int size) {
+double oracle_golden(const char *golden_dir, const char *golden_name, const char *name, const img_t *actual,
+                     double threshold, char *msg, int size) {
     char path[1024];
-    snprintf(path, sizeof path, "%s/%s.png", golden_dir, name);
+    snprintf(path, sizeof path, "%s/%s.png", golden_dir, golden_name);
     const char *update = getenv("SHADELAB_UPDATE_GOLDEN");
     if (update && !strcmp(update, "1")) {
         mkdir(golden_dir, 0755);
-        img_write(actual, path);
+        img_t rgb = {0};
+        img_alloc(&rgb, actual->width, actual->height, 3);
+        for (int i = 0; i < actual->width * actual->height; i++)
+            for (int c = 0; c < 3; c++) rgb.data[i * 3 + c] = actual->data[i * actual->channels + c];
+        img_write(&rgb, path);
+        img_free(&rgb);
         snprintf(msg, (size_t)size, "wrote %s", path);
         return 0.0;
     }

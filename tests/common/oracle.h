@@ -50,13 +50,14 @@ typedef struct mask_stats_t {
 mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const img_t *actual, double required,
                                  const char *name);
 
-/* Compares a rendered image with tests/golden/<lab>/<name>.png: passes when
+/* Compares a rendered image with tests/golden/<lab>/<golden_name>.png (the
+ * window's R/D keys look for <preset>__<view>.png there too): passes when
  * at most `max_fraction` of pixels differ by more than `threshold`. With
  * SHADELAB_UPDATE_GOLDEN=1 in the environment it writes the golden instead.
  * Returns the fraction of differing pixels (or 1 when the golden is missing)
- * and fills `message`. */
-double oracle_golden(const char *golden_dir, const char *name, const img_t *actual, double threshold,
-                     char *message, int message_size);
+ * and fills `message`; report images are named after report_name. */
+double oracle_golden(const char *golden_dir, const char *golden_name, const char *report_name,
+                     const img_t *actual, double threshold, char *message, int message_size);
 
 /* Writes <report dir>/<name>_<suffix>.png (no-op without a report dir). */
 void report_image(const char *name, const char *suffix, const img_t *img);

@@ -511,6 +511,7 @@ static void finish_lab(Lab *lab) {
         buf_printf(&not_run, "did not run: %s %s %d without writing Criterion's report; the end of its output:\n%s",
                    lab->binary, WIFSIGNALED(st) ? "was killed by signal" : "exited with status",
                    WIFSIGNALED(st) ? WTERMSIG(st) : WEXITSTATUS(st), log_tail(lab));
+    while (not_run.len && not_run.s[not_run.len - 1] == '\n') not_run.s[--not_run.len] = '\0';
     if (ran) scan_report_dir(lab, 0);
     for (size_t i = 0; i < lab->ntests; i++) {
         Test *t = &lab->tests[i];

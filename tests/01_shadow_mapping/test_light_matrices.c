@@ -1,0 +1,164 @@
+/* Lab 01 — graded tests of light_matrices() (student.c), from the definition:
+ * every scene vertex must land inside the light's clip volume, the map must
+ * be used (tight), and the light must look the right way. */
+#include <math.h>
+
+#include <criterion/criterion.h>
+
+#include "lab.h"
+#include "oracle.h"
+
+extern const lab_def_t lab_def;
+
+/* Clip-space position of a world point under proj * view. */
+static void to_clip(const mat4 view, const mat4 proj, const vec3 p, vec4 out) {
+    mat4 vp;
+    glm_mat4_mul((vec4 *)proj, (vec4 *)view, vp);
+    glm_mat4_mulv(vp, (vec4){p[0], p[1], p[2], 1.0f}, out);
+}
+
+/* Checks every vertex of the scene; returns the NDC extent in x and y. */
+static void check_encloses(app_t *app, const light_t *light, const char *what, float extent[2]) {
+    mesh_bounds_t bounds = lab01_bounds();
+    mat4 view, proj;
+    light_matrices(light, &bounds, view, proj);
+    mesh_cpu_t world;
+    cr_assert(scene_world_mesh(app_scene(app), false, &world));
+    float lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    int outside = 0, first = -1;
+    for (int i = 0; i < world.vertex_count; i++) {
+        vec4 c;
+        to_clip(view, proj, world.positions[i], c);
+        const float eps = 1e-4f;
+        bool in = c[3] > 0.0f;
+        for (int k = 0; k < 3 && in; k++) in = fabsf(c[k] / c[3]) <= 1.0f + eps;
+        if (!in) {
+            outside++;
+            if (first < 0) first = i;
+            continue;
+        }
+        for (int k = 0; k < 2; k++) {
+            lo[k] = fminf(lo[k], c[k] / c[3]);
+            hi[k] = fmaxf(hi[k], c[k] / c[3]);
+        }
+    }
+    if (outside) {
+        vec4 c;
+        to_clip(view, proj, world.positions[first], c);
+        float *p = world.positions[first];
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s: %d of the scene's vertices fall outside the light's clip volume; e.g. (%.2f, %.2f, %.2f) "
+                "lands at NDC (%.2f, %.2f, %.2f) with w = %.2f (all must be within [-1, 1] with w > 0) — "
+                "check the projection's extent and near/far in light_matrices()",
+                 what, outside, p[0], p[1], p[2], c[0] / c[3], c[1] / c[3], c[2] / c[3], c[3]);
+        mesh_free(&world);
+        cr_assert_fail("%s", msg);
+    }
+    mesh_free(&world);
+    extent[0] = hi[0] - lo[0];
+    extent[1] = hi[1] - lo[1];
+}
+
+static void check_directional(float azimuth, float elevation) {
+    char az[64], el[64];
+    snprintf(az, sizeof az, "light_azimuth=%g", azimuth);
+    snprintf(el, sizeof el, "light_elevation=%g", elevation);
+    const char *sets[] = {az, el, NULL};
+    app_t *app = test_open(&lab_def, 64, 64, NULL, sets);
+    light_t light;
+    lab01_light(app_params(app), &light);
+    char what[128];
+    snprintf(what, sizeof what, "directional light at azimuth %g°, elevation %g°", azimuth, elevation);
+    float extent[2];
+    check_encloses(app, &light, what, extent);
+    cr_expect(extent[0] >= 1.0f && extent[1] >= 1.0f,
+              "%s: the scene covers only %.0f%% x %.0f%% of the shadow map; fit the orthographic box to the "
+              "scene's extent in light space so its texels are not wasted",
+              what, 50.0f * extent[0], 50.0f * extent[1]);
+    app_close(app);
+}
+
+Test(light_matrices, directional_encloses_scene, .timeout = 30) {
+    check_directional(300.0f, 40.0f);
+    check_directional(10.0f, 5.0f);
+    check_directional(135.0f, 65.0f);
+}
+
+Test(light_matrices, directional_straight_down, .timeout = 30) {
+    /* The light's direction is parallel to world up here: the up vector of
+     * the look-at must be chosen differently. */
+    check_directional(0.0f, 90.0f);
+}
+
+Test(light_matrices, directional_looks_along_light, .timeout = 30) {
+    const char *sets[] = {"light_azimuth=210", "light_elevation=35", NULL};
+    app_t *app = test_open(&lab_def, 64, 64, NULL, sets);
+    light_t light;
+    lab01_light(app_params(app), &light);
+    mesh_bounds_t bounds = lab01_bounds();
+    mat4 view, proj;
+    light_matrices(&light, &bounds, view, proj);
+    /* Two points on one light ray share (s, t); the one towards the light is
+     * nearer (smaller depth). */
+    vec3 a = {0.3f, 0.2f, -0.4f}, b;
+    glm_vec3_scale(light.direction, 1.5f, b);
+    glm_vec3_add(a, b, b);
+    vec4 ca, cb;
+    to_clip(view, proj, a, ca);
+    to_clip(view, proj, b, cb);
+    float dx = ca[0] / ca[3] - cb[0] / cb[3], dy = ca[1] / ca[3] - cb[1] / cb[3];
+    cr_expect(fabsf(dx) < 1e-3f && fabsf(dy) < 1e-3f,
+              "two points on the same light ray map to different shadow-map positions (off by %.4f, %.4f in NDC): "
+              "the view must look along -direction", dx, dy);
+    cr_expect(cb[2] / cb[3] < ca[2] / ca[3],
+              "the point nearer the light has the larger depth (%.3f vs %.3f): the light looks the wrong way",
+              cb[2] / cb[3], ca[2] / ca[3]);
+    app_close(app);
+}
+
+static void check_spot(const char *position) {
+    char pos[96];
+    snprintf(pos, sizeof pos, "spot_position=%s", position);
+    const char *sets[] = {"light_type=spot", pos, NULL};
+    app_t *app = test_open(&lab_def, 64, 64, NULL, sets);
+    light_t light;
+    lab01_light(app_params(app), &light);
+    char what[128];
+    snprintf(what, sizeof what, "spot light at (%s)", position);
+    float extent[2];
+    check_encloses(app, &light, what, extent);
+    cr_expect(extent[0] >= 0.8f || extent[1] >= 0.8f,
+              "%s: the scene covers only %.0f%% x %.0f%% of the shadow map; the field of view is far wider than "
+              "needed", what, 50.0f * extent[0], 50.0f * extent[1]);
+    app_close(app);
+}
+
+Test(light_matrices, spot_encloses_scene, .timeout = 30) {
+    check_spot("3.5,6,3");
+    check_spot("-5,4,1");
+    check_spot("0.5,8,-0.5");
+}
+
+Test(light_matrices, spot_looks_at_target, .timeout = 30) {
+    const char *sets[] = {"light_type=spot", "spot_position=-4,5,2", NULL};
+    app_t *app = test_open(&lab_def, 64, 64, NULL, sets);
+    light_t light;
+    lab01_light(app_params(app), &light);
+    mesh_bounds_t bounds = lab01_bounds();
+    mat4 view, proj;
+    light_matrices(&light, &bounds, view, proj);
+    vec3 axis, far_point;
+    glm_vec3_sub(light.target, light.position, axis);
+    glm_vec3_scale(axis, 1.2f, far_point);
+    glm_vec3_add(light.position, far_point, far_point);
+    vec4 ct, cf;
+    to_clip(view, proj, light.target, ct);
+    to_clip(view, proj, far_point, cf);
+    cr_expect(ct[3] > 0.0f && fabsf(ct[0] / ct[3]) < 1e-3f && fabsf(ct[1] / ct[3]) < 1e-3f,
+              "the spot's target should map to the centre of the shadow map, but lands at NDC (%.3f, %.3f): "
+              "look from position at target", ct[0] / ct[3], ct[1] / ct[3]);
+    cr_expect(cf[3] > 0.0f && fabsf(cf[0] / cf[3]) < 1e-3f && fabsf(cf[1] / cf[3]) < 1e-3f &&
+                  cf[2] / cf[3] > ct[2] / ct[3],
+              "points farther along the spot's axis should stay at the centre with a larger depth");
+    app_close(app);
+}

@@ -1,0 +1,80 @@
+/* Lab 01 — graded render tests: the shadow mask against a ray-cast ground
+ * truth, and the final image against the reference rendered from the
+ * solution. */
+#include <math.h>
+#include <stdio.h>
+
+#include <criterion/criterion.h>
+
+#include "lab.h"
+#include "oracle.h"
+
+extern const lab_def_t lab_def;
+
+#define W 480
+#define H 270
+#define BAND 3            /* pixels ignored on each side of a true shadow edge */
+#define REQUIRED 0.99     /* agreement outside the band */
+
+static void check_mask(const char *preset, const char *light_type, const char *name) {
+    char type[64];
+    snprintf(type, sizeof type, "light_type=%s", light_type);
+    const char *sets[] = {type, NULL};
+    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
+    test_render(app, "shadow_mask", &mask);
+    cr_assert(app_read_depth(app, &depth));
+    light_t light;
+    lab01_light(app_params(app), &light);
+    oracle_light_t ol = {.directional = light.type == LIGHT_DIRECTIONAL};
+    glm_vec3_copy(ol.directional ? light.direction : light.position, ol.dir_or_pos);
+    cr_assert(oracle_shadow_mask(app, &depth, ol, &truth), "the ray-cast ground truth could not be computed");
+    oracle_edge_band(&truth, BAND, &band);
+    mask_stats_t s = oracle_compare_mask(&truth, &band, &mask, REQUIRED, name);
+    cr_expect(s.compared > W * H / 4, "too few scene pixels to compare (%d): is the scene drawn?", s.compared);
+    cr_expect(s.agreement >= REQUIRED,
+              "%s light, camera '%s': the shadow mask agrees with the ray-cast truth on %.2f%% of %d pixels "
+              "(need %.0f%%): %d pixels are shadowed that the light reaches, %d are lit that are blocked. "
+              "See %s_difference.png (red: wrongly shadowed, green: wrongly lit). Check shadow_coord() and "
+              "shadow_lit() in shaders/shadow.glsl, and that light_matrices() covers the scene",
+              light_type, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed,
+              s.wrongly_lit, name);
+    img_free(&mask);
+    img_free(&depth);
+    img_free(&truth);
+    img_free(&band);
+    app_close(app);
+}
+
+Test(render, mask_directional_overview, .timeout = 60) { check_mask("overview", "directional", "render__mask_directional_overview"); }
+Test(render, mask_directional_low, .timeout = 60) { check_mask("low", "directional", "render__mask_directional_low"); }
+Test(render, mask_directional_contact, .timeout = 60) { check_mask("contact", "directional", "render__mask_directional_contact"); }
+Test(render, mask_spot_overview, .timeout = 60) { check_mask("overview", "spot", "render__mask_spot_overview"); }
+Test(render, mask_spot_low, .timeout = 60) { check_mask("low", "spot", "render__mask_spot_low"); }
+Test(render, mask_spot_top, .timeout = 60) { check_mask("top", "spot", "render__mask_spot_top"); }
+
+static void check_golden(const char *preset, const char *light_type, const char *golden, const char *name) {
+    char type[64];
+    snprintf(type, sizeof type, "light_type=%s", light_type);
+    const char *sets[] = {type, NULL};
+    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    img_t img = {0};
+    test_render(app, "final", &img);
+    char msg[512];
+    /* A pixel differs when a channel is off by more than 0.1; allow 1% of
+     * pixels to differ (rasterisation on another driver, edge pixels). */
+    double fraction = oracle_golden(SHADELAB_GOLDEN_DIR, golden, name, &img, 0.1, msg, sizeof msg);
+    cr_expect(fraction <= 0.01,
+              "%s light, camera '%s': the final image does not match the reference: %s. See %s_difference.png; "
+              "shadows missing or in the wrong place point at shaders/shadow.glsl",
+              light_type, preset, msg, name);
+    img_free(&img);
+    app_close(app);
+}
+
+Test(render, final_matches_reference_directional, .timeout = 60) {
+    check_golden("overview", "directional", "overview__final", "render__final_matches_reference_directional");
+}
+Test(render, final_matches_reference_spot, .timeout = 60) {
+    check_golden("low", "spot", "low__final__spot", "render__final_matches_reference_spot");
+}
