@@ -269,7 +269,9 @@ app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     if (!app->dbg) goto fail;
     app->start_time = now_seconds();
     if (lab->init && !lab->init(app)) {
-        log_error("lab %s could not start (see the messages above)", lab->name);
+        char cause[1024];
+        snprintf(cause, sizeof cause, "%s", log_last_error());
+        log_error("lab %s could not start: %s", lab->name, cause[0] ? cause : "its init() failed");
         goto fail;
     }
     app->lab_ready = true;

@@ -126,7 +126,9 @@ static bool create_egl(ctx_t *c) {
         log_error("EGL cannot bind the desktop OpenGL API on this display");
         return false;
     }
-    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    /* Surface type 0: no window or pbuffer is needed (the default asks for a
+     * window, which device and surfaceless displays do not have). */
+    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
     EGLConfig config;
     EGLint n = 0;
     if (!eglChooseConfig(c->egl_display, config_attribs, &config, 1, &n) || n < 1) {

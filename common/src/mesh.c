@@ -83,10 +83,12 @@ bool mesh_plane(mesh_cpu_t *m, const mesh_plane_desc_t *d) {
 typedef struct sphere_par_t { float r; } sphere_par_t;
 static void sphere_fn(const void *user, float u, float v, vec3 p, vec3 n) {
     const sphere_par_t *s = user;
-    /* v = 0 at the south pole so rows go upward; u around -y... chosen so the
-     * (a, c, b) triangle is counter-clockwise seen from outside. */
-    float theta = v * PI_F, phi = -u * 2.0f * PI_F;
-    glm_vec3_copy((vec3){sinf(theta) * cosf(phi), -cosf(theta), sinf(theta) * sinf(phi)}, n);
+    /* v = 0 at the south pole, rows go north; with phi growing with u the
+     * grid's (a, c, b) triangles are counter-clockwise seen from outside. */
+    float theta = v * PI_F, phi = u * 2.0f * PI_F;
+    /* Exact poles: sinf(PI_F) is not 0, which would tilt the pole triangles. */
+    float st = (v <= 0.0f || v >= 1.0f) ? 0.0f : sinf(theta), ct = v <= 0.0f ? 1.0f : v >= 1.0f ? -1.0f : cosf(theta);
+    glm_vec3_copy((vec3){st * cosf(phi), -ct, st * sinf(phi)}, n);
     glm_vec3_scale(n, s->r, p);
 }
 
@@ -100,7 +102,7 @@ bool mesh_sphere(mesh_cpu_t *m, const mesh_sphere_desc_t *d) {
 typedef struct torus_par_t { float R, r; } torus_par_t;
 static void torus_fn(const void *user, float u, float v, vec3 p, vec3 n) {
     const torus_par_t *t = user;
-    float a = -u * 2.0f * PI_F, b = v * 2.0f * PI_F;
+    float a = u * 2.0f * PI_F, b = v * 2.0f * PI_F;
     vec3 dir = {cosf(a), 0.0f, sinf(a)};
     glm_vec3_copy((vec3){cosf(b) * dir[0], sinf(b), cosf(b) * dir[2]}, n);
     glm_vec3_copy((vec3){t->R * dir[0] + t->r * n[0], t->r * n[1], t->R * dir[2] + t->r * n[2]}, p);
@@ -192,7 +194,7 @@ bool mesh_cylinder(mesh_cpu_t *m, const mesh_cylinder_desc_t *d) {
     }
     for (int i = 0; i < n; i++) {
         uint32_t a = (uint32_t)(2 * i), b = a + 1, c = a + 2, e = a + 3;
-        uint32_t q[6] = {a, b, c, c, b, e};
+        uint32_t q[6] = {a, c, b, c, e, b}; /* counter-clockwise seen from outside */
         memcpy(m->indices + ni, q, sizeof q);
         ni += 6;
     }
@@ -213,9 +215,9 @@ bool mesh_cylinder(mesh_cpu_t *m, const mesh_cylinder_desc_t *d) {
         }
         for (int i = 0; i < n; i++) {
             uint32_t a = centre + 1 + (uint32_t)i, b = a + 1;
-            /* The rim runs clockwise seen from +y (angle decreases), so the
-             * top cap uses (centre, b, a) and the bottom (centre, a, b). */
-            uint32_t t[3] = {centre, cap ? b : a, cap ? a : b};
+            /* The rim angle decreases with i, which runs counter-clockwise
+             * seen from +y: the top cap is (centre, a, b), the bottom reversed. */
+            uint32_t t[3] = {centre, cap ? a : b, cap ? b : a};
             memcpy(m->indices + ni, t, sizeof t);
             ni += 3;
         }

@@ -1,12 +1,8 @@
-/*
- * shadelab_grade: scores the shadelab labs (see README.md next to this file).
+/* shadelab_grade: scores the shadelab labs (see README.md next to this file).
  *
- * The grader never links student code.  It runs each lab's Criterion test
- * binary as a child process -- Criterion itself runs every test in a process
- * of its own -- reads Criterion's TAP report and scores it against the lab's
- * rubric.  Only libc and POSIX are used, so the grader builds even when
- * nothing else in the kit does.
- */
+ * The grader never links student code: it runs each lab's Criterion test binary as a child process
+ * (Criterion runs every test in a process of its own), reads Criterion's TAP report and scores it
+ * against the lab's rubric.  Only libc and POSIX are used, so it builds when nothing else does. */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L
 #endif
@@ -21,7 +17,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/types.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -156,9 +151,8 @@ typedef struct {
     char *hint;
     int reported; /* results Criterion gave (a parameterized test gives several) */
     int failed;   /* whether one was not a pass; after finish_lab: whether the test scored 0 */
-    Buf why;      /* the failure reasons, in order */
+    Buf output;   /* the failure reasons in order, then what finish_lab adds: shown to the student */
     Buf images;   /* report files that belong to this test */
-    Buf output;   /* the final text shown to the student */
 } Test;
 
 enum run_kind { RUN_MISSING, RUN_EXEC_FAILED, RUN_DONE, RUN_KILLED };
@@ -202,28 +196,21 @@ static void record(Lab *lab, const char *name, int ok, const char *why) {
     t->reported++;
     if (ok) return;
     t->failed = 1;
-    if (t->why.len) buf_add(&t->why, "\n");
-    buf_add(&t->why, why);
+    if (t->output.len) buf_add(&t->output, "\n");
+    buf_add(&t->output, why);
 }
 
 /* ------------------------------------------------------------ arguments and rubrics */
 
-static int is_ident_char(char c) {
-    return c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-}
+#define IDENT_CHARS "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_"
 
-static int is_ident(const char *s, size_t n) {
-    if (n == 0 || (s[0] >= '0' && s[0] <= '9')) return 0;
-    for (size_t i = 0; i < n; i++)
-        if (!is_ident_char(s[i])) return 0;
-    return 1;
-}
+/* Whether the n characters at s make a C identifier, as Criterion's suite and test names are. */
+static int is_ident(const char *s, size_t n) { return n && !(*s >= '0' && *s <= '9') && strspn(s, IDENT_CHARS) >= n; }
 
 static void add_lab(const char *name, const char *binary, const char *rubric) {
     /* The name becomes a directory under --out and a label in JSON and XML. */
-    for (const char *c = name; *c; c++)
-        if (!is_ident_char(*c) && *c != '-' && *c != '.')
-            die("lab name \"%s\" may only hold letters, digits, '_', '-' and '.'", name);
+    if (strspn(name, IDENT_CHARS "-.") != strlen(name))
+        die("lab name \"%s\" may only hold letters, digits, '_', '-' and '.'", name);
     if (!*name || *name == '.') die("lab name \"%s\" must not be empty or start with '.'", name);
     for (size_t k = 0; k < cfg.nlabs; k++)
         if (!strcmp(cfg.labs[k].name, name)) die("lab %s is given twice: pass each --lab once", name);
@@ -397,7 +384,7 @@ static void run_lab(Lab *lab) {
         char chunk[8192];
         ssize_t k = read(out[0], chunk, sizeof chunk);
         if (k == 0 || (k < 0 && errno != EINTR)) reading = 0;
-        else if (k > 0 && lab->log.len + (size_t)k <= LOG_CAP) buf_addn(&lab->log, chunk, (size_t)k);
+        else if (k > 0 && !truncated && lab->log.len + (size_t)k <= LOG_CAP) buf_addn(&lab->log, chunk, (size_t)k);
         else if (k > 0 && !truncated) buf_add(&lab->log, "\n[shadelab_grade: dropped the rest]\n"), truncated = 1;
     }
     close(out[0]);
@@ -517,7 +504,7 @@ static void finish_lab(Lab *lab) {
         Test *t = &lab->tests[i];
         Buf *o = &t->output;
         if ((t->failed = !t->reported || t->failed)) {
-            buf_add(o, t->reported ? str(&t->why) : str(&not_run));
+            if (!t->reported) buf_add(o, str(&not_run));
             if (ran && *t->hint) buf_printf(o, "\nhint: %s", t->hint); /* no hint helps a lab that did not build */
         }
         if (t->images.len) buf_printf(o, "%simages: %s", o->len ? "\n" : "", str(&t->images));
@@ -546,8 +533,7 @@ static void print_lab(const Lab *lab) {
             p += len + (p[len] == '\n');
         }
     }
-    printf("  %s: %.10g / %.10g (%d passed, %d failed)\n", lab->name, lab->score, lab->max, lab->passed,
-           lab->failed);
+    printf("  %s: %.10g / %.10g (%d passed, %d failed)\n", lab->name, lab->score, lab->max, lab->passed, lab->failed);
 }
 
 static void json_str(FILE *f, const char *s) {
@@ -647,6 +633,12 @@ int main(int argc, char **argv) {
     parse_args(argc, argv);
     for (size_t l = 0; l < cfg.nlabs; l++) load_rubric(&cfg.labs[l]); /* all, before anything runs */
     mkdir_p(cfg.out);
+    /* Results of an earlier run must not survive a grader error in this one. */
+    for (const char *const *o = (const char *const[]){"results.json", "junit.xml", NULL}; *o; o++) {
+        char *path = xasprintf("%s/%s", cfg.out, *o);
+        if (unlink(path) != 0 && errno != ENOENT) die("cannot remove %s: %s", path, strerror(errno));
+        free(path);
+    }
     printf("%s\n", cfg.title);
 
     int passed = 0, failed = 0, status = 0;

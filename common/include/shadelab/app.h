@@ -51,7 +51,11 @@ typedef struct lab_def_t {
 
 #ifndef SHADELAB_VARIANT_DIR
 #define SHADELAB_VARIANT_DIR "."
+#endif
+#ifndef SHADELAB_LAB_DIR
 #define SHADELAB_LAB_DIR "."
+#endif
+#ifndef SHADELAB_ROOT_DIR
 #define SHADELAB_ROOT_DIR "."
 #endif
 #ifndef SHADELAB_IS_SOLUTION

@@ -1,0 +1,5 @@
+#version 330 core
+out vec4 frag_color;
+void main() {
+    frag_color = vec4(undeclared_thing, 1.0);
+}

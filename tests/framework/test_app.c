@@ -1,0 +1,243 @@
+/* The runner: command-line parsing, bad input refused with a message before
+ * anything opens, contexts and their checks, shaders built and reloaded,
+ * and headless rendering of a tiny lab. */
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <criterion/criterion.h>
+
+#include "shadelab/app.h"
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+#include "shadelab/mesh.h"
+
+#define TESTLAB SHADELAB_TEST_DATA_DIR "/testlab"
+
+/* ---- a tiny lab ---------------------------------------------------------- */
+
+static const par_def_t params[] = {
+    {"red", PAR_FLOAT, .def = 1.0f, .min = 0.0f, .max = 1.0f, .help = "red channel"},
+    {"broken", PAR_BOOL, .def = 0, .help = "load a shader that does not compile"},
+};
+static const dbg_view_def_t views[] = {{"flat", "a flat colour"}, {"blue", "blue"}};
+static const cam_preset_t presets[] = {{"front", "", {0, 0, 0}, 0, 0, 5}, {"side", "", {0, 0, 0}, 90, 0, 5}};
+static shd_t prog;
+
+static bool init(app_t *app) {
+    return app_shader(app, &prog, "fullscreen.vert", par_b(app_params(app), "broken") ? "broken.frag" : "color.frag",
+                      NULL);
+}
+static void frame(app_t *app) {
+    shd_use(&prog);
+    float blue = app_view(app) == 1;
+    shd_set_vec3(&prog, "u_color", (float[3]){blue ? 0 : par_f(app_params(app), "red"), 0, blue});
+    mesh_draw_fullscreen();
+}
+static void cleanup(app_t *app) {
+    (void)app;
+    shd_destroy(&prog);
+}
+
+static const lab_def_t test_lab = {
+    .name = "00_test", .title = "test", .params = params, .param_count = 2, .views = views, .view_count = 2,
+    .presets = presets, .preset_count = 2, .init = init, .frame = frame, .cleanup = cleanup,
+    .variant_dir = TESTLAB, .lab_dir = TESTLAB, .root_dir = SHADELAB_ROOT_DIR,
+};
+
+/* ---- command line --------------------------------------------------------- */
+
+static bool parse(app_opts_t *o, const char *line) {
+    static char buf[512]; /* opts keeps pointers into it */
+    char *argv[32] = {"lab"};
+    int argc = 1;
+    snprintf(buf, sizeof buf, "%s", line);
+    for (char *t = strtok(buf, " "); t && argc < 32; t = strtok(NULL, " ")) argv[argc++] = t;
+    log_clear_error();
+    return app_parse_args(o, argc, argv);
+}
+
+Test(args, common_options) {
+    app_opts_t o;
+    cr_assert(parse(&o, "--headless --size 320x200 --view all --out /tmp/x --set red=0.5 --set broken=off "
+                        "--camera side --model m.gltf --env e.exr --bench 10 --quiet"));
+    cr_expect_eq(o.backend, CTX_HEADLESS);
+    cr_expect(o.width == 320 && o.height == 200);
+    cr_expect_str_eq(o.view, "all");
+    cr_expect_str_eq(o.out_dir, "/tmp/x");
+    cr_expect_eq(o.set_count, 2);
+    cr_expect_str_eq(o.sets[1], "broken=off");
+    cr_expect_str_eq(o.camera, "side");
+    cr_expect_str_eq(o.model, "m.gltf");
+    cr_expect_str_eq(o.env, "e.exr");
+    cr_expect_eq(o.bench, 10);
+    cr_expect(o.quiet);
+}
+
+Test(args, equals_form) {
+    app_opts_t o;
+    cr_assert(parse(&o, "--view=blue --size=64x64 --backend=egl"));
+    cr_expect_str_eq(o.view, "blue");
+    cr_expect_eq(o.backend, CTX_EGL);
+}
+
+static void expect_bad_args(const char *line, const char *mention) {
+    app_opts_t o;
+    cr_expect(!parse(&o, line), "\"%s\" was accepted", line);
+    cr_expect(strstr(log_last_error(), mention) != NULL, "message for \"%s\" should mention \"%s\": %s", line,
+              mention, log_last_error());
+}
+
+Test(args, errors) {
+    expect_bad_args("--frobnicate", "unknown option \"--frobnicate\"");
+    expect_bad_args("--size 100", "WIDTHxHEIGHT");
+    expect_bad_args("--size 4x4", "16..8192");
+    expect_bad_args("--size 100x100x", "WIDTHxHEIGHT");
+    expect_bad_args("--set", "needs a value");
+    expect_bad_args("--bench zero", "number of frames");
+    expect_bad_args("--backend vulkan", "unknown backend");
+}
+
+/* ---- app_open refuses bad input ------------------------------------------ */
+
+static void expect_open_fails(app_opts_t o, const char *mention) {
+    o.backend = CTX_HEADLESS;
+    o.quiet = true;
+    log_clear_error();
+    app_t *app = app_open(&test_lab, &o);
+    cr_expect(app == NULL, "the lab opened although it should refuse (expected: %s)", mention);
+    app_close(app);
+    cr_expect(strstr(log_last_error(), mention) != NULL, "the message should mention \"%s\": %s", mention,
+              log_last_error());
+}
+
+Test(open, unknown_parameter) { expect_open_fails((app_opts_t){.sets = {"green=1"}, .set_count = 1}, "red, broken"); }
+Test(open, out_of_range) { expect_open_fails((app_opts_t){.sets = {"red=2"}, .set_count = 1}, "0..1"); }
+Test(open, unknown_view) { expect_open_fails((app_opts_t){.view = "green"}, "flat, blue, or all"); }
+Test(open, unknown_preset) { expect_open_fails((app_opts_t){.camera = "top"}, "front, side"); }
+Test(open, missing_model) { expect_open_fails((app_opts_t){.model = "/nonexistent/bunny.gltf"}, "/nonexistent/bunny.gltf"); }
+Test(open, missing_env) { expect_open_fails((app_opts_t){.env = "/nonexistent/sky.exr"}, "--env /nonexistent/sky.exr"); }
+Test(open, shader_error_names_file_and_line) {
+    expect_open_fails((app_opts_t){.sets = {"broken=on"}, .set_count = 1}, "broken.frag:4:");
+}
+
+/* ---- contexts ------------------------------------------------------------ */
+
+static void check_backend(ctx_backend_t b) {
+    ctx_t *c = ctx_create(&(ctx_desc_t){.backend = b, .width = 64, .height = 32});
+    cr_assert(c, "%s context: %s", ctx_backend_name(b), log_last_error());
+    int w, h;
+    ctx_size(c, &w, &h);
+    cr_expect(w == 64 && h == 32);
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    cr_expect(major * 10 + minor >= 33, "GL %d.%d < 3.3", major, minor);
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    img_t img = {0};
+    cr_assert(ctx_read_rgba(c, &img));
+    cr_expect_float_eq(img_px(&img, 10, 10)[1], 1.0f, 1e-6f);
+    img_free(&img);
+    ctx_destroy(c);
+}
+
+Test(ctx, osmesa) { check_backend(CTX_OSMESA); }
+Test(ctx, egl) { check_backend(CTX_EGL); }
+
+static void check_no_stencil_refused(ctx_backend_t b) {
+    log_clear_error();
+    ctx_t *c = ctx_create(&(ctx_desc_t){.backend = b, .width = 16, .height = 16, .stencil_bits = CTX_NO_STENCIL});
+    cr_expect(c == NULL, "a context without stencil bits was accepted");
+    ctx_destroy(c);
+    cr_expect(strstr(log_last_error(), "0 stencil bits") != NULL, "%s", log_last_error());
+}
+
+Test(ctx, osmesa_without_stencil_is_refused) { check_no_stencil_refused(CTX_OSMESA); }
+Test(ctx, egl_without_stencil_is_refused) { check_no_stencil_refused(CTX_EGL); }
+
+Test(ctx, window_without_display_says_so) {
+    unsetenv("DISPLAY");
+    unsetenv("WAYLAND_DISPLAY");
+    log_clear_error();
+    ctx_t *c = ctx_create(&(ctx_desc_t){.backend = CTX_WINDOW});
+    cr_expect(c == NULL);
+    ctx_destroy(c);
+    cr_expect(strstr(log_last_error(), "--headless") != NULL, "%s", log_last_error());
+}
+
+/* ---- rendering and reload ------------------------------------------------ */
+
+Test(render, views_and_parameters) {
+    app_t *app = app_open(&test_lab, &(app_opts_t){.backend = CTX_HEADLESS, .width = 32, .height = 16,
+                                                   .sets = {"red=0.5"}, .set_count = 1, .quiet = true});
+    cr_assert(app, "%s", log_last_error());
+    img_t img = {0};
+    cr_assert(app_render(app, 0, &img));
+    cr_expect_float_eq(img_px(&img, 5, 5)[0], 0.5f, 0.01f, "red=0.5 should render half red");
+    img_free(&img);
+    cr_assert(app_render(app, app_find_view(app, "blue"), &img));
+    cr_expect_float_eq(img_px(&img, 5, 5)[2], 1.0f, 0.01f);
+    img_free(&img);
+    cr_expect(app_set(app, "red=0.25"));
+    cr_expect(!app_set(app, "red=7"));
+    cr_expect(app_set_camera(app, "side"));
+    cr_expect(!app_set_camera(app, "nowhere"));
+    app_close(app);
+}
+
+Test(render, reload_keeps_last_good_program) {
+    char dir[] = "/tmp/shadelab_reload_XXXXXX";
+    cr_assert(mkdtemp(dir));
+    char path[128];
+    snprintf(path, sizeof path, "%s/c.frag", dir);
+    FILE *f = fopen(path, "w");
+    fputs("#version 330 core\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n", f);
+    fclose(f);
+    ctx_t *c = ctx_create(&(ctx_desc_t){.backend = CTX_HEADLESS, .width = 8, .height = 8});
+    cr_assert(c);
+    shd_t s;
+    char common[512];
+    snprintf(common, sizeof common, "%s/common/shaders", SHADELAB_ROOT_DIR);
+    cr_assert(shd_create(&s, &(shd_desc_t){.vs = "fullscreen.vert", .fs = "c.frag", .dirs = {dir, common}}));
+    unsigned good = s.id;
+    sleep(1); /* file times have a resolution of a second */
+    f = fopen(path, "w");
+    fputs("#version 330 core\nout vec4 o;\nvoid main() { o = vec4(oops); }\n", f);
+    fclose(f);
+    cr_expect(!shd_reload(&s), "a broken file must not replace the program");
+    cr_expect_eq(s.id, good, "the last good program stays");
+    cr_expect(strstr(s.error, "c.frag:3:") != NULL, "the error names the file and line: %s", s.error);
+    sleep(1);
+    f = fopen(path, "w");
+    fputs("#version 330 core\nout vec4 o;\nvoid main() { o = vec4(0.5); }\n", f);
+    fclose(f);
+    cr_expect(shd_reload(&s), "a fixed file is picked up");
+    cr_expect_str_empty(s.error);
+    shd_destroy(&s);
+    ctx_destroy(c);
+}
+
+Test(render, headless_run_writes_views_and_contact_sheet) {
+    char dir[] = "/tmp/shadelab_run_XXXXXX";
+    cr_assert(mkdtemp(dir));
+    char *argv[] = {"lab", "--headless", "--quiet", "--size", "64x32", "--out", dir};
+    cr_assert_eq(app_main(&test_lab, 7, argv), 0);
+    const char *files[] = {"flat.png", "blue.png", "contact_sheet.png"};
+    for (int i = 0; i < 3; i++) {
+        char path[256];
+        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
+        img_t img = {0};
+        cr_expect(img_read(&img, path), "%s was not written", path);
+        img_free(&img);
+    }
+}
+
+Test(render, main_exit_codes) {
+    char *bad[] = {"lab", "--headless", "--set", "red=9"};
+    cr_expect_eq(app_main(&test_lab, 4, bad), 1, "bad --set exits non-zero");
+    char *unknown[] = {"lab", "--what"};
+    cr_expect_eq(app_main(&test_lab, 2, unknown), 2, "unknown options exit 2");
+    char *help[] = {"lab", "--help"};
+    cr_expect_eq(app_main(&test_lab, 2, help), 0);
+}
