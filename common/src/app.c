@@ -234,6 +234,7 @@ int app_find_view(const app_t *app, const char *name) { return find_view(app->la
 app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     app_t *app = calloc(1, sizeof *app);
     if (!app) return NULL;
+    log_clear_error();
     app->lab = lab;
     app->opts = *opts;
     log_set_quiet(opts->quiet);
@@ -257,6 +258,11 @@ app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
             goto fail;
         }
     }
+    if ((opts->model && !lab->uses_model) || (opts->env && !lab->uses_env)) {
+        log_error("%s: lab %s takes no %s; remove the option", opts->model && !lab->uses_model ? "--model" : "--env",
+                  lab->name, opts->model && !lab->uses_model ? "model" : "environment map");
+        goto fail;
+    }
     if (!check_readable("--model", opts->model) || !check_readable("--env", opts->env)) goto fail;
 
     app->ctx = ctx_create(&(ctx_desc_t){.backend = opts->backend, .width = opts->width, .height = opts->height,
@@ -269,9 +275,8 @@ app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     if (!app->dbg) goto fail;
     app->start_time = now_seconds();
     if (lab->init && !lab->init(app)) {
-        char cause[1024];
-        snprintf(cause, sizeof cause, "%s", log_last_error());
-        log_error("lab %s could not start: %s", lab->name, cause[0] ? cause : "its init() failed");
+        /* The cause has been reported where it was found; say more only if not. */
+        if (!log_last_error()[0]) log_error("lab %s could not start: its init() failed", lab->name);
         goto fail;
     }
     app->lab_ready = true;
@@ -488,8 +493,11 @@ static int run_bench(app_t *app) {
 
 /* ---- window ------------------------------------------------------------- */
 
+/* Key presses are queued by a callback: polling glfwGetKey() would miss a
+ * tap that is pressed and released between two frames (slow frames under
+ * software rendering). */
 typedef struct input_t {
-    bool keys[GLFW_KEY_LAST + 1];
+    bool pressed[GLFW_KEY_LAST + 1];
     double mouse_x, mouse_y;
     float scroll;
 } input_t;
@@ -502,11 +510,18 @@ static void scroll_cb(GLFWwindow *w, double dx, double dy) {
     input.scroll += (float)dy;
 }
 
+static void key_cb(GLFWwindow *w, int key, int scancode, int action, int mods) {
+    (void)w;
+    (void)scancode;
+    (void)mods;
+    if (action == GLFW_PRESS && key >= 0 && key <= GLFW_KEY_LAST) input.pressed[key] = true;
+}
+
 static bool pressed(GLFWwindow *w, int key) {
-    bool down = glfwGetKey(w, key) == GLFW_PRESS;
-    bool edge = down && !input.keys[key];
-    input.keys[key] = down;
-    return edge && !ui_wants_keyboard();
+    (void)w;
+    bool was = input.pressed[key];
+    input.pressed[key] = false;
+    return was && !ui_wants_keyboard();
 }
 
 static void screenshot(app_t *app) {
@@ -556,7 +571,7 @@ static void draw_help(app_t *app) {
     snprintf(text + used, sizeof text - (size_t)used,
              "\n H help   P screenshot   C next camera   R reference   D difference   Esc quit\n"
              " mouse drag: orbit   scroll: zoom");
-    dbg_text(app->dbg, 360, 20, 2.0f, (vec3){1, 1, 1}, text);
+    dbg_text(app->dbg, 360, 20, 1.5f, (vec3){1, 1, 1}, text);
 }
 
 static void handle_keys(app_t *app, GLFWwindow *w) {
@@ -615,7 +630,8 @@ static void draw_panel(app_t *app) {
 
 static int run_window(app_t *app) {
     GLFWwindow *w = ctx_glfw_window(app->ctx);
-    glfwSetScrollCallback(w, scroll_cb); /* before ImGui, which chains to it */
+    glfwSetScrollCallback(w, scroll_cb); /* before ImGui, which chains to them */
+    glfwSetKeyCallback(w, key_cb);
     if (!ui_init(w)) {
         log_error("the ImGui interface could not start");
         return 1;

@@ -14,9 +14,10 @@ void log_msg(log_level_t level, const char *file, int line, const char *fmt, ...
     va_end(ap);
     if (level == LOG_ERROR) {
         snprintf(last_error, sizeof last_error, "%s", msg);
-        /* The source position helps whoever maintains the framework; the
-         * message itself already says what to fix. */
-        fprintf(stderr, "shadelab: error: %s\n  (reported at %s:%d)\n", msg, file, line);
+        /* file:line of the framework's source (its base name) says where it
+         * was noticed; the message itself says what to fix. */
+        const char *base = strrchr(file, '/');
+        fprintf(stderr, "%s:%d: error: %s\n", base ? base + 1 : file, line, msg);
     } else if (level == LOG_WARN) {
         fprintf(stderr, "shadelab: warning: %s\n", msg);
     } else if (!quiet) {

@@ -72,6 +72,20 @@ static void add(const char *name, mesh_cpu_t *mesh, vec3 pos, float yaw_deg, vec
     scene_add(&state.scene, name, mesh, m, color, caster);
 }
 
+/* --model: a glTF model stands on the ground in front of the box, scaled to
+ * 1.2 units high. */
+static bool add_model(const char *path) {
+    mesh_cpu_t m;
+    if (!mesh_load_gltf(&m, path)) return false;
+    mesh_bounds_t b = mesh_bounds(&m);
+    float height = b.max[1] - b.min[1], s = height > 1e-6f ? 1.2f / height : 1.0f;
+    mat4 t;
+    glm_translate_make(t, (vec3){-0.6f, 0.0f, 0.9f});
+    glm_scale_uni(t, s);
+    glm_translate(t, (vec3){-0.5f * (b.min[0] + b.max[0]), -b.min[1], -0.5f * (b.min[2] + b.max[2])});
+    return scene_add(&state.scene, "model", &m, t, (vec3){0.80f, 0.80f, 0.78f}, true) != NULL;
+}
+
 static void build_scene(void) {
     mesh_cpu_t m;
     mesh_plane(&m, &(mesh_plane_desc_t){.size = {8.0f, 8.0f}, .segments = 8});
@@ -193,6 +207,7 @@ static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
     build_scene();
     app_set_scene(app, &state.scene);
+    if (app_model_path(app) && !add_model(app_model_path(app))) return false;
     return app_shader(app, &state.scene_prog, "scene.vert", "scene.frag", NULL) &&
            app_shader(app, &state.depth_prog, "depth.vert", "depth.frag", NULL) &&
            app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL) &&
@@ -257,4 +272,4 @@ LAB_MAIN(.name = "01_shadow_mapping", .title = "Lab 01 - Shadow mapping",
          .summary = "Two-pass shadow mapping for a directional and a spot light.",
          .params = params, .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views),
          .presets = presets, .preset_count = LAB_COUNT(presets), .init = init, .frame = frame,
-         .cleanup = cleanup);
+         .cleanup = cleanup, .uses_model = true);

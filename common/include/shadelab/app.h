@@ -42,6 +42,7 @@ typedef struct lab_def_t {
     void (*frame)(app_t *app);   /* render app_view(app) into the target */
     void (*cleanup)(app_t *app);
     void (*ui)(app_t *app);      /* optional lines in the panel (window mode) */
+    bool uses_model, uses_env;   /* whether --model / --env mean anything to this lab */
     /* Filled in by LAB_MAIN from the build: where this variant's files live. */
     const char *variant_dir, *lab_dir, *root_dir;
     bool is_solution;
