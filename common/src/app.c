@@ -19,8 +19,8 @@
 #include "shadelab/ui.h"
 
 #define APP_MAX_SHADERS 32
-#define APP_MAX_PASSES 16
-#define APP_MAX_BENCH 4096
+#define APP_MAX_PASSES  16
+#define APP_MAX_BENCH   4096
 
 struct app_t {
     const lab_def_t *lab;
@@ -83,28 +83,38 @@ bool app_parse_args(app_opts_t *o, int argc, char **argv) {
         } else {
             snprintf(name, sizeof name, "%s", a);
         }
-#define NEED_VALUE()                                                                                \
-    do {                                                                                            \
-        if (!value) {                                                                               \
-            if (i + 1 >= argc) {                                                                    \
-                log_error("option %s needs a value (see --help)", name);                            \
-                return false;                                                                       \
-            }                                                                                       \
-            value = argv[++i];                                                                      \
-        }                                                                                           \
+#define NEED_VALUE()                                                                                                   \
+    do {                                                                                                               \
+        if (!value) {                                                                                                  \
+            if (i + 1 >= argc) {                                                                                       \
+                log_error("option %s needs a value (see --help)", name);                                               \
+                return false;                                                                                          \
+            }                                                                                                          \
+            value = argv[++i];                                                                                         \
+        }                                                                                                              \
     } while (0)
-        if (!strcmp(name, "--headless")) o->backend = CTX_HEADLESS;
-        else if (!strcmp(name, "--help") || !strcmp(name, "-h")) o->help = true;
-        else if (!strcmp(name, "--list")) o->list = true;
-        else if (!strcmp(name, "--solution")) o->solution = true;
-        else if (!strcmp(name, "--quiet")) o->quiet = true;
-        else if (!strcmp(name, "--hidden")) o->hidden = true;
+        if (!strcmp(name, "--headless"))
+            o->backend = CTX_HEADLESS;
+        else if (!strcmp(name, "--help") || !strcmp(name, "-h"))
+            o->help = true;
+        else if (!strcmp(name, "--list"))
+            o->list = true;
+        else if (!strcmp(name, "--solution"))
+            o->solution = true;
+        else if (!strcmp(name, "--quiet"))
+            o->quiet = true;
+        else if (!strcmp(name, "--hidden"))
+            o->hidden = true;
         else if (!strcmp(name, "--backend")) {
             NEED_VALUE();
-            if (!strcmp(value, "window")) o->backend = CTX_WINDOW;
-            else if (!strcmp(value, "osmesa")) o->backend = CTX_OSMESA;
-            else if (!strcmp(value, "egl")) o->backend = CTX_EGL;
-            else if (!strcmp(value, "headless")) o->backend = CTX_HEADLESS;
+            if (!strcmp(value, "window"))
+                o->backend = CTX_WINDOW;
+            else if (!strcmp(value, "osmesa"))
+                o->backend = CTX_OSMESA;
+            else if (!strcmp(value, "egl"))
+                o->backend = CTX_EGL;
+            else if (!strcmp(value, "headless"))
+                o->backend = CTX_HEADLESS;
             else {
                 log_error("--backend %s: unknown backend; use window, headless, osmesa or egl", value);
                 return false;
@@ -118,12 +128,22 @@ bool app_parse_args(app_opts_t *o, int argc, char **argv) {
             }
             o->width = w;
             o->height = h;
-        } else if (!strcmp(name, "--view")) { NEED_VALUE(); o->view = value; }
-        else if (!strcmp(name, "--out")) { NEED_VALUE(); o->out_dir = value; }
-        else if (!strcmp(name, "--camera")) { NEED_VALUE(); o->camera = value; }
-        else if (!strcmp(name, "--model")) { NEED_VALUE(); o->model = value; }
-        else if (!strcmp(name, "--env")) { NEED_VALUE(); o->env = value; }
-        else if (!strcmp(name, "--set")) {
+        } else if (!strcmp(name, "--view")) {
+            NEED_VALUE();
+            o->view = value;
+        } else if (!strcmp(name, "--out")) {
+            NEED_VALUE();
+            o->out_dir = value;
+        } else if (!strcmp(name, "--camera")) {
+            NEED_VALUE();
+            o->camera = value;
+        } else if (!strcmp(name, "--model")) {
+            NEED_VALUE();
+            o->model = value;
+        } else if (!strcmp(name, "--env")) {
+            NEED_VALUE();
+            o->env = value;
+        } else if (!strcmp(name, "--set")) {
             NEED_VALUE();
             if (o->set_count >= (int)(sizeof o->sets / sizeof o->sets[0])) {
                 log_error("too many --set options (at most 64)");
@@ -137,8 +157,10 @@ bool app_parse_args(app_opts_t *o, int argc, char **argv) {
                 log_error("%s %s: expected a number of frames in 1..100000", name, value);
                 return false;
             }
-            if (!strcmp(name, "--bench")) o->bench = n;
-            else o->frames = n;
+            if (!strcmp(name, "--bench"))
+                o->bench = n;
+            else
+                o->frames = n;
         } else {
             log_error("unknown option \"%s\"; run with --help for the list of options", a);
             return false;
@@ -246,8 +268,10 @@ app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     if (!par_init(&app->params, lab->params, lab->param_count)) goto fail;
     for (int i = 0; i < opts->set_count; i++)
         if (!par_set_string(&app->params, opts->sets[i])) goto fail;
-    if (lab->preset_count > 0) cam_from_preset(&app->cam, &lab->presets[0]);
-    else app->cam = (cam_t){.distance = 6.0f, .pitch = 25.0f};
+    if (lab->preset_count > 0)
+        cam_from_preset(&app->cam, &lab->presets[0]);
+    else
+        app->cam = (cam_t){.distance = 6.0f, .pitch = 25.0f};
     if (opts->camera && !app_set_camera(app, opts->camera)) goto fail;
     if (opts->view && strcmp(opts->view, "all") != 0) {
         app->view = find_view(lab, opts->view);
@@ -265,8 +289,11 @@ app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     }
     if (!check_readable("--model", opts->model) || !check_readable("--env", opts->env)) goto fail;
 
-    app->ctx = ctx_create(&(ctx_desc_t){.backend = opts->backend, .width = opts->width, .height = opts->height,
-                                        .title = lab->title, .hidden = opts->hidden});
+    app->ctx = ctx_create(&(ctx_desc_t){.backend = opts->backend,
+                                        .width = opts->width,
+                                        .height = opts->height,
+                                        .title = lab->title,
+                                        .hidden = opts->hidden});
     if (!app->ctx) goto fail;
     snprintf(app->dirs_storage[0], SHD_PATH_MAX, "%s/shaders", lab->variant_dir);
     snprintf(app->dirs_storage[1], SHD_PATH_MAX, "%s/shaders", lab->lab_dir);
@@ -319,7 +346,9 @@ const char *app_asset(const app_t *app, const char *name) {
 }
 
 bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const char *defines) {
-    shd_desc_t d = {.vs = vs, .fs = fs, .defines = defines,
+    shd_desc_t d = {.vs = vs,
+                    .fs = fs,
+                    .defines = defines,
                     .dirs = {app->dirs_storage[0], app->dirs_storage[1], app->dirs_storage[2]}};
     bool ok = shd_create(shd, &d);
     if (ok && app->shader_count < APP_MAX_SHADERS) app->shaders[app->shader_count++] = shd;
@@ -550,9 +579,8 @@ static bool load_reference(app_t *app) {
     if (!f) return false;
     fclose(f);
     img_t img = {0};
-    bool ok = img_read(&img, path) && tex_create(&app->reference, &(tex_desc_t){.width = img.width,
-                                                                                .height = img.height,
-                                                                                .image = &img});
+    bool ok = img_read(&img, path) &&
+              tex_create(&app->reference, &(tex_desc_t){.width = img.width, .height = img.height, .image = &img});
     img_free(&img);
     return ok;
 }
@@ -640,7 +668,8 @@ static int run_window(app_t *app) {
     int frame = 0;
     while (!ctx_should_close(app->ctx)) {
         for (int i = 0; i < app->shader_count; i++)
-            if (shd_reload(app->shaders[i])) log_info("reloaded %s + %s", app->shaders[i]->desc.vs, app->shaders[i]->desc.fs);
+            if (shd_reload(app->shaders[i]))
+                log_info("reloaded %s + %s", app->shaders[i]->desc.vs, app->shaders[i]->desc.fs);
         handle_keys(app, w);
         app->view = app->view < app->lab->view_count ? app->view : 0;
         render_frame(app);
@@ -681,9 +710,12 @@ int app_main(const lab_def_t *lab, int argc, char **argv) {
     app_t *app = app_open(lab, &opts);
     if (!app) return 1;
     int rc;
-    if (opts.bench) rc = run_bench(app);
-    else if (app_is_window(app)) rc = run_window(app);
-    else rc = run_headless(app);
+    if (opts.bench)
+        rc = run_bench(app);
+    else if (app_is_window(app))
+        rc = run_window(app);
+    else
+        rc = run_headless(app);
     app_close(app);
     return rc;
 }

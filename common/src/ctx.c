@@ -92,8 +92,7 @@ static bool create_osmesa(ctx_t *c) {
 static EGLDisplay egl_open_display(void) {
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_display =
         (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
-    PFNEGLQUERYDEVICESEXTPROC query_devices =
-        (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
+    PFNEGLQUERYDEVICESEXTPROC query_devices = (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
     EGLint major, minor;
     /* A real device first (a GPU without a display), then Mesa's surfaceless
      * platform (software rendering), then whatever the default display is. */
@@ -136,8 +135,8 @@ static bool create_egl(ctx_t *c) {
         return false;
     }
     const EGLint ctx_attribs[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
+        EGL_CONTEXT_MAJOR_VERSION,           3,        EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
     };
     c->egl_context = eglCreateContext(c->egl_display, config, EGL_NO_CONTEXT, ctx_attribs);
     if (c->egl_context == EGL_NO_CONTEXT ||
@@ -152,14 +151,11 @@ static bool create_egl(ctx_t *c) {
 /* Bits of depth and stencil in the bound framebuffer (default or FBO). */
 static int attachment_bits(GLuint fbo, GLenum which) {
     GLenum attachment = which;
-    GLenum pname = which == GL_DEPTH ? GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE
-                                     : GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE;
+    GLenum pname = which == GL_DEPTH ? GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE : GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE;
     if (fbo) attachment = which == GL_DEPTH ? GL_DEPTH_ATTACHMENT : GL_STENCIL_ATTACHMENT;
     GLint type = GL_NONE, bits = 0;
-    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment,
-                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-    if (type != GL_NONE)
-        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, pname, &bits);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type != GL_NONE) glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, pname, &bits);
     glGetError(); /* a missing attachment may raise an error; the bit count says it */
     return bits;
 }
@@ -255,7 +251,8 @@ unsigned ctx_target_fbo(const ctx_t *c) { return c->fbo; }
 void *ctx_glfw_window(const ctx_t *c) { return c->window; }
 
 void ctx_size(const ctx_t *c, int *w, int *h) {
-    if (c->window) glfwGetFramebufferSize(c->window, w, h);
+    if (c->window)
+        glfwGetFramebufferSize(c->window, w, h);
     else {
         *w = c->width;
         *h = c->height;
@@ -321,7 +318,8 @@ bool ctx_read_rgba(ctx_t *c, img_t *out) {
     glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);
     for (int y = 0; y < h; y++) /* GL's rows go bottom-up; images top-down */
         for (int x = 0; x < w * 4; x++)
-            out->data[(size_t)y * (size_t)w * 4 + (size_t)x] = px[(size_t)(h - 1 - y) * (size_t)w * 4 + (size_t)x] / 255.0f;
+            out->data[(size_t)y * (size_t)w * 4 + (size_t)x] =
+                px[(size_t)(h - 1 - y) * (size_t)w * 4 + (size_t)x] / 255.0f;
     free(px);
     return gl_check("reading the framebuffer");
 }

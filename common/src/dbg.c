@@ -14,8 +14,12 @@
 
 #define DBG_MAX_LINES 65536
 
-typedef struct line_vertex_t { float pos[3], color[3]; } line_vertex_t;
-typedef struct overlay_vertex_t { float pos[2], color[4]; } overlay_vertex_t;
+typedef struct line_vertex_t {
+    float pos[3], color[3];
+} line_vertex_t;
+typedef struct overlay_vertex_t {
+    float pos[2], color[4];
+} overlay_vertex_t;
 
 struct dbg_t {
     shd_t tex_prog, line_prog, overlay_prog;
@@ -142,8 +146,10 @@ void dbg_frustum(dbg_t *d, const mat4 inv, const vec3 color) {
 void dbg_flush_lines(dbg_t *d, const mat4 view_proj, bool depth_test) {
     if (!d->line_count) return;
     set_viewport(d, (dbg_rect_t){0});
-    if (depth_test) glEnable(GL_DEPTH_TEST);
-    else glDisable(GL_DEPTH_TEST);
+    if (depth_test)
+        glEnable(GL_DEPTH_TEST);
+    else
+        glDisable(GL_DEPTH_TEST);
     shd_use(&d->line_prog);
     shd_set_mat4(&d->line_prog, "u_view_proj", (const float *)view_proj);
     glBindVertexArray(d->line_vao);
@@ -186,7 +192,10 @@ void dbg_fill(dbg_t *d, dbg_rect_t r, const vec4 color) {
 }
 
 /* stb_easy_font emits quads of 4 vertices (x, y, z, rgba8): 16 bytes each. */
-typedef struct easy_vertex_t { float x, y, z; unsigned char rgba[4]; } easy_vertex_t;
+typedef struct easy_vertex_t {
+    float x, y, z;
+    unsigned char rgba[4];
+} easy_vertex_t;
 
 void dbg_text(dbg_t *d, int x, int y, float scale, const vec3 color, const char *text) {
     static easy_vertex_t quads[4 * 2000];
@@ -196,7 +205,8 @@ void dbg_text(dbg_t *d, int x, int y, float scale, const vec3 color, const char 
     if (!v) return;
     const float box[4] = {0.0f, 0.0f, 0.0f, 0.6f};
     float pad = 3.0f * scale;
-    quad(v, (float)x - pad, (float)y - pad, (float)x + (float)w * scale + pad, (float)y + (float)h * scale + pad * 0.3f, box);
+    quad(v, (float)x - pad, (float)y - pad, (float)x + (float)w * scale + pad, (float)y + (float)h * scale + pad * 0.3f,
+         box);
     const float c[4] = {color[0], color[1], color[2], 1.0f};
     for (int q = 0; q < n; q++) {
         const easy_vertex_t *e = quads + q * 4;
@@ -234,8 +244,11 @@ void dbg_legend(dbg_t *d, dbg_rect_t r, dbg_cmap_t cmap, float min, float max, c
 }
 
 void dbg_cmap(dbg_cmap_t cmap, float t, float rgb[3]) {
-    static const float heat[5][3] = {{0.000f, 0.000f, 0.016f}, {0.341f, 0.063f, 0.431f}, {0.737f, 0.216f, 0.329f},
-                                     {0.976f, 0.557f, 0.035f}, {0.988f, 1.000f, 0.643f}};
+    static const float heat[5][3] = {{0.000f, 0.000f, 0.016f},
+                                     {0.341f, 0.063f, 0.431f},
+                                     {0.737f, 0.216f, 0.329f},
+                                     {0.976f, 0.557f, 0.035f},
+                                     {0.988f, 1.000f, 0.643f}};
     static const float div[3][3] = {{0.231f, 0.298f, 0.753f}, {0.867f, 0.867f, 0.867f}, {0.706f, 0.016f, 0.149f}};
     t = fminf(fmaxf(t, 0.0f), 1.0f);
     const float(*stops)[3] = cmap == DBG_CMAP_HEAT ? heat : div;

@@ -26,30 +26,23 @@ using namespace OIIO;
 namespace {
 
 // OIIO messages may span lines and end with '\n'; our log lines are single.
-std::string one_line(std::string s)
-{
+std::string one_line(std::string s) {
     std::replace(s.begin(), s.end(), '\n', ' ');
-    while (!s.empty() && s.back() == ' ')
-        s.pop_back();
+    while (!s.empty() && s.back() == ' ') s.pop_back();
     return s.empty() ? std::string("unknown error") : s;
 }
 
-std::string lower_ext(const char *path)
-{
+std::string lower_ext(const char *path) {
     const char *dot = std::strrchr(path, '.');
     const char *slash = std::strrchr(path, '/');
-    if (!dot || (slash && dot < slash))
-        return "";
+    if (!dot || (slash && dot < slash)) return "";
     std::string e(dot);
-    for (char &c : e)
-        c = (char)std::tolower((unsigned char)c);
+    for (char &c : e) c = (char)std::tolower((unsigned char)c);
     return e;
 }
 
-bool valid(const img_t *img)
-{
-    return img && img->data && img->width > 0 && img->height > 0 && img->channels >= 1 &&
-           img->channels <= 4;
+bool valid(const img_t *img) {
+    return img && img->data && img->width > 0 && img->height > 0 && img->channels >= 1 && img->channels <= 4;
 }
 
 size_t pixel_count(const img_t *img) { return (size_t)img->width * (size_t)img->height; }
@@ -57,54 +50,44 @@ size_t pixel_count(const img_t *img) { return (size_t)img->width * (size_t)img->
 // Per-pixel error = max abs channel difference. Equal values (including equal
 // infinities) are 0; a NaN against anything else counts as infinitely wrong,
 // so a render that produces NaNs can never pass a threshold.
-void pixel_errors(const img_t *a, const img_t *b, std::vector<double> &err)
-{
+void pixel_errors(const img_t *a, const img_t *b, std::vector<double> &err) {
     const size_t n = pixel_count(a), c = (size_t)a->channels;
     err.resize(n);
     for (size_t i = 0; i < n; ++i) {
         double e = 0.0;
         for (size_t k = 0; k < c; ++k) {
             const float x = a->data[i * c + k], y = b->data[i * c + k];
-            if (x == y)
-                continue;
+            if (x == y) continue;
             double d = std::fabs((double)x - (double)y);
-            if (std::isnan(d))
-                d = INFINITY;
+            if (std::isnan(d)) d = INFINITY;
             e = std::max(e, d);
         }
         err[i] = e;
     }
 }
 
-ImageSpec spec_of(const img_t *img)
-{
-    return ImageSpec(img->width, img->height, img->channels, TypeDesc::FLOAT);
-}
+ImageSpec spec_of(const img_t *img) { return ImageSpec(img->width, img->height, img->channels, TypeDesc::FLOAT); }
 
 } // namespace
 
 extern "C" {
 
-bool img_alloc(img_t *img, int width, int height, int channels)
-{
+bool img_alloc(img_t *img, int width, int height, int channels) {
     if (!img) {
         log_error("img_alloc: img is NULL (pass the address of an img_t)");
         return false;
     }
     std::memset(img, 0, sizeof *img);
     // The size limit keeps width*height*channels*sizeof(float) far from overflow.
-    if (width <= 0 || height <= 0 || channels < 1 || channels > 4 || width > 65536 ||
-        height > 65536) {
+    if (width <= 0 || height <= 0 || channels < 1 || channels > 4 || width > 65536 || height > 65536) {
         log_error("img_alloc: bad image size %dx%d with %d channels (need 1..65536 pixels "
                   "per side and 1..4 channels)",
                   width, height, channels);
         return false;
     }
-    float *data = (float *)std::calloc((size_t)width * (size_t)height * (size_t)channels,
-                                       sizeof(float));
+    float *data = (float *)std::calloc((size_t)width * (size_t)height * (size_t)channels, sizeof(float));
     if (!data) {
-        log_error("img_alloc: out of memory for a %dx%dx%d float image", width, height,
-                  channels);
+        log_error("img_alloc: out of memory for a %dx%dx%d float image", width, height, channels);
         return false;
     }
     img->width = width;
@@ -114,16 +97,13 @@ bool img_alloc(img_t *img, int width, int height, int channels)
     return true;
 }
 
-void img_free(img_t *img)
-{
-    if (!img)
-        return;
+void img_free(img_t *img) {
+    if (!img) return;
     std::free(img->data);
     std::memset(img, 0, sizeof *img);
 }
 
-bool img_read(img_t *img, const char *path)
-{
+bool img_read(img_t *img, const char *path) {
     if (!img || !path) {
         log_error("img_read: img and path must not be NULL");
         return false;
@@ -146,8 +126,7 @@ bool img_read(img_t *img, const char *path)
         config.attribute("oiio:UnassociatedAlpha", 1);
         auto in = ImageInput::open(path, &config);
         if (!in) {
-            log_error("%s: cannot read image: %s %s", path, one_line(OIIO::geterror()).c_str(),
-                      hint);
+            log_error("%s: cannot read image: %s %s", path, one_line(OIIO::geterror()).c_str(), hint);
             return false;
         }
         const ImageSpec &spec = in->spec();
@@ -159,8 +138,7 @@ bool img_read(img_t *img, const char *path)
         // OIIO orders R, G, B, A.
         const int channels = std::min(spec.nchannels, 4);
         img_t tmp = {0, 0, 0, nullptr};
-        if (!img_alloc(&tmp, spec.width, spec.height, channels))
-            return false;
+        if (!img_alloc(&tmp, spec.width, spec.height, channels)) return false;
         if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, tmp.data) || in->has_error()) {
             log_error("%s: cannot read image: %s (the file may be truncated or corrupt)", path,
                       one_line(in->geterror()).c_str());
@@ -179,8 +157,7 @@ bool img_read(img_t *img, const char *path)
     return false;
 }
 
-bool img_write(const img_t *img, const char *path)
-{
+bool img_write(const img_t *img, const char *path) {
     if (!path || !valid(img)) {
         log_error("%s: cannot write image: the image is empty or invalid (fill it with "
                   "img_alloc/img_read first)",
@@ -204,8 +181,7 @@ bool img_write(const img_t *img, const char *path)
             // Display values are written as they are: clamp (NaN -> 0) and let
             // OIIO quantise to 8 bits with rounding. Unassociated alpha stops
             // OIIO from dividing colour by alpha on the way out.
-            for (float &v : px)
-                v = std::isnan(v) ? 0.0f : std::min(1.0f, std::max(0.0f, v));
+            for (float &v : px) v = std::isnan(v) ? 0.0f : std::min(1.0f, std::max(0.0f, v));
             spec.set_format(TypeDesc::UINT8);
             spec.attribute("oiio:UnassociatedAlpha", 1);
             spec.attribute("oiio:ColorSpace", "sRGB");
@@ -217,8 +193,7 @@ bool img_write(const img_t *img, const char *path)
                          path);
             std::vector<float> rgb(n * 3);
             for (size_t i = 0; i < n; ++i)
-                for (int k = 0; k < 3; ++k)
-                    rgb[i * 3 + (size_t)k] = px[i * (size_t)c + (size_t)(c >= 3 ? k : 0)];
+                for (int k = 0; k < 3; ++k) rgb[i * 3 + (size_t)k] = px[i * (size_t)c + (size_t)(c >= 3 ? k : 0)];
             px.swap(rgb);
             spec = ImageSpec(img->width, img->height, 3, TypeDesc::FLOAT);
         }
@@ -248,16 +223,14 @@ bool img_write(const img_t *img, const char *path)
     return false;
 }
 
-img_compare_t img_compare(const img_t *a, const img_t *b, double threshold, double percentile)
-{
+img_compare_t img_compare(const img_t *a, const img_t *b, double threshold, double percentile) {
     img_compare_t r;
     std::memset(&r, 0, sizeof r);
-    if (!valid(a) || !valid(b) || a->width != b->width || a->height != b->height ||
-        a->channels != b->channels) {
+    if (!valid(a) || !valid(b) || a->width != b->width || a->height != b->height || a->channels != b->channels) {
         log_error("img_compare: images differ in size or channels (%dx%dx%d vs %dx%dx%d); "
                   "render at the reference's size and channel count",
-                  a ? a->width : 0, a ? a->height : 0, a ? a->channels : 0, b ? b->width : 0,
-                  b ? b->height : 0, b ? b->channels : 0);
+                  a ? a->width : 0, a ? a->height : 0, a ? a->channels : 0, b ? b->width : 0, b ? b->height : 0,
+                  b ? b->channels : 0);
         return r;
     }
     try {
@@ -278,8 +251,7 @@ img_compare_t img_compare(const img_t *a, const img_t *b, double threshold, doub
         ImageBuf A(spec, a->data), B(spec, b->data);
         ImageBufAlgo::CompareResults cr = ImageBufAlgo::compare(A, B, (float)threshold, 0.0f);
         double max_err = *std::max_element(err.begin(), err.end());
-        if (!cr.error && std::isfinite(max_err))
-            max_err = cr.maxerror;
+        if (!cr.error && std::isfinite(max_err)) max_err = cr.maxerror;
 
         // Nearest-rank percentile: the smallest error that at least p% of the
         // pixels do not exceed.
@@ -303,25 +275,21 @@ img_compare_t img_compare(const img_t *a, const img_t *b, double threshold, doub
     return r;
 }
 
-bool img_diff(const img_t *a, const img_t *b, float gain, img_t *out)
-{
+bool img_diff(const img_t *a, const img_t *b, float gain, img_t *out) {
     if (!out) {
         log_error("img_diff: out is NULL (pass the address of an img_t)");
         return false;
     }
     std::memset(out, 0, sizeof *out);
-    if (!valid(a) || !valid(b) || a->width != b->width || a->height != b->height ||
-        a->channels != b->channels) {
-        log_error("img_diff: images differ in size or channels (%dx%dx%d vs %dx%dx%d)",
-                  a ? a->width : 0, a ? a->height : 0, a ? a->channels : 0, b ? b->width : 0,
-                  b ? b->height : 0, b ? b->channels : 0);
+    if (!valid(a) || !valid(b) || a->width != b->width || a->height != b->height || a->channels != b->channels) {
+        log_error("img_diff: images differ in size or channels (%dx%dx%d vs %dx%dx%d)", a ? a->width : 0,
+                  a ? a->height : 0, a ? a->channels : 0, b ? b->width : 0, b ? b->height : 0, b ? b->channels : 0);
         return false;
     }
     try {
         std::vector<double> err;
         pixel_errors(a, b, err);
-        if (!img_alloc(out, a->width, a->height, 3))
-            return false;
+        if (!img_alloc(out, a->width, a->height, 3)) return false;
         for (size_t i = 0; i < err.size(); ++i) {
             // Heat ramp over t in [0,1]: black -> red -> yellow -> white, so
             // small errors stay dark and saturated ones stand out.

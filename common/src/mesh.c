@@ -59,8 +59,12 @@ static bool make_grid(mesh_cpu_t *m, int cols, int rows, grid_fn fn, const void 
         for (int i = 0; i < cols; i++) {
             uint32_t a = (uint32_t)(j * (cols + 1) + i), b = a + 1;
             uint32_t c = a + (uint32_t)(cols + 1), d = c + 1;
-            *idx++ = a; *idx++ = c; *idx++ = b;
-            *idx++ = b; *idx++ = c; *idx++ = d;
+            *idx++ = a;
+            *idx++ = c;
+            *idx++ = b;
+            *idx++ = b;
+            *idx++ = c;
+            *idx++ = d;
         }
     return true;
 }
@@ -80,7 +84,9 @@ bool mesh_plane(mesh_cpu_t *m, const mesh_plane_desc_t *d) {
     return make_grid(m, seg, seg, plane_fn, size);
 }
 
-typedef struct sphere_par_t { float r; } sphere_par_t;
+typedef struct sphere_par_t {
+    float r;
+} sphere_par_t;
 static void sphere_fn(const void *user, float u, float v, vec3 p, vec3 n) {
     const sphere_par_t *s = user;
     /* v = 0 at the south pole, rows go north; with phi growing with u the
@@ -99,7 +105,9 @@ bool mesh_sphere(mesh_cpu_t *m, const mesh_sphere_desc_t *d) {
     return make_grid(m, or_default_i(d->slices, 32), or_default_i(d->stacks, 16), sphere_fn, &s);
 }
 
-typedef struct torus_par_t { float R, r; } torus_par_t;
+typedef struct torus_par_t {
+    float R, r;
+} torus_par_t;
 static void torus_fn(const void *user, float u, float v, vec3 p, vec3 n) {
     const torus_par_t *t = user;
     float a = u * 2.0f * PI_F, b = v * 2.0f * PI_F;
@@ -163,12 +171,12 @@ bool mesh_box(mesh_cpu_t *m, const mesh_box_desc_t *d) {
           sz = or_default_f(d->size[2], 1.0f) * 0.5f;
     if (!mesh_alloc(m, 24, 36)) return false;
     int nv = 0, ni = 0;
-    add_quad(m, &nv, &ni, (vec3){sx, -sy, sz}, (vec3){0, 0, -2 * sz}, (vec3){0, 2 * sy, 0});   /* +x */
-    add_quad(m, &nv, &ni, (vec3){-sx, -sy, -sz}, (vec3){0, 0, 2 * sz}, (vec3){0, 2 * sy, 0});  /* -x */
-    add_quad(m, &nv, &ni, (vec3){-sx, sy, sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 0, -2 * sz});   /* +y */
-    add_quad(m, &nv, &ni, (vec3){-sx, -sy, -sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 0, 2 * sz});  /* -y */
-    add_quad(m, &nv, &ni, (vec3){-sx, -sy, sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 2 * sy, 0});   /* +z */
-    add_quad(m, &nv, &ni, (vec3){sx, -sy, -sz}, (vec3){-2 * sx, 0, 0}, (vec3){0, 2 * sy, 0});  /* -z */
+    add_quad(m, &nv, &ni, (vec3){sx, -sy, sz}, (vec3){0, 0, -2 * sz}, (vec3){0, 2 * sy, 0});  /* +x */
+    add_quad(m, &nv, &ni, (vec3){-sx, -sy, -sz}, (vec3){0, 0, 2 * sz}, (vec3){0, 2 * sy, 0}); /* -x */
+    add_quad(m, &nv, &ni, (vec3){-sx, sy, sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 0, -2 * sz});  /* +y */
+    add_quad(m, &nv, &ni, (vec3){-sx, -sy, -sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 0, 2 * sz}); /* -y */
+    add_quad(m, &nv, &ni, (vec3){-sx, -sy, sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 2 * sy, 0});  /* +z */
+    add_quad(m, &nv, &ni, (vec3){sx, -sy, -sz}, (vec3){-2 * sx, 0, 0}, (vec3){0, 2 * sy, 0}); /* -z */
     if (d->welded) weld(m);
     return true;
 }
@@ -306,8 +314,8 @@ bool mesh_upload(mesh_gpu_t *g, const mesh_cpu_t *m) {
     free(interleaved);
     glGenBuffers(1, &g->ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)m->index_count * sizeof(uint32_t)),
-                 m->indices, GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)m->index_count * sizeof(uint32_t)), m->indices,
+                 GL_STATIC_DRAW);
     const GLsizei stride = 8 * sizeof(float);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, (void *)0);

@@ -58,8 +58,10 @@ bool par_init(par_set_t *s, const par_def_t *defs, int count) {
             log_error("enum parameter \"%s\" has no items", d->name);
             return false;
         }
-        if (d->type == PAR_VEC3) memcpy(s->values[i], d->def3, sizeof d->def3);
-        else s->values[i][0] = d->def;
+        if (d->type == PAR_VEC3)
+            memcpy(s->values[i], d->def3, sizeof d->def3);
+        else
+            s->values[i][0] = d->def;
         if ((d->type == PAR_FLOAT || d->type == PAR_INT) && has_range(d) && (d->def < d->min || d->def > d->max)) {
             log_error("parameter \"%s\": default %g is outside its range %g..%g", d->name, d->def, d->min, d->max);
             return false;
@@ -116,13 +118,14 @@ bool par_set_string(par_set_t *s, const char *assignment) {
     bool ok = true;
     switch (d->type) {
     case PAR_FLOAT:
-    case PAR_INT:
-        ok = parse_number(text, &v[0]) && (d->type == PAR_FLOAT || v[0] == floorf(v[0]));
-        break;
+    case PAR_INT: ok = parse_number(text, &v[0]) && (d->type == PAR_FLOAT || v[0] == floorf(v[0])); break;
     case PAR_BOOL:
-        if (!strcasecmp(text, "on") || !strcasecmp(text, "true") || !strcmp(text, "1")) v[0] = 1.0f;
-        else if (!strcasecmp(text, "off") || !strcasecmp(text, "false") || !strcmp(text, "0")) v[0] = 0.0f;
-        else ok = false;
+        if (!strcasecmp(text, "on") || !strcasecmp(text, "true") || !strcmp(text, "1"))
+            v[0] = 1.0f;
+        else if (!strcasecmp(text, "off") || !strcasecmp(text, "false") || !strcmp(text, "0"))
+            v[0] = 0.0f;
+        else
+            ok = false;
         break;
     case PAR_ENUM:
         ok = false;
@@ -132,13 +135,11 @@ bool par_set_string(par_set_t *s, const char *assignment) {
                 ok = true;
             }
         break;
-    case PAR_VEC3:
-        ok = sscanf(text, "%f,%f,%f", &v[0], &v[1], &v[2]) == 3;
-        break;
+    case PAR_VEC3: ok = sscanf(text, "%f,%f,%f", &v[0], &v[1], &v[2]) == 3; break;
     }
     if (!ok) {
-        log_error("--set %s: \"%s\" is not a valid %s for %s (allowed: %s)", assignment, text, type_name(d->type),
-                  name, d->type == PAR_VEC3 ? "X,Y,Z" : (range[0] ? range : "a number"));
+        log_error("--set %s: \"%s\" is not a valid %s for %s (allowed: %s)", assignment, text, type_name(d->type), name,
+                  d->type == PAR_VEC3 ? "X,Y,Z" : (range[0] ? range : "a number"));
         return false;
     }
     if ((d->type == PAR_FLOAT || d->type == PAR_INT || d->type == PAR_VEC3) && has_range(d)) {

@@ -123,8 +123,8 @@ static bool expand_file(expand_t *e, int index, int depth) {
                 if (strcmp(e->src->files[i], inc_path) == 0) found = i;
             if (found < 0) {
                 if (depth >= 16 || e->src->file_count >= SHD_MAX_FILES) {
-                    log_error("%s:%d: too many or too deeply nested includes (limit %d files)", path,
-                              line_no, SHD_MAX_FILES);
+                    log_error("%s:%d: too many or too deeply nested includes (limit %d files)", path, line_no,
+                              SHD_MAX_FILES);
                     ok = false;
                     break;
                 }
@@ -149,8 +149,7 @@ static bool expand_file(expand_t *e, int index, int depth) {
     return ok;
 }
 
-bool shd_preprocess(const char *name, const char *const dirs[SHD_MAX_DIRS], const char *defines,
-                    shd_source_t *out) {
+bool shd_preprocess(const char *name, const char *const dirs[SHD_MAX_DIRS], const char *defines, shd_source_t *out) {
     memset(out, 0, sizeof *out);
     if (!shd_find(name, dirs, out->files[0], SHD_PATH_MAX)) {
         char where[1024];
@@ -200,8 +199,8 @@ void shd_map_log(const shd_source_t *src, const char *log, char *out, size_t siz
         int skip = parse_location(log, &file, &line);
         int n;
         if (skip && file >= 0 && file < src->file_count)
-            n = snprintf(out + used, size - used, "%s:%d: %.*s\n", src->files[file], line,
-                         (int)(len - (size_t)skip), log + skip);
+            n = snprintf(out + used, size - used, "%s:%d: %.*s\n", src->files[file], line, (int)(len - (size_t)skip),
+                         log + skip);
         else
             n = snprintf(out + used, size - used, "%.*s\n", (int)len, log);
         if (n < 0) break;
@@ -309,9 +308,15 @@ void shd_destroy(shd_t *shd) {
 void shd_use(const shd_t *shd) { glUseProgram(shd->id); }
 void shd_set_int(const shd_t *s, const char *n, int v) { glUniform1i(glGetUniformLocation(s->id, n), v); }
 void shd_set_float(const shd_t *s, const char *n, float v) { glUniform1f(glGetUniformLocation(s->id, n), v); }
-void shd_set_vec2(const shd_t *s, const char *n, const float v[2]) { glUniform2fv(glGetUniformLocation(s->id, n), 1, v); }
-void shd_set_vec3(const shd_t *s, const char *n, const float v[3]) { glUniform3fv(glGetUniformLocation(s->id, n), 1, v); }
-void shd_set_vec4(const shd_t *s, const char *n, const float v[4]) { glUniform4fv(glGetUniformLocation(s->id, n), 1, v); }
+void shd_set_vec2(const shd_t *s, const char *n, const float v[2]) {
+    glUniform2fv(glGetUniformLocation(s->id, n), 1, v);
+}
+void shd_set_vec3(const shd_t *s, const char *n, const float v[3]) {
+    glUniform3fv(glGetUniformLocation(s->id, n), 1, v);
+}
+void shd_set_vec4(const shd_t *s, const char *n, const float v[4]) {
+    glUniform4fv(glGetUniformLocation(s->id, n), 1, v);
+}
 void shd_set_mat4(const shd_t *s, const char *n, const float m[16]) {
     glUniformMatrix4fv(glGetUniformLocation(s->id, n), 1, GL_FALSE, m);
 }

@@ -11,16 +11,20 @@ static bool is_depth_kind(tex_kind_t k) { return k == TEX_DEPTH || k == TEX_CUBE
 static GLenum upload_format(GLenum internal, bool depth) {
     if (depth) return internal == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT;
     switch (internal) {
-    case GL_R8: case GL_R16F: case GL_R32F: return GL_RED;
-    case GL_RG8: case GL_RG16F: case GL_RG32F: return GL_RG;
-    case GL_RGB8: case GL_RGB16F: case GL_RGB32F: return GL_RGB;
+    case GL_R8:
+    case GL_R16F:
+    case GL_R32F: return GL_RED;
+    case GL_RG8:
+    case GL_RG16F:
+    case GL_RG32F: return GL_RG;
+    case GL_RGB8:
+    case GL_RGB16F:
+    case GL_RGB32F: return GL_RGB;
     default: return GL_RGBA;
     }
 }
 
-static GLenum upload_type(GLenum internal) {
-    return internal == GL_DEPTH24_STENCIL8 ? GL_UNSIGNED_INT_24_8 : GL_FLOAT;
-}
+static GLenum upload_type(GLenum internal) { return internal == GL_DEPTH24_STENCIL8 ? GL_UNSIGNED_INT_24_8 : GL_FLOAT; }
 
 bool tex_create(tex_t *t, const tex_desc_t *d) {
     memset(t, 0, sizeof *t);
@@ -32,8 +36,9 @@ bool tex_create(tex_t *t, const tex_desc_t *d) {
     t->width = d->width;
     t->height = d->kind == TEX_1D ? 1 : (d->kind == TEX_CUBE || d->kind == TEX_CUBE_DEPTH ? d->width : d->height);
     t->format = d->format ? d->format : (depth ? GL_DEPTH_COMPONENT24 : GL_RGBA8);
-    t->target = d->kind == TEX_1D ? GL_TEXTURE_1D
-              : (d->kind == TEX_CUBE || d->kind == TEX_CUBE_DEPTH) ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+    t->target = d->kind == TEX_1D                                    ? GL_TEXTURE_1D
+                : (d->kind == TEX_CUBE || d->kind == TEX_CUBE_DEPTH) ? GL_TEXTURE_CUBE_MAP
+                                                                     : GL_TEXTURE_2D;
     glGenTextures(1, &t->id);
     glBindTexture(t->target, t->id);
     GLenum fmt = upload_format(t->format, depth), type = upload_type(t->format);
@@ -48,15 +53,15 @@ bool tex_create(tex_t *t, const tex_desc_t *d) {
         if (!converted) return false;
         for (size_t i = 0; i < n; i++)
             for (int c = 0; c < want; c++)
-                converted[i * (size_t)want + (size_t)c] =
-                    c < im->channels ? im->data[i * (size_t)im->channels + (size_t)c]
-                                     : (c == 3 ? 1.0f : im->data[i * (size_t)im->channels]);
+                converted[i * (size_t)want + (size_t)c] = c < im->channels
+                                                              ? im->data[i * (size_t)im->channels + (size_t)c]
+                                                              : (c == 3 ? 1.0f : im->data[i * (size_t)im->channels]);
         pixels = converted;
     }
     if (t->target == GL_TEXTURE_CUBE_MAP) {
         for (int f = 0; f < 6; f++)
-            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, (GLint)t->format, t->width, t->width, 0,
-                         fmt, type, NULL);
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, (GLint)t->format, t->width, t->width, 0, fmt,
+                         type, NULL);
     } else if (t->target == GL_TEXTURE_1D) {
         glTexImage1D(GL_TEXTURE_1D, 0, (GLint)t->format, t->width, 0, fmt, type, pixels);
     } else {

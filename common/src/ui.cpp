@@ -76,8 +76,7 @@ bool ui_params(par_set_t *set) {
             break;
         case PAR_INT: {
             int iv = (int)v[0];
-            edited = ranged ? ImGui::SliderInt(d->name, &iv, (int)d->min, (int)d->max)
-                            : ImGui::DragInt(d->name, &iv);
+            edited = ranged ? ImGui::SliderInt(d->name, &iv, (int)d->min, (int)d->max) : ImGui::DragInt(d->name, &iv);
             v[0] = (float)iv;
             break;
         }
@@ -96,8 +95,8 @@ bool ui_params(par_set_t *set) {
             break;
         }
         case PAR_VEC3:
-            edited = ranged ? ImGui::SliderFloat3(d->name, v, d->min, d->max, "%.2f")
-                            : ImGui::DragFloat3(d->name, v, 0.01f);
+            edited =
+                ranged ? ImGui::SliderFloat3(d->name, v, d->min, d->max, "%.2f") : ImGui::DragFloat3(d->name, v, 0.01f);
             break;
         }
         if (d->help && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d->help);

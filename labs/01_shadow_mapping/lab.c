@@ -134,8 +134,9 @@ static bool ensure_shadow_map(int size) {
     fbo_destroy(&state.shadow_fbo);
     tex_destroy(&state.shadow_map);
     state.shadow_size = size;
-    return tex_create(&state.shadow_map, &(tex_desc_t){.kind = TEX_DEPTH, .width = size, .height = size,
-                                                        .nearest = true, .border_white = true}) &&
+    return tex_create(&state.shadow_map,
+                      &(tex_desc_t){
+                          .kind = TEX_DEPTH, .width = size, .height = size, .nearest = true, .border_white = true}) &&
            fbo_create(&state.shadow_fbo, &(fbo_desc_t){.depth = &state.shadow_map});
 }
 
@@ -197,8 +198,11 @@ static void draw_sky(void) {
 /* The shadow map drawn as a square (full height, or an inset in a corner). */
 static void show_shadow_map(app_t *app, dbg_rect_t rect) {
     dbg_draw_texture(app_dbg(app), &state.shadow_map,
-                     &(dbg_tex_view_t){.mode = DBG_TEX_DEPTH, .znear = state.light_near, .zfar = state.light_far,
-                                       .orthographic = state.light.type == LIGHT_DIRECTIONAL, .rect = rect});
+                     &(dbg_tex_view_t){.mode = DBG_TEX_DEPTH,
+                                       .znear = state.light_near,
+                                       .zfar = state.light_far,
+                                       .orthographic = state.light.type == LIGHT_DIRECTIONAL,
+                                       .rect = rect});
 }
 
 /* ---- lab ----------------------------------------------------------------- */
@@ -269,7 +273,6 @@ static void cleanup(app_t *app) {
 }
 
 LAB_MAIN(.name = "01_shadow_mapping", .title = "Lab 01 - Shadow mapping",
-         .summary = "Two-pass shadow mapping for a directional and a spot light.",
-         .params = params, .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views),
-         .presets = presets, .preset_count = LAB_COUNT(presets), .init = init, .frame = frame,
-         .cleanup = cleanup, .uses_model = true);
+         .summary = "Two-pass shadow mapping for a directional and a spot light.", .params = params,
+         .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views), .presets = presets,
+         .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup, .uses_model = true);

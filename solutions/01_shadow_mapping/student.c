@@ -13,8 +13,10 @@ static void box_corners(const mesh_bounds_t *b, const mat4 m, vec3 out[8]) {
 
 static void pick_up(const vec3 forward, vec3 up) {
     /* World up unless the light looks (almost) straight down or up. */
-    if (fabsf(forward[1]) > 0.99f) glm_vec3_copy((vec3){0.0f, 0.0f, -1.0f}, up);
-    else glm_vec3_copy((vec3){0.0f, 1.0f, 0.0f}, up);
+    if (fabsf(forward[1]) > 0.99f)
+        glm_vec3_copy((vec3){0.0f, 0.0f, -1.0f}, up);
+    else
+        glm_vec3_copy((vec3){0.0f, 1.0f, 0.0f}, up);
 }
 
 void light_matrices(const light_t *light, const mesh_bounds_t *bounds, mat4 view, mat4 proj) {

@@ -47,9 +47,10 @@ static void check_encloses(app_t *app, const light_t *light, const char *what, f
         to_clip(view, proj, world.positions[first], c);
         float *p = world.positions[first];
         char msg[512];
-        snprintf(msg, sizeof msg, "%s: %d of the scene's vertices fall outside the light's clip volume; e.g. (%.2f, %.2f, %.2f) "
-                "lands at NDC (%.2f, %.2f, %.2f) with w = %.2f (all must be within [-1, 1] with w > 0) — "
-                "check the projection's extent and near/far in light_matrices()",
+        snprintf(msg, sizeof msg,
+                 "%s: %d of the scene's vertices fall outside the light's clip volume; e.g. (%.2f, %.2f, %.2f) "
+                 "lands at NDC (%.2f, %.2f, %.2f) with w = %.2f (all must be within [-1, 1] with w > 0) — "
+                 "check the projection's extent and near/far in light_matrices()",
                  what, outside, p[0], p[1], p[2], c[0] / c[3], c[1] / c[3], c[2] / c[3], c[3]);
         mesh_free(&world);
         cr_assert_fail("%s", msg);
@@ -109,7 +110,8 @@ Test(light_matrices, directional_looks_along_light, .timeout = 30) {
     float dx = ca[0] / ca[3] - cb[0] / cb[3], dy = ca[1] / ca[3] - cb[1] / cb[3];
     cr_expect(fabsf(dx) < 1e-3f && fabsf(dy) < 1e-3f,
               "two points on the same light ray map to different shadow-map positions (off by %.4f, %.4f in NDC): "
-              "the view must look along -direction", dx, dy);
+              "the view must look along -direction",
+              dx, dy);
     cr_expect(cb[2] / cb[3] < ca[2] / ca[3],
               "the point nearer the light has the larger depth (%.3f vs %.3f): the light looks the wrong way",
               cb[2] / cb[3], ca[2] / ca[3]);
@@ -129,7 +131,8 @@ static void check_spot(const char *position) {
     check_encloses(app, &light, what, extent);
     cr_expect(extent[0] >= 0.8f || extent[1] >= 0.8f,
               "%s: the scene covers only %.0f%% x %.0f%% of the shadow map; the field of view is far wider than "
-              "needed", what, 50.0f * extent[0], 50.0f * extent[1]);
+              "needed",
+              what, 50.0f * extent[0], 50.0f * extent[1]);
     app_close(app);
 }
 
@@ -156,7 +159,8 @@ Test(light_matrices, spot_looks_at_target, .timeout = 30) {
     to_clip(view, proj, far_point, cf);
     cr_expect(ct[3] > 0.0f && fabsf(ct[0] / ct[3]) < 1e-3f && fabsf(ct[1] / ct[3]) < 1e-3f,
               "the spot's target should map to the centre of the shadow map, but lands at NDC (%.3f, %.3f): "
-              "look from position at target", ct[0] / ct[3], ct[1] / ct[3]);
+              "look from position at target",
+              ct[0] / ct[3], ct[1] / ct[3]);
     cr_expect(cf[3] > 0.0f && fabsf(cf[0] / cf[3]) < 1e-3f && fabsf(cf[1] / cf[3]) < 1e-3f &&
                   cf[2] / cf[3] > ct[2] / ct[3],
               "points farther along the spot's axis should stay at the centre with a larger depth");

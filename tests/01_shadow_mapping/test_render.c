@@ -11,10 +11,10 @@
 
 extern const lab_def_t lab_def;
 
-#define W 480
-#define H 270
-#define BAND 3            /* pixels ignored on each side of a true shadow edge */
-#define REQUIRED 0.99     /* agreement outside the band */
+#define W        480
+#define H        270
+#define BAND     3    /* pixels ignored on each side of a true shadow edge */
+#define REQUIRED 0.99 /* agreement outside the band */
 
 static void check_mask(const char *preset, const char *light_type, const char *name) {
     char type[64];
@@ -37,8 +37,8 @@ static void check_mask(const char *preset, const char *light_type, const char *n
               "(need %.0f%%): %d pixels are shadowed that the light reaches, %d are lit that are blocked. "
               "See %s_difference.png (red: wrongly shadowed, green: wrongly lit). Check shadow_coord() and "
               "shadow_lit() in shaders/shadow.glsl, and that light_matrices() covers the scene",
-              light_type, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed,
-              s.wrongly_lit, name);
+              light_type, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
+              name);
     img_free(&mask);
     img_free(&depth);
     img_free(&truth);
@@ -46,9 +46,13 @@ static void check_mask(const char *preset, const char *light_type, const char *n
     app_close(app);
 }
 
-Test(render, mask_directional_overview, .timeout = 60) { check_mask("overview", "directional", "render__mask_directional_overview"); }
+Test(render, mask_directional_overview, .timeout = 60) {
+    check_mask("overview", "directional", "render__mask_directional_overview");
+}
 Test(render, mask_directional_low, .timeout = 60) { check_mask("low", "directional", "render__mask_directional_low"); }
-Test(render, mask_directional_contact, .timeout = 60) { check_mask("contact", "directional", "render__mask_directional_contact"); }
+Test(render, mask_directional_contact, .timeout = 60) {
+    check_mask("contact", "directional", "render__mask_directional_contact");
+}
 Test(render, mask_spot_overview, .timeout = 60) { check_mask("overview", "spot", "render__mask_spot_overview"); }
 Test(render, mask_spot_low, .timeout = 60) { check_mask("low", "spot", "render__mask_spot_low"); }
 Test(render, mask_spot_top, .timeout = 60) { check_mask("top", "spot", "render__mask_spot_top"); }

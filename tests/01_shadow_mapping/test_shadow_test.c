@@ -32,19 +32,19 @@ static void probe_open(probe_t *p, const float *map_left_right) {
     snprintf(variant, sizeof variant, "%s/shaders", lab_def.variant_dir);
     snprintf(lab, sizeof lab, "%s/shaders", lab_def.lab_dir);
     snprintf(common, sizeof common, "%s/common/shaders", lab_def.root_dir);
-    shd_desc_t d = {.vs = "fullscreen.vert", .fs = "probe_shadow.frag",
-                    .dirs = {SHADELAB_TESTS_SHADER_DIR, variant, lab, common}};
+    shd_desc_t d = {
+        .vs = "fullscreen.vert", .fs = "probe_shadow.frag", .dirs = {SHADELAB_TESTS_SHADER_DIR, variant, lab, common}};
     cr_assert(shd_create(&p->prog, &d), "shaders/shadow.glsl does not compile with the lab:\n%s", p->prog.error);
-    cr_assert(tex_create(&p->target, &(tex_desc_t){.width = N_POINTS, .height = 1, .format = GL_RGBA32F,
-                                                   .nearest = true}));
+    cr_assert(
+        tex_create(&p->target, &(tex_desc_t){.width = N_POINTS, .height = 1, .format = GL_RGBA32F, .nearest = true}));
     cr_assert(fbo_create(&p->fbo, &(fbo_desc_t){.color = &p->target}));
     /* A 2x1 shadow map: left half stores map[0], right half map[1]. */
     img_t img = {0};
     img_alloc(&img, 2, 1, 1);
     img.data[0] = map_left_right[0];
     img.data[1] = map_left_right[1];
-    cr_assert(tex_create(&p->map, &(tex_desc_t){.width = 2, .height = 1, .format = GL_R32F, .nearest = true,
-                                                .image = &img}));
+    cr_assert(
+        tex_create(&p->map, &(tex_desc_t){.width = 2, .height = 1, .format = GL_R32F, .nearest = true, .image = &img}));
     img_free(&img);
 }
 
@@ -131,8 +131,9 @@ Test(shadow_test, depth_comparison, .timeout = 30) {
         {0.5f, 1.4f, 2 * 0.9f - 1}, /* outside the map (t > 1): lit */
     };
     const float want[] = {0, 1, 1, 1, 0, 1, 1};
-    const char *why[] = {"behind the stored depth", "in front of the stored depth", "in front of the stored depth",
-                         "within the bias", "beyond the bias", "outside the map (s < 0)", "outside the map (t > 1)"};
+    const char *why[] = {
+        "behind the stored depth", "in front of the stored depth", "in front of the stored depth", "within the bias",
+        "beyond the bias",         "outside the map (s < 0)",      "outside the map (t > 1)"};
     vec4 got[8];
     probe_run(&p, id, 0.01f, pts, 7, got);
     for (int i = 0; i < 7; i++)

@@ -123,10 +123,14 @@ static void write_mask_report(const char *name, const img_t *truth, const img_t 
             }
             if (bg) continue;
             bool lit = v > 0.5f;
-            if (*img_px(band, x, y) > 0.0f) pd[0] = pd[1] = pd[2] = 0.25f;
-            else if (lit && t == 0.0f) pd[1] = 1.0f;
-            else if (!lit && t == 1.0f) pd[0] = 1.0f;
-            else pd[0] = pd[1] = pd[2] = t * 0.5f;
+            if (*img_px(band, x, y) > 0.0f)
+                pd[0] = pd[1] = pd[2] = 0.25f;
+            else if (lit && t == 0.0f)
+                pd[1] = 1.0f;
+            else if (!lit && t == 1.0f)
+                pd[0] = 1.0f;
+            else
+                pd[0] = pd[1] = pd[2] = t * 0.5f;
         }
     report_image(name, "expected", &e);
     report_image(name, "actual", &a);
@@ -145,9 +149,12 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
             if (t < 0.0f || *img_px(band, x, y) > 0.0f) continue;
             bool lit = img_px(actual, x, y)[0] > 0.5f;
             s.compared++;
-            if (lit == (t > 0.5f)) s.agree++;
-            else if (lit) s.wrongly_lit++;
-            else s.wrongly_shadowed++;
+            if (lit == (t > 0.5f))
+                s.agree++;
+            else if (lit)
+                s.wrongly_lit++;
+            else
+                s.wrongly_shadowed++;
         }
     s.agreement = s.compared ? (double)s.agree / s.compared : 0.0;
     if (s.agreement < required) write_mask_report(name, truth, band, actual);
@@ -183,14 +190,16 @@ double oracle_golden(const char *golden_dir, const char *golden_name, const char
     img_t g3 = {0};
     img_alloc(&g3, golden.width, golden.height, 3);
     for (int i = 0; i < golden.width * golden.height; i++)
-        for (int c = 0; c < 3; c++) g3.data[i * 3 + c] = golden.data[i * golden.channels + (c < golden.channels ? c : 0)];
+        for (int c = 0; c < 3; c++)
+            g3.data[i * 3 + c] = golden.data[i * golden.channels + (c < golden.channels ? c : 0)];
     img_compare_t cmp = img_compare(&g3, &rgb, threshold, 99.0);
     double fraction = cmp.ok ? cmp.fraction_over : 1.0;
     if (!cmp.ok)
         snprintf(msg, (size_t)size, "the image is %dx%d but the reference %s is %dx%d", actual->width, actual->height,
                  path, golden.width, golden.height);
     else
-        snprintf(msg, (size_t)size, "%.2f%% of pixels differ from the reference by more than %.3f (99th percentile error %.3f)",
+        snprintf(msg, (size_t)size,
+                 "%.2f%% of pixels differ from the reference by more than %.3f (99th percentile error %.3f)",
                  100.0 * fraction, threshold, cmp.p_error);
     if (fraction > 0.0) {
         img_t diff = {0};

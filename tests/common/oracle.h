@@ -39,10 +39,10 @@ bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t lig
 void oracle_edge_band(const img_t *truth, int radius, img_t *band);
 
 typedef struct mask_stats_t {
-    int compared;       /* pixels outside the band and not background */
+    int compared; /* pixels outside the band and not background */
     int agree;
     int wrongly_shadowed, wrongly_lit;
-    double agreement;   /* agree / compared */
+    double agreement; /* agree / compared */
 } mask_stats_t;
 
 /* Compares a rendered mask (channel 0, > 0.5 = lit) with the truth outside
@@ -56,8 +56,8 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
  * SHADELAB_UPDATE_GOLDEN=1 in the environment it writes the golden instead.
  * Returns the fraction of differing pixels (or 1 when the golden is missing)
  * and fills `message`; report images are named after report_name. */
-double oracle_golden(const char *golden_dir, const char *golden_name, const char *report_name,
-                     const img_t *actual, double threshold, char *message, int message_size);
+double oracle_golden(const char *golden_dir, const char *golden_name, const char *report_name, const img_t *actual,
+                     double threshold, char *message, int message_size);
 
 /* Writes <report dir>/<name>_<suffix>.png (no-op without a report dir). */
 void report_image(const char *name, const char *suffix, const img_t *img);

@@ -40,9 +40,20 @@ static void cleanup(app_t *app) {
 }
 
 static const lab_def_t test_lab = {
-    .name = "00_test", .title = "test", .params = params, .param_count = 2, .views = views, .view_count = 2,
-    .presets = presets, .preset_count = 2, .init = init, .frame = frame, .cleanup = cleanup,
-    .variant_dir = TESTLAB, .lab_dir = TESTLAB, .root_dir = SHADELAB_ROOT_DIR,
+    .name = "00_test",
+    .title = "test",
+    .params = params,
+    .param_count = 2,
+    .views = views,
+    .view_count = 2,
+    .presets = presets,
+    .preset_count = 2,
+    .init = init,
+    .frame = frame,
+    .cleanup = cleanup,
+    .uses_model = true, .uses_env = true, .variant_dir = TESTLAB,
+    .lab_dir = TESTLAB,
+    .root_dir = SHADELAB_ROOT_DIR,
 };
 
 /* ---- command line --------------------------------------------------------- */
@@ -84,8 +95,8 @@ Test(args, equals_form) {
 static void expect_bad_args(const char *line, const char *mention) {
     app_opts_t o;
     cr_expect(!parse(&o, line), "\"%s\" was accepted", line);
-    cr_expect(strstr(log_last_error(), mention) != NULL, "message for \"%s\" should mention \"%s\": %s", line,
-              mention, log_last_error());
+    cr_expect(strstr(log_last_error(), mention) != NULL, "message for \"%s\" should mention \"%s\": %s", line, mention,
+              log_last_error());
 }
 
 Test(args, errors) {
@@ -115,8 +126,21 @@ Test(open, unknown_parameter) { expect_open_fails((app_opts_t){.sets = {"green=1
 Test(open, out_of_range) { expect_open_fails((app_opts_t){.sets = {"red=2"}, .set_count = 1}, "0..1"); }
 Test(open, unknown_view) { expect_open_fails((app_opts_t){.view = "green"}, "flat, blue, or all"); }
 Test(open, unknown_preset) { expect_open_fails((app_opts_t){.camera = "top"}, "front, side"); }
-Test(open, missing_model) { expect_open_fails((app_opts_t){.model = "/nonexistent/bunny.gltf"}, "/nonexistent/bunny.gltf"); }
-Test(open, missing_env) { expect_open_fails((app_opts_t){.env = "/nonexistent/sky.exr"}, "--env /nonexistent/sky.exr"); }
+Test(open, missing_model) {
+    expect_open_fails((app_opts_t){.model = "/nonexistent/bunny.gltf"}, "/nonexistent/bunny.gltf");
+}
+Test(open, missing_env) {
+    expect_open_fails((app_opts_t){.env = "/nonexistent/sky.exr"}, "--env /nonexistent/sky.exr");
+}
+Test(open, model_for_a_lab_without_models) {
+    lab_def_t plain = test_lab;
+    plain.uses_model = false;
+    log_clear_error();
+    app_t *app = app_open(&plain, &(app_opts_t){.backend = CTX_HEADLESS, .model = "x.gltf", .quiet = true});
+    cr_expect(app == NULL);
+    app_close(app);
+    cr_expect(strstr(log_last_error(), "takes no model") != NULL, "%s", log_last_error());
+}
 Test(open, shader_error_names_file_and_line) {
     expect_open_fails((app_opts_t){.sets = {"broken=on"}, .set_count = 1}, "broken.frag:4:");
 }
@@ -169,8 +193,10 @@ Test(ctx, window_without_display_says_so) {
 /* ---- rendering and reload ------------------------------------------------ */
 
 Test(render, views_and_parameters) {
-    app_t *app = app_open(&test_lab, &(app_opts_t){.backend = CTX_HEADLESS, .width = 32, .height = 16,
-                                                   .sets = {"red=0.5"}, .set_count = 1, .quiet = true});
+    app_t *app = app_open(
+        &test_lab,
+        &(app_opts_t){
+            .backend = CTX_HEADLESS, .width = 32, .height = 16, .sets = {"red=0.5"}, .set_count = 1, .quiet = true});
     cr_assert(app, "%s", log_last_error());
     img_t img = {0};
     cr_assert(app_render(app, 0, &img));

@@ -11,41 +11,24 @@
 #include <string.h>
 
 #include "shadelab/log.h"
+#include "tmpdir.h"
 #include "shadelab/mesh.h"
 
 #ifndef SHADELAB_TEST_DATA_DIR
 #error "define SHADELAB_TEST_DATA_DIR as the path of tests/framework/data"
 #endif
 
-static char tmpdir[64];
-
-static int rm_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
-{
-    (void)sb, (void)flag, (void)ftw;
-    return remove(path);
-}
-
-static void setup(void)
-{
-    strcpy(tmpdir, "/tmp/shadelab_test_gltf_XXXXXX");
-    cr_assert_not_null(mkdtemp(tmpdir), "cannot create a temp dir under /tmp");
+static void setup(void) {
+    tmpdir_create("shadelab_test_gltf");
     log_set_quiet(true);
     log_clear_error();
 }
 
-static void teardown(void) { nftw(tmpdir, rm_entry, 8, FTW_DEPTH | FTW_PHYS); }
+static void teardown(void) { tmpdir_remove(); }
 
 TestSuite(gltf, .init = setup, .fini = teardown);
 
-static const char *tmp_path(const char *name)
-{
-    static char buf[256];
-    snprintf(buf, sizeof buf, "%s/%s", tmpdir, name);
-    return buf;
-}
-
-static void write_text(const char *path, const char *text)
-{
+static void write_text(const char *path, const char *text) {
     FILE *f = fopen(path, "wb");
     cr_assert_not_null(f, "cannot create %s", path);
     fputs(text, f);
@@ -54,9 +37,8 @@ static void write_text(const char *path, const char *text)
 
 /* One triangle (0,0,0) (1,0,0) (0,1,0) facing +z, with +z normals in a second
  * accessor; node_extra adds transform fields to the node. */
-static const char *write_triangle(const char *name, const char *node_extra,
-                                  const char *attributes, int mode, int position_count)
-{
+static const char *write_triangle(const char *name, const char *node_extra, const char *attributes, int mode,
+                                  int position_count) {
     char json[2048];
     snprintf(json, sizeof json,
              "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
@@ -76,19 +58,15 @@ static const char *write_triangle(const char *name, const char *node_extra,
     return path;
 }
 
-static void bounds(const mesh_cpu_t *m, vec3 lo, vec3 hi)
-{
-    for (int k = 0; k < 3; ++k)
-        lo[k] = INFINITY, hi[k] = -INFINITY;
+static void bounds(const mesh_cpu_t *m, vec3 lo, vec3 hi) {
+    for (int k = 0; k < 3; ++k) lo[k] = INFINITY, hi[k] = -INFINITY;
     for (int i = 0; i < m->vertex_count; ++i)
-        for (int k = 0; k < 3; ++k)
-            lo[k] = fminf(lo[k], m->positions[i][k]), hi[k] = fmaxf(hi[k], m->positions[i][k]);
+        for (int k = 0; k < 3; ++k) lo[k] = fminf(lo[k], m->positions[i][k]), hi[k] = fmaxf(hi[k], m->positions[i][k]);
 }
 
 /* Every triangle is CCW seen from outside: its geometric normal agrees with
  * the vertex normals of its corners. */
-static void assert_winding_matches_normals(const mesh_cpu_t *m)
-{
+static void assert_winding_matches_normals(const mesh_cpu_t *m) {
     for (int t = 0; t < m->index_count; t += 3) {
         const uint32_t *i = &m->indices[t];
         vec3 e1, e2, g;
@@ -102,8 +80,7 @@ static void assert_winding_matches_normals(const mesh_cpu_t *m)
     }
 }
 
-static void check_cube(const char *file)
-{
+static void check_cube(const char *file) {
     char path[512];
     snprintf(path, sizeof path, "%s/%s", SHADELAB_TEST_DATA_DIR, file);
     mesh_cpu_t m;
@@ -119,8 +96,7 @@ static void check_cube(const char *file)
         cr_assert_float_eq(hi[k], want_hi[k], 1e-6f, "max[%d] = %g", k, hi[k]);
     }
     for (int i = 0; i < m.vertex_count; ++i)
-        cr_assert(m.uvs[i][0] >= 0.0f && m.uvs[i][0] <= 1.0f && m.uvs[i][1] >= 0.0f &&
-                  m.uvs[i][1] <= 1.0f);
+        cr_assert(m.uvs[i][0] >= 0.0f && m.uvs[i][0] <= 1.0f && m.uvs[i][1] >= 0.0f && m.uvs[i][1] <= 1.0f);
     assert_winding_matches_normals(&m);
     mesh_free(&m);
 }
@@ -129,11 +105,9 @@ Test(gltf, cube_gltf_with_embedded_buffer) { check_cube("cube.gltf"); }
 
 Test(gltf, cube_glb) { check_cube("cube.glb"); }
 
-Test(gltf, missing_normals_are_computed_after_rotation)
-{
+Test(gltf, missing_normals_are_computed_after_rotation) {
     /* 90 degrees about +x takes the +z face normal to -y. */
-    const char *path = write_triangle("rot.gltf", ",\"rotation\":[0.70710678,0,0,0.70710678]",
-                                      "\"POSITION\":0", 4, 3);
+    const char *path = write_triangle("rot.gltf", ",\"rotation\":[0.70710678,0,0,0.70710678]", "\"POSITION\":0", 4, 3);
     mesh_cpu_t m;
     cr_assert(mesh_load_gltf(&m, path), "%s", log_last_error());
     cr_assert_eq(m.vertex_count, 3);
@@ -149,10 +123,8 @@ Test(gltf, missing_normals_are_computed_after_rotation)
     mesh_free(&m);
 }
 
-Test(gltf, mirroring_keeps_faces_ccw_outside)
-{
-    const char *path = write_triangle("mirror.gltf", ",\"scale\":[-1,1,1]",
-                                      "\"POSITION\":0,\"NORMAL\":1", 4, 3);
+Test(gltf, mirroring_keeps_faces_ccw_outside) {
+    const char *path = write_triangle("mirror.gltf", ",\"scale\":[-1,1,1]", "\"POSITION\":0,\"NORMAL\":1", 4, 3);
     mesh_cpu_t m;
     cr_assert(mesh_load_gltf(&m, path), "%s", log_last_error());
     cr_assert_float_eq(m.positions[1][0], -1.0f, 1e-6f);
@@ -161,14 +133,12 @@ Test(gltf, mirroring_keeps_faces_ccw_outside)
     mesh_free(&m);
 }
 
-Test(gltf, node_matrix_moves_points_and_shears_normals_by_inverse_transpose)
-{
+Test(gltf, node_matrix_moves_points_and_shears_normals_by_inverse_transpose) {
     /* Column-major: x += z (a shear that leaves the z = 0 triangle in place),
      * then z += 3. The true normal stays +z; transforming it by the matrix
      * itself would tilt it to (1,0,1)/sqrt(2). */
-    const char *path =
-        write_triangle("matrix.gltf", ",\"matrix\":[1,0,0,0, 0,1,0,0, 1,0,1,0, 0,0,3,1]",
-                       "\"POSITION\":0,\"NORMAL\":1", 4, 3);
+    const char *path = write_triangle("matrix.gltf", ",\"matrix\":[1,0,0,0, 0,1,0,0, 1,0,1,0, 0,0,3,1]",
+                                      "\"POSITION\":0,\"NORMAL\":1", 4, 3);
     mesh_cpu_t m;
     cr_assert(mesh_load_gltf(&m, path), "%s", log_last_error());
     cr_assert_float_eq(m.positions[1][0], 1.0f, 1e-6f);
@@ -178,8 +148,7 @@ Test(gltf, node_matrix_moves_points_and_shears_normals_by_inverse_transpose)
     mesh_free(&m);
 }
 
-static void assert_load_fails(const char *path, const char *what)
-{
+static void assert_load_fails(const char *path, const char *what) {
     mesh_cpu_t m;
     memset(&m, 0xab, sizeof m); /* garbage in: must come back zeroed */
     log_clear_error();
@@ -188,34 +157,26 @@ static void assert_load_fails(const char *path, const char *what)
     cr_assert_null(m.indices);
     cr_assert_eq(m.vertex_count, 0);
     cr_assert_eq(m.index_count, 0);
-    cr_assert_not_null(strstr(log_last_error(), path), "message lacks the path: %s",
-                       log_last_error());
-    cr_assert_not_null(strstr(log_last_error(), what), "message lacks \"%s\": %s", what,
-                       log_last_error());
+    cr_assert_not_null(strstr(log_last_error(), path), "message lacks the path: %s", log_last_error());
+    cr_assert_not_null(strstr(log_last_error(), what), "message lacks \"%s\": %s", what, log_last_error());
 }
 
-Test(gltf, missing_file_fails)
-{
-    assert_load_fails(tmp_path("nope.gltf"), "no such file");
-}
+Test(gltf, missing_file_fails) { assert_load_fails(tmp_path("nope.gltf"), "no such file"); }
 
-Test(gltf, corrupt_files_fail)
-{
+Test(gltf, corrupt_files_fail) {
     write_text(tmp_path("bad.gltf"), "{ this is not json");
     assert_load_fails(tmp_path("bad.gltf"), "parse error");
     write_text(tmp_path("bad.glb"), "plain text renamed to .glb\n");
     assert_load_fails(tmp_path("bad.glb"), "parse error");
 }
 
-Test(gltf, accessor_out_of_range_fails)
-{
+Test(gltf, accessor_out_of_range_fails) {
     /* 100 positions claimed, 3 stored. */
     const char *path = write_triangle("oob.gltf", "", "\"POSITION\":0", 4, 100);
     assert_load_fails(path, "out of range");
 }
 
-Test(gltf, no_triangles_fails)
-{
+Test(gltf, no_triangles_fails) {
     const char *path = write_triangle("points.gltf", "", "\"POSITION\":0", 0 /* POINTS */, 3);
     assert_load_fails(path, "no triangle primitives");
 }

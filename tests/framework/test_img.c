@@ -13,41 +13,23 @@
 
 #include "shadelab/img.h"
 #include "shadelab/log.h"
+#include "tmpdir.h"
 
 enum { W = 16, H = 8 };
 
-/* Criterion runs each test in its own process, so one temp dir per test. */
-static char tmpdir[64];
-
-static int rm_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
-{
-    (void)sb, (void)flag, (void)ftw;
-    return remove(path);
-}
-
-static void setup(void)
-{
-    strcpy(tmpdir, "/tmp/shadelab_test_img_XXXXXX");
-    cr_assert_not_null(mkdtemp(tmpdir), "cannot create a temp dir under /tmp");
+static void setup(void) {
+    tmpdir_create("shadelab_test_img");
     log_set_quiet(true);
     log_clear_error();
 }
 
-static void teardown(void) { nftw(tmpdir, rm_entry, 8, FTW_DEPTH | FTW_PHYS); }
+static void teardown(void) { tmpdir_remove(); }
 
 TestSuite(img, .init = setup, .fini = teardown);
 
-static const char *tmp_path(const char *name)
-{
-    static char buf[256];
-    snprintf(buf, sizeof buf, "%s/%s", tmpdir, name);
-    return buf;
-}
-
 /* RGBA gradient in [lo, hi]: every pixel differs, alpha is not 1 so that any
  * premultiplication on the way through the file would show. */
-static void gradient(img_t *img, float lo, float hi)
-{
+static void gradient(img_t *img, float lo, float hi) {
     cr_assert(img_alloc(img, W, H, 4));
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
@@ -60,25 +42,21 @@ static void gradient(img_t *img, float lo, float hi)
         }
 }
 
-static void write_file(const char *path, const void *bytes, size_t n)
-{
+static void write_file(const char *path, const void *bytes, size_t n) {
     FILE *f = fopen(path, "wb");
     cr_assert_not_null(f, "cannot create %s", path);
     cr_assert_eq(fwrite(bytes, 1, n, f), n);
     fclose(f);
 }
 
-static float max_abs_diff(const img_t *a, const img_t *b)
-{
+static float max_abs_diff(const img_t *a, const img_t *b) {
     float m = 0.0f;
     size_t n = (size_t)a->width * (size_t)a->height * (size_t)a->channels;
-    for (size_t i = 0; i < n; ++i)
-        m = fmaxf(m, fabsf(a->data[i] - b->data[i]));
+    for (size_t i = 0; i < n; ++i) m = fmaxf(m, fabsf(a->data[i] - b->data[i]));
     return m;
 }
 
-Test(img, png_round_trip_is_8bit_exact)
-{
+Test(img, png_round_trip_is_8bit_exact) {
     img_t a = {0}, b = {0};
     gradient(&a, 0.0f, 1.0f);
     cr_assert(img_write(&a, tmp_path("g.png")), "%s", log_last_error());
@@ -94,8 +72,7 @@ Test(img, png_round_trip_is_8bit_exact)
     img_free(&b);
 }
 
-Test(img, png_clamps_out_of_range_values)
-{
+Test(img, png_clamps_out_of_range_values) {
     img_t a = {0}, b = {0};
     cr_assert(img_alloc(&a, 2, 1, 1));
     a.data[0] = -0.5f;
@@ -109,8 +86,7 @@ Test(img, png_clamps_out_of_range_values)
     img_free(&b);
 }
 
-Test(img, exr_round_trip_is_exact)
-{
+Test(img, exr_round_trip_is_exact) {
     img_t a = {0}, b = {0};
     gradient(&a, -1.0f, 8.0f); /* HDR values must survive unclamped */
     cr_assert(img_write(&a, tmp_path("g.exr")), "%s", log_last_error());
@@ -123,8 +99,7 @@ Test(img, exr_round_trip_is_exact)
     img_free(&b);
 }
 
-Test(img, compare_identical_is_zero)
-{
+Test(img, compare_identical_is_zero) {
     img_t a = {0};
     gradient(&a, 0.0f, 1.0f);
     img_compare_t r = img_compare(&a, &a, 0.0, 99.0);
@@ -136,8 +111,7 @@ Test(img, compare_identical_is_zero)
     img_free(&a);
 }
 
-Test(img, compare_detects_changed_pixels)
-{
+Test(img, compare_detects_changed_pixels) {
     img_t a = {0}, b = {0};
     gradient(&a, 0.0f, 1.0f);
     gradient(&b, 0.0f, 1.0f);
@@ -157,8 +131,7 @@ Test(img, compare_detects_changed_pixels)
     img_free(&b);
 }
 
-Test(img, compare_rejects_size_mismatch)
-{
+Test(img, compare_rejects_size_mismatch) {
     img_t a = {0}, b = {0};
     cr_assert(img_alloc(&a, 4, 4, 3));
     cr_assert(img_alloc(&b, 4, 4, 4));
@@ -167,12 +140,11 @@ Test(img, compare_rejects_size_mismatch)
     img_free(&b);
 }
 
-Test(img, diff_is_a_heat_map)
-{
+Test(img, diff_is_a_heat_map) {
     img_t a = {0}, b = {0}, d = {0};
     cr_assert(img_alloc(&a, 3, 1, 4));
     cr_assert(img_alloc(&b, 3, 1, 4));
-    img_px(&b, 1, 0)[2] = 0.1f; /* 0.1 * gain 10 = 1: saturated, white */
+    img_px(&b, 1, 0)[2] = 0.1f;         /* 0.1 * gain 10 = 1: saturated, white */
     img_px(&b, 2, 0)[3] = -0.1f / 3.0f; /* t = 1/3: pure red */
     cr_assert(img_diff(&a, &b, 10.0f, &d));
     cr_assert_eq(d.channels, 3);
@@ -193,33 +165,28 @@ Test(img, diff_is_a_heat_map)
     img_free(&b);
 }
 
-static void assert_read_fails(const char *path)
-{
+static void assert_read_fails(const char *path) {
     img_t b = {0};
     log_clear_error();
     cr_assert_not(img_read(&b, path));
     cr_assert_null(b.data);
     cr_assert_eq(b.width, 0);
     cr_assert_neq(log_last_error()[0], '\0');
-    cr_assert_not_null(strstr(log_last_error(), path), "message lacks the path: %s",
-                       log_last_error());
+    cr_assert_not_null(strstr(log_last_error(), path), "message lacks the path: %s", log_last_error());
 }
 
-Test(img, missing_file_fails_with_message)
-{
+Test(img, missing_file_fails_with_message) {
     assert_read_fails(tmp_path("does_not_exist.png"));
     cr_assert_not_null(strstr(log_last_error(), "cannot read image"));
 }
 
-Test(img, corrupt_exr_fails_with_message)
-{
+Test(img, corrupt_exr_fails_with_message) {
     const char text[] = "this is not an OpenEXR file\n";
     write_file(tmp_path("text.exr"), text, sizeof text - 1);
     assert_read_fails(tmp_path("text.exr"));
 }
 
-Test(img, truncated_png_fails_with_message)
-{
+Test(img, truncated_png_fails_with_message) {
     img_t a = {0};
     gradient(&a, 0.0f, 1.0f);
     char path[256];
@@ -236,8 +203,7 @@ Test(img, truncated_png_fails_with_message)
     assert_read_fails(path);
 }
 
-Test(img, write_failures_are_reported)
-{
+Test(img, write_failures_are_reported) {
     img_t a = {0};
     cr_assert(img_alloc(&a, 2, 2, 3));
     const char *nodir = "/tmp/shadelab_no_such_dir_for_tests/x.png";

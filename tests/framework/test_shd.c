@@ -31,7 +31,8 @@ static void setup(void) {
     mkdir(variant, 0755);
     mkdir(lab, 0755);
     mkdir(common, 0755);
-    write_file(lab, "main.frag", "#version 330 core\n#include \"shadow.glsl\"\n#include \"util.glsl\"\nvoid main() {}\n");
+    write_file(lab, "main.frag",
+               "#version 330 core\n#include \"shadow.glsl\"\n#include \"util.glsl\"\nvoid main() {}\n");
     write_file(lab, "shadow.glsl", "float lab_version;\n");
     write_file(variant, "shadow.glsl", "// student\nfloat variant_version;\n#include \"util.glsl\"\n");
     write_file(common, "util.glsl", "float util;\n");
@@ -112,7 +113,6 @@ Test(shd, line_directives_number_each_file) {
     shd_source_t src;
     cr_assert(shd_preprocess("main.frag", dirs, NULL, &src));
     cr_expect(strstr(src.text, "#line 1 1\n// student\n") != NULL, "%s", src.text);
-    cr_expect(strstr(src.text, "#line 3 0\n") != NULL, "main.frag resumes at line 3 after its include:\n%s",
-              src.text);
+    cr_expect(strstr(src.text, "#line 3 0\n") != NULL, "main.frag resumes at line 3 after its include:\n%s", src.text);
     shd_source_free(&src);
 }

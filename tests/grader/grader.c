@@ -21,13 +21,12 @@
 #include <time.h>
 #include <unistd.h>
 
-#define LOG_CAP (4u << 20) /* output kept per lab: a test printing in a loop must not eat memory */
-#define TAIL_LINES 15      /* lines of output quoted when a binary gave no report */
-#define DRAIN_SECONDS 2.0  /* how long to keep reading after the binary exits */
+#define LOG_CAP       (4u << 20) /* output kept per lab: a test printing in a loop must not eat memory */
+#define TAIL_LINES    15         /* lines of output quoted when a binary gave no report */
+#define DRAIN_SECONDS 2.0        /* how long to keep reading after the binary exits */
 
-static const char usage[] =
-    "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below] [--title TEXT]\n"
-    "                      --lab NAME BINARY RUBRIC [--lab NAME BINARY RUBRIC ...]";
+static const char usage[] = "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below] [--title TEXT]\n"
+                            "                      --lab NAME BINARY RUBRIC [--lab NAME BINARY RUBRIC ...]";
 
 /* ------------------------------------------------------------ helpers */
 
@@ -46,7 +45,10 @@ static void *xrealloc(void *p, size_t n) {
 }
 
 /* A growable string; s is NUL-terminated once anything was added. */
-typedef struct { char *s; size_t len, cap; } Buf;
+typedef struct {
+    char *s;
+    size_t len, cap;
+} Buf;
 
 static void buf_reserve(Buf *b, size_t n) {
     if (b->len + n + 1 > b->cap) b->s = xrealloc(b->s, b->cap = (b->len + n + 1) * 2);
@@ -109,8 +111,7 @@ static size_t utf8_len(const unsigned char *s) {
         cp = cp << 6 | (s[i] & 0x3F);
     }
     /* Surrogates are not characters; U+FFFE and U+FFFF are not allowed in XML. */
-    if (!n || cp < min[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF) || cp == 0xFFFE || cp == 0xFFFF)
-        return 0;
+    if (!n || cp < min[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF) || cp == 0xFFFE || cp == 0xFFFF) return 0;
     return n;
 }
 
@@ -121,8 +122,10 @@ static void sanitize(Buf *b) {
     buf_add(&out, "");
     for (const unsigned char *s = (const unsigned char *)str(b); *s;) {
         size_t n = utf8_len(s);
-        if (!n || (*s < 0x20 && *s != '\t' && *s != '\n') || *s == 0x7F) buf_add(&out, "\xEF\xBF\xBD"), s++;
-        else buf_addn(&out, (const char *)s, n), s += n;
+        if (!n || (*s < 0x20 && *s != '\t' && *s != '\n') || *s == 0x7F)
+            buf_add(&out, "\xEF\xBF\xBD"), s++;
+        else
+            buf_addn(&out, (const char *)s, n), s += n;
     }
     buf_free(b);
     *b = out;
@@ -233,11 +236,16 @@ static void parse_args(int argc, char **argv) {
             die("unknown argument \"%s\"\n%s", a, usage);
         if (!v) die("%s needs a value\n%s", a, usage);
         i++;
-        if (!strcmp(a, "--out")) cfg.out = v;
-        else if (!strcmp(a, "--title")) cfg.title = v;
-        else if (!strcmp(a, "--expect") && !strcmp(v, "full")) cfg.expect = EXPECT_FULL;
-        else if (!strcmp(a, "--expect") && !strcmp(v, "below")) cfg.expect = EXPECT_BELOW;
-        else if (!strcmp(a, "--expect")) die("--expect takes full or below, not \"%s\"", v);
+        if (!strcmp(a, "--out"))
+            cfg.out = v;
+        else if (!strcmp(a, "--title"))
+            cfg.title = v;
+        else if (!strcmp(a, "--expect") && !strcmp(v, "full"))
+            cfg.expect = EXPECT_FULL;
+        else if (!strcmp(a, "--expect") && !strcmp(v, "below"))
+            cfg.expect = EXPECT_BELOW;
+        else if (!strcmp(a, "--expect"))
+            die("--expect takes full or below, not \"%s\"", v);
         else if (cfg.timeout = strtod(v, &end), end == v || *end || !(cfg.timeout > 0 && cfg.timeout <= 86400))
             die("--timeout takes a number of seconds (at most 86400), not \"%s\"", v);
     }
@@ -261,15 +269,16 @@ static void load_rubric(Lab *lab) {
         char *name = trim(s), *pts = trim(bar1 + 1), *hint = bar2 ? trim(bar2 + 1) : "";
         const char *sep = strstr(name, "::");
         if (!sep || !is_ident(name, (size_t)(sep - name)) || !is_ident(sep + 2, strlen(sep + 2)))
-            die("%s:%d: \"%s\" is not a test name: write suite::test, as in Criterion's Test(suite, test)",
-                lab->rubric, lineno, name);
+            die("%s:%d: \"%s\" is not a test name: write suite::test, as in Criterion's Test(suite, test)", lab->rubric,
+                lineno, name);
         double p = strtod(pts, &end);
         if (end == pts || *end || !(p > 0 && p <= 1e6))
             die("%s:%d: points \"%s\" must be a positive number such as 2 or 0.5", lab->rubric, lineno, pts);
-        if (find_test(lab, name))
-            die("%s:%d: %s is listed twice: keep one line per test", lab->rubric, lineno, name);
+        if (find_test(lab, name)) die("%s:%d: %s is listed twice: keep one line per test", lab->rubric, lineno, name);
         lab->tests = xrealloc(lab->tests, (lab->ntests + 1) * sizeof *lab->tests);
-        lab->tests[lab->ntests++] = (Test){.name = xasprintf("%s", name), .points = p, .hint = xasprintf("%s", hint),
+        lab->tests[lab->ntests++] = (Test){.name = xasprintf("%s", name),
+                                           .points = p,
+                                           .hint = xasprintf("%s", hint),
                                            .prefix = xasprintf("%.*s__%s", (int)(sep - name), name, sep + 2)};
     }
     if (ferror(f)) die("cannot read %s: %s", lab->rubric, strerror(errno));
@@ -311,8 +320,10 @@ static void scan_report_dir(Lab *lab, int remove) {
     for (size_t i = 0; i < n; i++) {
         char *path = xasprintf("%s/%s", lab->report_dir, names[i]);
         Buf *img = &file_owner(lab, names[i])->images;
-        if (remove) unlink(path);
-        else buf_printf(img, "%s%s", img->len ? ", " : "", path);
+        if (remove)
+            unlink(path);
+        else
+            buf_printf(img, "%s%s", img->len ? ", " : "", path);
         free(path), free(names[i]);
     }
     free(names);
@@ -358,7 +369,8 @@ static void run_lab(Lab *lab) {
     close(out[1]), close(err[1]), free(tap_opt);
     int e = 0;
     ssize_t n;
-    while ((n = read(err[0], &e, sizeof e)) < 0 && errno == EINTR) {}
+    while ((n = read(err[0], &e, sizeof e)) < 0 && errno == EINTR) {
+    }
     close(err[0]);
     if (n == (ssize_t)sizeof e) {
         waitpid(pid, NULL, 0), close(out[0]);
@@ -383,9 +395,12 @@ static void run_lab(Lab *lab) {
         if (poll(&p, 1, 50) <= 0 || !reading) continue;
         char chunk[8192];
         ssize_t k = read(out[0], chunk, sizeof chunk);
-        if (k == 0 || (k < 0 && errno != EINTR)) reading = 0;
-        else if (k > 0 && !truncated && lab->log.len + (size_t)k <= LOG_CAP) buf_addn(&lab->log, chunk, (size_t)k);
-        else if (k > 0 && !truncated) buf_add(&lab->log, "\n[shadelab_grade: dropped the rest]\n"), truncated = 1;
+        if (k == 0 || (k < 0 && errno != EINTR))
+            reading = 0;
+        else if (k > 0 && !truncated && lab->log.len + (size_t)k <= LOG_CAP)
+            buf_addn(&lab->log, chunk, (size_t)k);
+        else if (k > 0 && !truncated)
+            buf_add(&lab->log, "\n[shadelab_grade: dropped the rest]\n"), truncated = 1;
     }
     close(out[0]);
     FILE *f = fopen(lab->log_path, "w");
@@ -419,19 +434,22 @@ static int parse_tap(Lab *lab) {
             msgs = item, item = (Buf){0};
         }
         if (pending && block_end) {
-            record(lab, pending, 0, msgs.len ? str(&msgs)
-                                             : "failed without an assertion message (did the test call exit()?)");
+            record(lab, pending, 0,
+                   msgs.len ? str(&msgs) : "failed without an assertion message (did the test call exit()?)");
             free(pending), pending = NULL, buf_free(&msgs);
         }
         if (ok || nok) {
             char *name = line + (ok ? 5 : 9), *rest = name + strcspn(name, " "), *why = NULL;
             if (*rest) *rest++ = '\0';
             char *skip = strstr(rest, "# SKIP");
-            if (ok && skip) why = xasprintf("skipped: %s", trim(skip + 6));
+            if (ok && skip)
+                why = xasprintf("skipped: %s", trim(skip + 6));
             else if (nok && !strncmp(rest, "unexpected signal after ", 24))
                 why = xasprintf("crashed (killed by a signal such as SIGSEGV, after %s)", rest + 24);
-            else if (nok && !strncmp(rest, "timed out", 9)) why = xasprintf("timed out%s", rest + 9);
-            else if (nok) pending = xasprintf("%s", name);
+            else if (nok && !strncmp(rest, "timed out", 9))
+                why = xasprintf("timed out%s", rest + 9);
+            else if (nok)
+                pending = xasprintf("%s", name);
             if (ok || why) record(lab, name, ok && !why, why);
             free(why);
         } else if (item_start) {
@@ -441,7 +459,8 @@ static int parse_tap(Lab *lab) {
             item_lines = 0;
         } else if (more && item.len && !strncmp(line, "      ", 6)) {
             const char *text = line + 6;
-            if (item_lines++ > 0) buf_printf(&item, "\n%s", text);
+            if (item_lines++ > 0)
+                buf_printf(&item, "\n%s", text);
             else {
                 if (!strncmp(text, "Assertion failed: ", 18)) text += 18;
                 buf_printf(&item, ": %s", strcmp(text, "(null)") ? text : "assertion failed");
@@ -464,10 +483,14 @@ static void parse_log(Lab *lab) {
             char *end = sep + 2 + strcspn(sep + 2, ":"), *why;
             const char *rest = *end ? trim(end + 1) : "";
             *end = '\0';
-            if (skip) why = xasprintf("skipped: %s", rest);
-            else if (strstr(rest, "CRASH")) why = xasprintf("crashed (killed by a signal such as SIGSEGV)");
-            else if (strstr(rest, "Timed out")) why = xasprintf("timed out");
-            else why = xasprintf("failed (Criterion wrote no report, so the message is only in %s)", lab->log_path);
+            if (skip)
+                why = xasprintf("skipped: %s", rest);
+            else if (strstr(rest, "CRASH"))
+                why = xasprintf("crashed (killed by a signal such as SIGSEGV)");
+            else if (strstr(rest, "Timed out"))
+                why = xasprintf("timed out");
+            else
+                why = xasprintf("failed (Criterion wrote no report, so the message is only in %s)", lab->log_path);
             record(lab, name, pass, why);
             free(why);
         }
@@ -488,12 +511,14 @@ static const char *log_tail(const Lab *lab) {
 static void finish_lab(Lab *lab) {
     Buf not_run = {0};
     int st = lab->status, ran = lab->kind == RUN_DONE || lab->kind == RUN_KILLED;
-    if (lab->kind == RUN_MISSING) buf_add(&not_run, "the lab did not build: see the build log");
+    if (lab->kind == RUN_MISSING)
+        buf_add(&not_run, "the lab did not build: see the build log");
     else if (lab->kind == RUN_EXEC_FAILED)
         buf_printf(&not_run, "the lab did not build: cannot run %s: %s", lab->binary, strerror(lab->exec_errno));
     else if (lab->kind == RUN_KILLED)
         buf_printf(&not_run, "timed out (the lab ran past the grader's limit of %g s and was stopped)", cfg.timeout);
-    else if (lab->reported) buf_add(&not_run, "did not run (the test binary has no such test)");
+    else if (lab->reported)
+        buf_add(&not_run, "did not run (the test binary has no such test)");
     else
         buf_printf(&not_run, "did not run: %s %s %d without writing Criterion's report; the end of its output:\n%s",
                    lab->binary, WIFSIGNALED(st) ? "was killed by signal" : "exited with status",
@@ -510,8 +535,10 @@ static void finish_lab(Lab *lab) {
         if (t->images.len) buf_printf(o, "%simages: %s", o->len ? "\n" : "", str(&t->images));
         sanitize(o);
         lab->max += t->points;
-        if (t->failed) lab->failed++;
-        else lab->passed++, lab->score += t->points;
+        if (t->failed)
+            lab->failed++;
+        else
+            lab->passed++, lab->score += t->points;
     }
     buf_free(&not_run);
 }
@@ -525,8 +552,8 @@ static void print_lab(const Lab *lab) {
     printf("\n%s\n", lab->name);
     for (size_t i = 0; i < lab->ntests; i++) {
         const Test *t = &lab->tests[i];
-        printf("  %s  %-*s  %.10g/%.10g\n", t->failed ? "FAIL" : "PASS", width, t->name,
-               t->failed ? 0 : t->points, t->points);
+        printf("  %s  %-*s  %.10g/%.10g\n", t->failed ? "FAIL" : "PASS", width, t->name, t->failed ? 0 : t->points,
+               t->points);
         for (const char *p = str(&t->output); t->failed && *p;) {
             size_t len = strcspn(p, "\n");
             printf("        %.*s\n", (int)len, p);
@@ -540,11 +567,16 @@ static void json_str(FILE *f, const char *s) {
     fputc('"', f);
     for (; *s; s++) {
         unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-        else if (c == '\n') fputs("\\n", f);
-        else if (c == '\t') fputs("\\t", f);
-        else if (c < 0x20) fprintf(f, "\\u%04x", c);
-        else fputc(c, f);
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c == '\n')
+            fputs("\\n", f);
+        else if (c == '\t')
+            fputs("\\t", f);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
     }
     fputc('"', f);
 }
@@ -553,13 +585,20 @@ static void json_str(FILE *f, const char *s) {
  * whitespace that XML parsers would normalize need escaping. */
 static void xml_str(FILE *f, const char *s, int attr) {
     for (; *s; s++) {
-        if (*s == '&') fputs("&amp;", f);
-        else if (*s == '<') fputs("&lt;", f);
-        else if (*s == '>') fputs("&gt;", f);
-        else if (attr && *s == '"') fputs("&quot;", f);
-        else if (attr && *s == '\n') fputs("&#10;", f);
-        else if (attr && *s == '\t') fputs("&#9;", f);
-        else fputc(*s, f);
+        if (*s == '&')
+            fputs("&amp;", f);
+        else if (*s == '<')
+            fputs("&lt;", f);
+        else if (*s == '>')
+            fputs("&gt;", f);
+        else if (attr && *s == '"')
+            fputs("&quot;", f);
+        else if (attr && *s == '\n')
+            fputs("&#10;", f);
+        else if (attr && *s == '\t')
+            fputs("&#9;", f);
+        else
+            fputc(*s, f);
     }
 }
 
@@ -604,8 +643,7 @@ static void write_junit(int passed, int failed) {
     fprintf(f, "\" tests=\"%d\" failures=\"%d\">\n", passed + failed, failed);
     for (size_t l = 0; l < cfg.nlabs; l++) {
         const Lab *lab = &cfg.labs[l]; /* lab and test names were checked: nothing to escape */
-        fprintf(f, "  <testsuite name=\"%s\" tests=\"%zu\" failures=\"%d\">\n", lab->name, lab->ntests,
-                lab->failed);
+        fprintf(f, "  <testsuite name=\"%s\" tests=\"%zu\" failures=\"%d\">\n", lab->name, lab->ntests, lab->failed);
         for (size_t i = 0; i < lab->ntests; i++) {
             const Test *t = &lab->tests[i];
             const char *out = str(&t->output);
@@ -653,8 +691,7 @@ int main(int argc, char **argv) {
         if (unlink(lab->tap_path) != 0 && errno != ENOENT)
             die("cannot remove the old report %s: %s", lab->tap_path, strerror(errno));
         run_lab(lab);
-        if ((lab->kind == RUN_DONE || lab->kind == RUN_KILLED) && !(lab->reported = parse_tap(lab)))
-            parse_log(lab);
+        if ((lab->kind == RUN_DONE || lab->kind == RUN_KILLED) && !(lab->reported = parse_tap(lab))) parse_log(lab);
         if (lab->unknown)
             die("%d test(s) of lab %s are missing from %s (see above)", lab->unknown, lab->name, lab->rubric);
         finish_lab(lab);
@@ -666,7 +703,7 @@ int main(int argc, char **argv) {
 
     for (size_t l = 0; l < cfg.nlabs; l++) {
         const Lab *lab = &cfg.labs[l];
-        const char *want = cfg.expect == EXPECT_FULL && lab->failed    ? "full marks"
+        const char *want = cfg.expect == EXPECT_FULL && lab->failed     ? "full marks"
                            : cfg.expect == EXPECT_BELOW && !lab->failed ? "less than full marks"
                                                                         : NULL;
         if (want) printf("expected %s, but %s scored %.10g / %.10g\n", want, lab->name, lab->score, lab->max);

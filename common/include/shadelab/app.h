@@ -29,8 +29,8 @@ extern "C" {
 typedef struct app_t app_t;
 
 typedef struct lab_def_t {
-    const char *name;   /* "01_shadow_mapping" */
-    const char *title;  /* "Shadow mapping" */
+    const char *name;    /* "01_shadow_mapping" */
+    const char *title;   /* "Shadow mapping" */
     const char *summary; /* one line for --help and the lab table */
     const par_def_t *params;
     int param_count;
@@ -38,11 +38,11 @@ typedef struct lab_def_t {
     int view_count;
     const cam_preset_t *presets; /* the first is the default camera */
     int preset_count;
-    bool (*init)(app_t *app);    /* create resources; false = failed (message logged) */
-    void (*frame)(app_t *app);   /* render app_view(app) into the target */
+    bool (*init)(app_t *app);  /* create resources; false = failed (message logged) */
+    void (*frame)(app_t *app); /* render app_view(app) into the target */
     void (*cleanup)(app_t *app);
-    void (*ui)(app_t *app);      /* optional lines in the panel (window mode) */
-    bool uses_model, uses_env;   /* whether --model / --env mean anything to this lab */
+    void (*ui)(app_t *app);    /* optional lines in the panel (window mode) */
+    bool uses_model, uses_env; /* whether --model / --env mean anything to this lab */
     /* Filled in by LAB_MAIN from the build: where this variant's files live. */
     const char *variant_dir, *lab_dir, *root_dir;
     bool is_solution;
@@ -63,33 +63,33 @@ typedef struct lab_def_t {
 #define SHADELAB_IS_SOLUTION 0
 #endif
 
-#define LAB_DEF(...)                                                                                      \
-    const lab_def_t lab_def = {__VA_ARGS__, .variant_dir = SHADELAB_VARIANT_DIR, .lab_dir = SHADELAB_LAB_DIR, \
+#define LAB_DEF(...)                                                                                                   \
+    const lab_def_t lab_def = {__VA_ARGS__, .variant_dir = SHADELAB_VARIANT_DIR, .lab_dir = SHADELAB_LAB_DIR,          \
                                .root_dir = SHADELAB_ROOT_DIR, .is_solution = SHADELAB_IS_SOLUTION}
 #ifdef LAB_NO_MAIN
 #define LAB_MAIN(...) LAB_DEF(__VA_ARGS__)
 #else
-#define LAB_MAIN(...)                                                                                     \
-    LAB_DEF(__VA_ARGS__);                                                                                 \
+#define LAB_MAIN(...)                                                                                                  \
+    LAB_DEF(__VA_ARGS__);                                                                                              \
     int main(int argc, char **argv) { return app_main(&lab_def, argc, argv); }
 #endif
 
 /* The common command line (see `--help`). */
 typedef struct app_opts_t {
-    ctx_backend_t backend;  /* --headless / --backend NAME; default auto */
-    int width, height;      /* --size WxH; default 960x540 */
-    const char *view;       /* --view NAME|all; default: all headless, the first in a window */
-    const char *out_dir;    /* --out DIR; default out/<lab name> */
-    const char *sets[64];   /* --set NAME=VALUE, in order */
+    ctx_backend_t backend; /* --headless / --backend NAME; default auto */
+    int width, height;     /* --size WxH; default 960x540 */
+    const char *view;      /* --view NAME|all; default: all headless, the first in a window */
+    const char *out_dir;   /* --out DIR; default out/<lab name> */
+    const char *sets[64];  /* --set NAME=VALUE, in order */
     int set_count;
-    const char *camera;     /* --camera PRESET */
-    const char *model;      /* --model FILE.gltf */
-    const char *env;        /* --env FILE.exr */
-    int bench;              /* --bench N: frames to time; 0 = off */
+    const char *camera; /* --camera PRESET */
+    const char *model;  /* --model FILE.gltf */
+    const char *env;    /* --env FILE.exr */
+    int bench;          /* --bench N: frames to time; 0 = off */
     bool list, help, solution;
-    bool quiet;             /* --quiet: only errors */
-    bool hidden;            /* --hidden: invisible window (tests under Xvfb) */
-    int frames;             /* --frames N: window mode quits after N frames (tests) */
+    bool quiet;  /* --quiet: only errors */
+    bool hidden; /* --hidden: invisible window (tests under Xvfb) */
+    int frames;  /* --frames N: window mode quits after N frames (tests) */
 } app_opts_t;
 
 /* Parses argv into opts. Returns false with a message for an unknown option

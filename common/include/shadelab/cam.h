@@ -14,10 +14,10 @@ extern "C" {
 
 typedef struct cam_t {
     vec3 target;
-    float yaw, pitch;    /* degrees; pitch is kept within (-89, 89) */
-    float distance;      /* > 0 */
-    float fov_y;         /* vertical field of view in degrees; 0 = 45 */
-    float znear, zfar;   /* 0 = 0.1 and 100 */
+    float yaw, pitch;  /* degrees; pitch is kept within (-89, 89) */
+    float distance;    /* > 0 */
+    float fov_y;       /* vertical field of view in degrees; 0 = 45 */
+    float znear, zfar; /* 0 = 0.1 and 100 */
 } cam_t;
 
 /* A named camera the grader and the README pictures use. */

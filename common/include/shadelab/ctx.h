@@ -31,10 +31,10 @@ typedef enum ctx_backend_t {
 
 typedef struct ctx_desc_t {
     ctx_backend_t backend;
-    int width, height;  /* default 960 x 540 */
-    const char *title;  /* window title, default "shadelab" */
-    int stencil_bits;   /* 0 = 8 (required by the shadow-volume labs) */
-    bool hidden;        /* create the window invisible (tests under Xvfb) */
+    int width, height; /* default 960 x 540 */
+    const char *title; /* window title, default "shadelab" */
+    int stencil_bits;  /* 0 = 8 (required by the shadow-volume labs) */
+    bool hidden;       /* create the window invisible (tests under Xvfb) */
 } ctx_desc_t;
 
 typedef struct ctx_t ctx_t;

@@ -30,23 +30,25 @@ typedef struct dbg_view_def_t {
     const char *help; /* one line shown in the UI, --list and the README */
 } dbg_view_def_t;
 
-typedef struct dbg_rect_t { int x, y, w, h; } dbg_rect_t;
+typedef struct dbg_rect_t {
+    int x, y, w, h;
+} dbg_rect_t;
 
 typedef enum dbg_tex_mode_t {
-    DBG_TEX_COLOR = 0,  /* RGB as it is */
-    DBG_TEX_CHANNEL,    /* one channel as grey */
-    DBG_TEX_DEPTH,      /* a depth buffer, linearised with near/far (grey, near = dark) */
-    DBG_TEX_HEAT,       /* one channel through the heat colour map, range min..max */
-    DBG_TEX_DIVERGING,  /* one channel through blue-white-red, range min..max (white at the middle) */
+    DBG_TEX_COLOR = 0, /* RGB as it is */
+    DBG_TEX_CHANNEL,   /* one channel as grey */
+    DBG_TEX_DEPTH,     /* a depth buffer, linearised with near/far (grey, near = dark) */
+    DBG_TEX_HEAT,      /* one channel through the heat colour map, range min..max */
+    DBG_TEX_DIVERGING, /* one channel through blue-white-red, range min..max (white at the middle) */
 } dbg_tex_mode_t;
 
 typedef struct dbg_tex_view_t {
     dbg_tex_mode_t mode;
-    int channel;            /* CHANNEL/HEAT/DIVERGING: which channel (0 = r) */
-    float min, max;         /* HEAT/DIVERGING range; both 0 = 0..1 */
-    float znear, zfar;      /* DEPTH: the projection's planes */
-    bool orthographic;      /* DEPTH: depth is already linear */
-    int face;               /* cube maps: 0..5 */
+    int channel;       /* CHANNEL/HEAT/DIVERGING: which channel (0 = r) */
+    float min, max;    /* HEAT/DIVERGING range; both 0 = 0..1 */
+    float znear, zfar; /* DEPTH: the projection's planes */
+    bool orthographic; /* DEPTH: depth is already linear */
+    int face;          /* cube maps: 0..5 */
     dbg_rect_t rect;
 } dbg_tex_view_t;
 

@@ -39,10 +39,10 @@ bool img_write(const img_t *img, const char *path);
 
 /* Comparison of two images of the same size and channel count. */
 typedef struct img_compare_t {
-    bool ok;          /* false when sizes/channels differ (then nothing else is set) */
-    double mean_error; /* mean over all pixels of the max abs channel difference */
-    double max_error;  /* largest per-pixel error */
-    double p_error;    /* the error at the given percentile (e.g. 99th) */
+    bool ok;              /* false when sizes/channels differ (then nothing else is set) */
+    double mean_error;    /* mean over all pixels of the max abs channel difference */
+    double max_error;     /* largest per-pixel error */
+    double p_error;       /* the error at the given percentile (e.g. 99th) */
     double fraction_over; /* fraction of pixels whose error exceeds `threshold` */
 } img_compare_t;
 

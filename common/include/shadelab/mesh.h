@@ -20,7 +20,7 @@ extern "C" {
 
 typedef struct mesh_cpu_t {
     int vertex_count;
-    int index_count;   /* 3 per triangle */
+    int index_count; /* 3 per triangle */
     vec3 *positions;
     vec3 *normals;
     vec2 *uvs;

@@ -14,25 +14,25 @@ extern "C" {
 
 typedef enum par_type_t { PAR_FLOAT = 0, PAR_INT, PAR_BOOL, PAR_ENUM, PAR_VEC3 } par_type_t;
 
-#define PAR_MAX 48
+#define PAR_MAX       48
 #define PAR_MAX_ITEMS 8
 
 typedef struct par_def_t {
     const char *name;
     par_type_t type;
-    float def;             /* FLOAT, INT, BOOL (0/1), ENUM (item index) */
-    float min, max;        /* FLOAT/INT/VEC3 range; both 0 = unbounded */
-    const char *help;      /* one line: what it means and its unit */
+    float def;                        /* FLOAT, INT, BOOL (0/1), ENUM (item index) */
+    float min, max;                   /* FLOAT/INT/VEC3 range; both 0 = unbounded */
+    const char *help;                 /* one line: what it means and its unit */
     const char *items[PAR_MAX_ITEMS]; /* ENUM item names */
-    float def3[3];         /* VEC3 default */
-    int key;               /* optional key (GLFW key code, e.g. 'B') that toggles/cycles it */
+    float def3[3];                    /* VEC3 default */
+    int key;                          /* optional key (GLFW key code, e.g. 'B') that toggles/cycles it */
 } par_def_t;
 
 typedef struct par_set_t {
     const par_def_t *defs;
     int count;
     float values[PAR_MAX][3];
-    unsigned generation;   /* incremented on every change: labs rebuild what depends on it */
+    unsigned generation; /* incremented on every change: labs rebuild what depends on it */
 } par_set_t;
 
 /* Validates the table (unique names, sane ranges, defaults inside them) and
@@ -46,7 +46,7 @@ int par_find(const par_set_t *set, const char *name); /* index or -1 */
 bool par_set_string(par_set_t *set, const char *assignment);
 
 float par_f(const par_set_t *set, const char *name);
-int par_i(const par_set_t *set, const char *name);   /* INT, BOOL, ENUM */
+int par_i(const par_set_t *set, const char *name); /* INT, BOOL, ENUM */
 bool par_b(const par_set_t *set, const char *name);
 const float *par_v3(const par_set_t *set, const char *name);
 

@@ -20,12 +20,12 @@ extern "C" {
 
 typedef struct scene_object_t {
     const char *name;
-    mesh_cpu_t mesh;   /* object space */
+    mesh_cpu_t mesh; /* object space */
     mesh_gpu_t gpu;
     mat4 model;
     vec3 color;
-    bool caster;       /* casts shadows (drawn in the light's depth pass) */
-    bool hidden;       /* skipped by drawing and ray casting */
+    bool caster; /* casts shadows (drawn in the light's depth pass) */
+    bool hidden; /* skipped by drawing and ray casting */
 } scene_object_t;
 
 typedef struct scene_t {
@@ -34,8 +34,8 @@ typedef struct scene_t {
 } scene_t;
 
 /* Takes ownership of `mesh` (uploads it); returns the object or NULL. */
-scene_object_t *scene_add(scene_t *scene, const char *name, mesh_cpu_t *mesh, const mat4 model,
-                          const vec3 color, bool caster);
+scene_object_t *scene_add(scene_t *scene, const char *name, mesh_cpu_t *mesh, const mat4 model, const vec3 color,
+                          bool caster);
 void scene_destroy(scene_t *scene);
 
 /* Draws the visible objects with `shd` bound, setting u_model, u_normal_matrix

@@ -21,14 +21,14 @@
 extern "C" {
 #endif
 
-#define SHD_MAX_DIRS 4
+#define SHD_MAX_DIRS  4
 #define SHD_MAX_FILES 24
-#define SHD_PATH_MAX 512
+#define SHD_PATH_MAX  512
 
 typedef struct shd_desc_t {
-    const char *vs, *fs;           /* file names looked up along dirs */
+    const char *vs, *fs;            /* file names looked up along dirs */
     const char *dirs[SHD_MAX_DIRS]; /* search path; NULL entries end it */
-    const char *defines;           /* optional text put after #version, e.g. "#define X 1\n" */
+    const char *defines;            /* optional text put after #version, e.g. "#define X 1\n" */
 } shd_desc_t;
 
 /* The expanded text of one stage and where each of its lines came from. */
@@ -41,8 +41,7 @@ typedef struct shd_source_t {
 /* Resolves `name` along dirs and expands its includes. On failure logs
  * "file:line: cannot find include ..." (or a cycle/too-deep message), returns
  * false. */
-bool shd_preprocess(const char *name, const char *const dirs[SHD_MAX_DIRS],
-                    const char *defines, shd_source_t *out);
+bool shd_preprocess(const char *name, const char *const dirs[SHD_MAX_DIRS], const char *defines, shd_source_t *out);
 void shd_source_free(shd_source_t *src);
 
 /* Finds `name` along dirs; writes the path. Returns false if absent. */
@@ -53,9 +52,9 @@ bool shd_find(const char *name, const char *const dirs[SHD_MAX_DIRS], char *path
 void shd_map_log(const shd_source_t *src, const char *log, char *out, size_t size);
 
 typedef struct shd_t {
-    unsigned id;        /* GL program; 0 while none has ever linked */
-    char error[4096];   /* the last failure, mapped to file:line ("" when none) */
-    shd_desc_t desc;    /* copied; strings must outlive the shd_t */
+    unsigned id;      /* GL program; 0 while none has ever linked */
+    char error[4096]; /* the last failure, mapped to file:line ("" when none) */
+    shd_desc_t desc;  /* copied; strings must outlive the shd_t */
     int file_count;
     char files[2 * SHD_MAX_FILES][SHD_PATH_MAX];
     time_t mtimes[2 * SHD_MAX_FILES];

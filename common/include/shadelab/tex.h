@@ -18,13 +18,13 @@ typedef enum tex_kind_t { TEX_2D = 0, TEX_DEPTH, TEX_CUBE, TEX_CUBE_DEPTH, TEX_1
 
 typedef struct tex_desc_t {
     tex_kind_t kind;
-    int width, height;     /* for cube maps: the face size (height ignored) */
-    unsigned format;       /* GL internal format; 0 = GL_RGBA8, or GL_DEPTH_COMPONENT24 for depth */
-    bool nearest;          /* GL_NEAREST instead of GL_LINEAR */
-    bool repeat;           /* GL_REPEAT instead of GL_CLAMP_TO_EDGE */
-    bool compare;          /* depth only: GL_COMPARE_REF_TO_TEXTURE, for sampler2DShadow */
-    bool border_white;     /* clamp to a border of 1.0 (depth maps: outside = far = lit) */
-    const img_t *image;    /* optional initial contents (2D/1D; float RGBA or fewer channels) */
+    int width, height;  /* for cube maps: the face size (height ignored) */
+    unsigned format;    /* GL internal format; 0 = GL_RGBA8, or GL_DEPTH_COMPONENT24 for depth */
+    bool nearest;       /* GL_NEAREST instead of GL_LINEAR */
+    bool repeat;        /* GL_REPEAT instead of GL_CLAMP_TO_EDGE */
+    bool compare;       /* depth only: GL_COMPARE_REF_TO_TEXTURE, for sampler2DShadow */
+    bool border_white;  /* clamp to a border of 1.0 (depth maps: outside = far = lit) */
+    const img_t *image; /* optional initial contents (2D/1D; float RGBA or fewer channels) */
 } tex_desc_t;
 
 typedef struct tex_t {
@@ -43,10 +43,10 @@ void tex_bind(const tex_t *tex, int unit);
 bool tex_read(const tex_t *tex, int face, img_t *out);
 
 typedef struct fbo_desc_t {
-    const tex_t *color;      /* optional colour attachment */
-    const tex_t *depth;      /* optional depth (or depth-stencil) attachment */
-    int face;                /* cube face for cube-map attachments (0..5) */
-    bool depth_stencil_rb;   /* add a DEPTH24_STENCIL8 renderbuffer (colour-only targets) */
+    const tex_t *color;    /* optional colour attachment */
+    const tex_t *depth;    /* optional depth (or depth-stencil) attachment */
+    int face;              /* cube face for cube-map attachments (0..5) */
+    bool depth_stencil_rb; /* add a DEPTH24_STENCIL8 renderbuffer (colour-only targets) */
 } fbo_desc_t;
 
 typedef struct fbo_t {
