@@ -22,6 +22,15 @@
 #define APP_MAX_PASSES  16
 #define APP_MAX_BENCH   4096
 
+/* Key presses are queued by a callback: polling glfwGetKey() would miss a
+ * tap that is pressed and released between two frames (slow frames under
+ * software rendering). */
+typedef struct input_t {
+    bool pressed[GLFW_KEY_LAST + 1];
+    double mouse_x, mouse_y;
+    float scroll;
+} input_t;
+
 struct app_t {
     const lab_def_t *lab;
     app_opts_t opts;
@@ -50,6 +59,8 @@ struct app_t {
     tex_t reference;
     char reference_key[256];
     char asset_path[SHD_PATH_MAX];
+    input_t input;
+    int screenshot_count;
 };
 
 static double now_seconds(void) {
@@ -522,45 +533,34 @@ static int run_bench(app_t *app) {
 
 /* ---- window ------------------------------------------------------------- */
 
-/* Key presses are queued by a callback: polling glfwGetKey() would miss a
- * tap that is pressed and released between two frames (slow frames under
- * software rendering). */
-typedef struct input_t {
-    bool pressed[GLFW_KEY_LAST + 1];
-    double mouse_x, mouse_y;
-    float scroll;
-} input_t;
 
-static input_t input;
 
 static void scroll_cb(GLFWwindow *w, double dx, double dy) {
-    (void)w;
     (void)dx;
-    input.scroll += (float)dy;
+    app_t *app = glfwGetWindowUserPointer(w);
+    app->input.scroll += (float)dy;
 }
 
 static void key_cb(GLFWwindow *w, int key, int scancode, int action, int mods) {
-    (void)w;
     (void)scancode;
     (void)mods;
-    if (action == GLFW_PRESS && key >= 0 && key <= GLFW_KEY_LAST) input.pressed[key] = true;
+    app_t *app = glfwGetWindowUserPointer(w);
+    if (action == GLFW_PRESS && key >= 0 && key <= GLFW_KEY_LAST) app->input.pressed[key] = true;
 }
 
-static bool pressed(GLFWwindow *w, int key) {
-    (void)w;
-    bool was = input.pressed[key];
-    input.pressed[key] = false;
+static bool pressed(app_t *app, int key) {
+    bool was = app->input.pressed[key];
+    app->input.pressed[key] = false;
     return was && !ui_wants_keyboard();
 }
 
 static void screenshot(app_t *app) {
-    static int count;
     char dir[SHD_PATH_MAX], path[SHD_PATH_MAX + 64];
     snprintf(dir, sizeof dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
     if (!dir[0]) snprintf(dir, sizeof dir, "out/%s", app->lab->name);
     img_t img = {0};
     if (make_dirs(dir) && ctx_read_rgba(app->ctx, &img)) {
-        snprintf(path, sizeof path, "%s/screenshot_%s_%03d.png", dir, app_view_name(app), count++);
+        snprintf(path, sizeof path, "%s/screenshot_%s_%03d.png", dir, app_view_name(app), app->screenshot_count++);
         if (img_write(&img, path)) log_info("saved %s", path);
     }
     img_free(&img);
@@ -605,17 +605,17 @@ static void draw_help(app_t *app) {
 static void handle_keys(app_t *app, GLFWwindow *w) {
     const lab_def_t *lab = app->lab;
     for (int i = 0; i < lab->view_count && i < 9; i++)
-        if (pressed(w, GLFW_KEY_1 + i)) app->view = i;
-    if (pressed(w, GLFW_KEY_H)) app->show_help = !app->show_help;
-    if (pressed(w, GLFW_KEY_P)) screenshot(app);
-    if (pressed(w, GLFW_KEY_R)) app->reference_mode = app->reference_mode == 1 ? 0 : 1;
-    if (pressed(w, GLFW_KEY_D)) app->reference_mode = app->reference_mode == 2 ? 0 : 2;
-    if (pressed(w, GLFW_KEY_C) && lab->preset_count)
+        if (pressed(app, GLFW_KEY_1 + i)) app->view = i;
+    if (pressed(app, GLFW_KEY_H)) app->show_help = !app->show_help;
+    if (pressed(app, GLFW_KEY_P)) screenshot(app);
+    if (pressed(app, GLFW_KEY_R)) app->reference_mode = app->reference_mode == 1 ? 0 : 1;
+    if (pressed(app, GLFW_KEY_D)) app->reference_mode = app->reference_mode == 2 ? 0 : 2;
+    if (pressed(app, GLFW_KEY_C) && lab->preset_count)
         app_set_camera(app, lab->presets[(app->preset + 1) % lab->preset_count].name);
-    if (pressed(w, GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(w, GLFW_TRUE);
+    if (pressed(app, GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(w, GLFW_TRUE);
     for (int i = 0; i < app->params.count; i++) {
         const par_def_t *d = &app->params.defs[i];
-        if (!d->key || d->key > GLFW_KEY_LAST || !pressed(w, d->key)) continue;
+        if (!d->key || d->key > GLFW_KEY_LAST || !pressed(app, d->key)) continue;
         float v[3] = {app->params.values[i][0], 0, 0};
         int items = 0;
         while (items < PAR_MAX_ITEMS && d->items[items]) items++;
@@ -625,11 +625,11 @@ static void handle_keys(app_t *app, GLFWwindow *w) {
     double x, y;
     glfwGetCursorPos(w, &x, &y);
     if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !ui_wants_mouse())
-        cam_orbit(&app->cam, (float)(input.mouse_x - x) * 0.3f, (float)(y - input.mouse_y) * 0.3f);
-    input.mouse_x = x;
-    input.mouse_y = y;
-    if (input.scroll != 0.0f && !ui_wants_mouse()) cam_zoom(&app->cam, powf(0.9f, input.scroll));
-    input.scroll = 0.0f;
+        cam_orbit(&app->cam, (float)(app->input.mouse_x - x) * 0.3f, (float)(y - app->input.mouse_y) * 0.3f);
+    app->input.mouse_x = x;
+    app->input.mouse_y = y;
+    if (app->input.scroll != 0.0f && !ui_wants_mouse()) cam_zoom(&app->cam, powf(0.9f, app->input.scroll));
+    app->input.scroll = 0.0f;
 }
 
 static void draw_panel(app_t *app) {
@@ -658,13 +658,14 @@ static void draw_panel(app_t *app) {
 
 static int run_window(app_t *app) {
     GLFWwindow *w = ctx_glfw_window(app->ctx);
+    glfwSetWindowUserPointer(w, app);
     glfwSetScrollCallback(w, scroll_cb); /* before ImGui, which chains to them */
     glfwSetKeyCallback(w, key_cb);
     if (!ui_init(w)) {
         log_error("the ImGui interface could not start");
         return 1;
     }
-    glfwGetCursorPos(w, &input.mouse_x, &input.mouse_y);
+    glfwGetCursorPos(w, &app->input.mouse_x, &app->input.mouse_y);
     int frame = 0;
     while (!ctx_should_close(app->ctx)) {
         for (int i = 0; i < app->shader_count; i++)

@@ -1,0 +1,148 @@
+/* Textures, framebuffers and the debug viewer, on a headless context:
+ * cube faces are addressed as GL orders them, depth reads back, and the
+ * viewer's depth linearisation and colour maps match their definitions. */
+#include <math.h>
+#include <stdio.h>
+
+#include <criterion/criterion.h>
+
+#include "shadelab/ctx.h"
+#include "shadelab/dbg.h"
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+#include "shadelab/tex.h"
+
+static ctx_t *ctx;
+static void setup(void) {
+    ctx = ctx_create(&(ctx_desc_t){.backend = CTX_HEADLESS, .width = 16, .height = 16});
+    cr_assert(ctx, "%s", log_last_error());
+}
+static void teardown(void) { ctx_destroy(ctx); }
+TestSuite(tex, .init = setup, .fini = teardown);
+
+Test(tex, cube_faces_render_and_read_back) {
+    tex_t cube, depth;
+    cr_assert(tex_create(&cube, &(tex_desc_t){.kind = TEX_CUBE, .width = 8, .format = GL_RGBA32F}));
+    cr_assert(tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = 8, .height = 8}));
+    fbo_t fbo;
+    cr_assert(fbo_create(&fbo, &(fbo_desc_t){.color = &cube, .depth = &depth, .face = 0}));
+    for (int f = 0; f < 6; f++) {
+        cr_assert(fbo_attach(&fbo, &(fbo_desc_t){.color = &cube, .depth = &depth, .face = f}));
+        fbo_bind(&fbo);
+        glClearColor((float)f / 10.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    for (int f = 0; f < 6; f++) {
+        img_t img = {0};
+        cr_assert(tex_read(&cube, f, &img));
+        cr_expect_float_eq(img_px(&img, 3, 3)[0], (float)f / 10.0f, 1e-6f, "face %d holds another face's contents", f);
+        img_free(&img);
+    }
+    fbo_destroy(&fbo);
+    tex_destroy(&cube);
+    tex_destroy(&depth);
+    tex_destroy(&cube); /* destroying a zero handle is a no-op */
+}
+
+Test(tex, depth_reads_back_cleared_value) {
+    tex_t depth;
+    cr_assert(tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = 4, .height = 4, .compare = true}));
+    fbo_t fbo;
+    cr_assert(fbo_create(&fbo, &(fbo_desc_t){.depth = &depth}));
+    fbo_bind(&fbo);
+    glClearDepth(0.25);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    img_t img = {0};
+    cr_assert(tex_read(&depth, 0, &img));
+    cr_expect_eq(img.channels, 1);
+    cr_expect_float_eq(img_px(&img, 1, 2)[0], 0.25f, 1e-6f);
+    GLint mode = 0;
+    tex_bind(&depth, 0);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, &mode);
+    cr_expect_eq(mode, GL_COMPARE_REF_TO_TEXTURE, "compare = true sets the comparison mode");
+    img_free(&img);
+    fbo_destroy(&fbo);
+    tex_destroy(&depth);
+}
+
+Test(tex, bad_sizes_are_refused) {
+    tex_t t;
+    log_clear_error();
+    cr_expect(!tex_create(&t, &(tex_desc_t){.width = 0, .height = 4}));
+    cr_expect(log_last_error()[0] != '\0');
+}
+
+/* The viewer's DEPTH mode shows (z_eye - n) / (f - n) with a display
+ * exponent of 0.6, for a perspective depth buffer value d. */
+Test(tex, depth_view_linearises) {
+    const float n = 0.5f, f = 20.0f, d = 0.9f;
+    tex_t depth;
+    cr_assert(tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = 4, .height = 4}));
+    fbo_t fbo;
+    cr_assert(fbo_create(&fbo, &(fbo_desc_t){.depth = &depth}));
+    fbo_bind(&fbo);
+    glClearDepth(d);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/common/shaders", SHADELAB_ROOT_DIR);
+    dbg_t *dbg = dbg_create(dir);
+    cr_assert(dbg);
+    ctx_bind_target(ctx);
+    dbg_begin(dbg, 16, 16);
+    dbg_draw_texture(dbg, &depth, &(dbg_tex_view_t){.mode = DBG_TEX_DEPTH, .znear = n, .zfar = f});
+    img_t img = {0};
+    cr_assert(ctx_read_rgba(ctx, &img));
+    float z = 2.0f * n * f / (f + n - (2.0f * d - 1.0f) * (f - n));
+    float want = powf((z - n) / (f - n), 0.6f);
+    cr_expect_float_eq(img_px(&img, 8, 8)[0], want, 2.0f / 255.0f, "viewer shows %f, definition gives %f",
+                       img_px(&img, 8, 8)[0], want);
+    img_free(&img);
+    dbg_destroy(dbg);
+    fbo_destroy(&fbo);
+    tex_destroy(&depth);
+}
+
+Test(dbg, colour_maps) {
+    float lo[3], hi[3], mid[3];
+    dbg_cmap(DBG_CMAP_HEAT, 0.0f, lo);
+    dbg_cmap(DBG_CMAP_HEAT, 1.0f, hi);
+    cr_expect(lo[0] + lo[1] + lo[2] < 0.05f, "heat starts black");
+    cr_expect(hi[0] > 0.9f && hi[1] > 0.9f, "heat ends pale yellow");
+    /* Lightness grows along the heat map (readable in grey). */
+    float prev = -1.0f;
+    for (int i = 0; i <= 20; i++) {
+        float c[3];
+        dbg_cmap(DBG_CMAP_HEAT, (float)i / 20.0f, c);
+        float y = 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2];
+        cr_expect(y >= prev, "heat map lightness decreases at %d", i);
+        prev = y;
+    }
+    dbg_cmap(DBG_CMAP_DIVERGING, 0.5f, mid);
+    cr_expect(fabsf(mid[0] - mid[2]) < 0.01f, "diverging is neutral in the middle");
+    dbg_cmap(DBG_CMAP_DIVERGING, 0.0f, lo);
+    dbg_cmap(DBG_CMAP_DIVERGING, 1.0f, hi);
+    cr_expect(lo[2] > lo[0] && hi[0] > hi[2], "blue below, red above");
+}
+
+Test(dbg, contact_sheet_tiles_and_labels) {
+    img_t imgs[3] = {0};
+    for (int i = 0; i < 3; i++) {
+        img_alloc(&imgs[i], 20, 10, 3);
+        for (int p = 0; p < 20 * 10 * 3; p++) imgs[i].data[p] = (float)(i + 1) / 4.0f;
+    }
+    const char *labels[] = {"a", "b", "c"};
+    img_t sheet = {0};
+    cr_assert(dbg_contact_sheet(imgs, labels, 3, 2, &sheet));
+    cr_expect(sheet.width > 40 && sheet.height > 20, "two columns, two rows");
+    /* The second image starts one cell (20 + 8 px padding) right of the first. */
+    cr_expect_float_eq(img_px(&sheet, 8 + 28 + 5, 8 + 24 + 5)[0], 0.5f, 1e-6f);
+    cr_expect_float_eq(img_px(&sheet, 8 + 5, 8 + (10 + 24 + 8) + 24 + 5)[0], 0.75f, 1e-6f);
+    /* The label row is not empty. */
+    bool text = false;
+    for (int x = 8; x < 28; x++)
+        for (int y = 8; y < 8 + 24; y++) text |= img_px(&sheet, x, y)[0] > 0.9f;
+    cr_expect(text, "labels are drawn");
+    for (int i = 0; i < 3; i++) img_free(&imgs[i]);
+    img_free(&sheet);
+    cr_expect(!dbg_contact_sheet(imgs, labels, 0, 2, &sheet));
+}
