@@ -80,7 +80,25 @@ typedef struct expand_t {
     shd_source_t *src;
     const char *const *dirs;
     buf_t out;
+    int map_cap;
 } expand_t;
+
+/* Records where the next output line came from. */
+static bool map_line(expand_t *e, int file, int line) {
+    shd_source_t *s = e->src;
+    if (s->line_count == e->map_cap) {
+        int cap = e->map_cap ? 2 * e->map_cap : 256;
+        int *f = realloc(s->line_file, sizeof(int) * (size_t)cap), *l = f ? realloc(s->line_no, sizeof(int) * (size_t)cap) : NULL;
+        if (f) s->line_file = f;
+        if (l) s->line_no = l;
+        if (!f || !l) return false;
+        e->map_cap = cap;
+    }
+    s->line_file[s->line_count] = file;
+    s->line_no[s->line_count] = line;
+    s->line_count++;
+    return true;
+}
 
 /* Appends file `index` of src (already named in src->files) with its includes
  * expanded. A file already included is skipped (include-once), which also
@@ -130,17 +148,19 @@ static bool expand_file(expand_t *e, int index, int depth) {
                 }
                 int child = e->src->file_count++;
                 snprintf(e->src->files[child], SHD_PATH_MAX, "%s", inc_path);
-                ok = buf_printf(&e->out, "#line 1 %d\n", child) && expand_file(e, child, depth + 1) &&
-                     buf_printf(&e->out, "\n#line %d %d\n", line_no + 1, index);
+                ok = expand_file(e, child, depth + 1);
             } else {
-                ok = buf_printf(&e->out, "\n"); /* already included: keep line numbers */
+                /* Already included: an empty line keeps the map simple. */
+                ok = buf_printf(&e->out, "\n") && map_line(e, index, line_no);
             }
         } else {
-            ok = buf_add(&e->out, line, len) && buf_add(&e->out, "\n", 1);
+            ok = buf_add(&e->out, line, len) && buf_add(&e->out, "\n", 1) && map_line(e, index, line_no);
             if (ok && line_no == 1 && index == 0 && strncmp(p, "#version", 8) == 0) {
-                /* Defines go right after #version, then numbering restarts. */
+                /* Defines go right after #version; their lines map to it. */
                 const char *defs = e->src->text; /* borrowed: see shd_preprocess */
-                ok = (!defs || buf_add(&e->out, defs, strlen(defs))) && buf_printf(&e->out, "#line 2 0\n");
+                for (const char *d = defs; ok && d && *d; d++)
+                    if (*d == '\n') ok = map_line(e, 0, 1);
+                ok = ok && (!defs || buf_add(&e->out, defs, strlen(defs)));
             }
         }
         line = end ? end + 1 : line + len;
@@ -164,6 +184,7 @@ bool shd_preprocess(const char *name, const char *const dirs[SHD_MAX_DIRS], cons
     out->text = NULL;
     if (!ok) {
         free(e.out.data);
+        shd_source_free(out);
         return false;
     }
     out->text = e.out.data;
@@ -172,13 +193,19 @@ bool shd_preprocess(const char *name, const char *const dirs[SHD_MAX_DIRS], cons
 
 void shd_source_free(shd_source_t *src) {
     free(src->text);
+    free(src->line_file);
+    free(src->line_no);
     src->text = NULL;
+    src->line_file = src->line_no = NULL;
+    src->line_count = 0;
 }
 
 /* ---- error mapping ------------------------------------------------------ */
 
 /* Parses the source-string number and line at the start of a log line in the
- * forms drivers use; returns the length of the prefix consumed, 0 if none. */
+ * forms drivers use; returns the length of the prefix consumed, 0 if none.
+ * The program is one source string, so the line is a line of the expanded
+ * text (no #line directives: drivers do not all keep their file numbers). */
 static int parse_location(const char *s, int *file, int *line) {
     int n = 0;
     if (sscanf(s, "%d:%d(%*d): %n", file, line, &n) == 2 && n > 0) return n; /* Mesa */
@@ -190,23 +217,31 @@ static int parse_location(const char *s, int *file, int *line) {
 }
 
 void shd_map_log(const shd_source_t *src, const char *log, char *out, size_t size) {
+    /* Drivers can follow one error with dozens of lines (every overload of a
+     * function); the first few say what is wrong. */
+    enum { MAX_LINES = 8 };
     size_t used = 0;
+    int lines = 0, skipped = 0;
     out[0] = '\0';
-    while (*log && used + 1 < size) {
+    while (*log) {
         const char *end = strchr(log, '\n');
         size_t len = end ? (size_t)(end - log) : strlen(log);
         int file = 0, line = 0;
         int skip = parse_location(log, &file, &line);
-        int n;
-        if (skip && file >= 0 && file < src->file_count)
-            n = snprintf(out + used, size - used, "%s:%d: %.*s\n", src->files[file], line, (int)(len - (size_t)skip),
-                         log + skip);
-        else
-            n = snprintf(out + used, size - used, "%.*s\n", (int)len, log);
-        if (n < 0) break;
-        used += (size_t)n < size - used ? (size_t)n : size - used - 1;
+        (void)file;
+        if (len > 0 && lines++ >= MAX_LINES) skipped++;
+        else if (len > 0 && used + 1 < size) {
+            int n;
+            if (skip && line >= 1 && line <= src->line_count)
+                n = snprintf(out + used, size - used, "%s:%d: %.*s\n", src->files[src->line_file[line - 1]],
+                             src->line_no[line - 1], (int)(len - (size_t)skip), log + skip);
+            else
+                n = snprintf(out + used, size - used, "%.*s\n", (int)len, log);
+            if (n > 0) used += (size_t)n < size - used ? (size_t)n : size - used - 1;
+        }
         log = end ? end + 1 : log + len;
     }
+    if (skipped && used + 1 < size) snprintf(out + used, size - used, "(%d more lines)\n", skipped);
 }
 
 /* ---- programs ----------------------------------------------------------- */

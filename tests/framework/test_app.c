@@ -267,3 +267,18 @@ Test(render, main_exit_codes) {
     char *help[] = {"lab", "--help"};
     cr_expect_eq(app_main(&test_lab, 2, help), 0);
 }
+
+Test(render, error_in_included_file_names_that_file) {
+    ctx_t *c = ctx_create(&(ctx_desc_t){.backend = CTX_HEADLESS, .width = 8, .height = 8});
+    cr_assert(c);
+    char common[512];
+    snprintf(common, sizeof common, "%s/common/shaders", SHADELAB_ROOT_DIR);
+    shd_t s;
+    log_clear_error();
+    cr_expect(!shd_create(&s, &(shd_desc_t){.vs = "fullscreen.vert", .fs = "broken_include.frag",
+                                            .dirs = {TESTLAB "/shaders", common}}));
+    cr_expect(strstr(s.error, "broken_part.glsl:3:") != NULL, "the error should point at broken_part.glsl:3: %s",
+              s.error);
+    cr_expect(strstr(s.error, "u_not_declared") != NULL, "%s", s.error);
+    ctx_destroy(c);
+}

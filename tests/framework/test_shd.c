@@ -60,7 +60,8 @@ Test(shd, version_stays_first_and_defines_follow) {
     const char *dirs[SHD_MAX_DIRS] = {variant, lab, common};
     shd_source_t src;
     cr_assert(shd_preprocess("main.frag", dirs, "#define FOO 1\n", &src));
-    cr_expect(strncmp(src.text, "#version 330 core\n#define FOO 1\n#line 2 0\n", 40) == 0, "%s", src.text);
+    cr_expect(strncmp(src.text, "#version 330 core\n#define FOO 1\n", 32) == 0, "%s", src.text);
+    cr_expect(strstr(src.text, "#line") == NULL, "no #line directives: %s", src.text);
     shd_source_free(&src);
 }
 
@@ -89,30 +90,37 @@ Test(shd, include_cycle_terminates) {
     shd_source_free(&src);
 }
 
+/* The line of the expanded text that holds `needle` (1-based). */
+static int line_of(const shd_source_t *src, const char *needle) {
+    const char *hit = strstr(src->text, needle);
+    cr_assert(hit, "%s not in the expanded text", needle);
+    int line = 1;
+    for (const char *p = src->text; p < hit; p++) line += *p == '\n';
+    return line;
+}
+
 Test(shd, error_lines_map_to_original_files) {
     const char *dirs[SHD_MAX_DIRS] = {variant, lab, common};
     shd_source_t src;
-    cr_assert(shd_preprocess("main.frag", dirs, NULL, &src));
-    /* File 1 is the variant's shadow.glsl: its line 2 holds variant_version. */
-    char out[2048];
-    shd_map_log(&src, "0:4(3): error: syntax error\n1:2(7): error: `x' undeclared\n", out, sizeof out);
-    char want[700];
+    cr_assert(shd_preprocess("main.frag", dirs, "#define A 1\n#define B 2\n", &src));
+    int variant_line = line_of(&src, "float variant_version;"), main_line = line_of(&src, "void main()");
+    int util_line = line_of(&src, "float util;");
+    char log[512], out[2048], want[700];
+    /* Mesa's form; the source-string number is 0 whatever the file. */
+    snprintf(log, sizeof log, "0:%d(7): error: `x' undeclared\n0:%d(3): error: syntax error\n", variant_line,
+             main_line);
+    shd_map_log(&src, log, out, sizeof out);
     snprintf(want, sizeof want, "%s/shadow.glsl:2: error: `x' undeclared", variant);
-    cr_expect(strstr(out, want) != NULL, "got:\n%s", out);
+    cr_expect(strstr(out, want) != NULL, "want %s, got:\n%s", want, out);
     snprintf(want, sizeof want, "%s/main.frag:4: error: syntax error", lab);
-    cr_expect(strstr(out, want) != NULL, "got:\n%s", out);
+    cr_expect(strstr(out, want) != NULL, "want %s, got:\n%s", want, out);
     /* NVIDIA's form. */
-    shd_map_log(&src, "2(1) : error C0000: syntax error\n", out, sizeof out);
+    snprintf(log, sizeof log, "0(%d) : error C0000: syntax error\n", util_line);
+    shd_map_log(&src, log, out, sizeof out);
     snprintf(want, sizeof want, "%s/util.glsl:1: error C0000", common);
-    cr_expect(strstr(out, want) != NULL, "got:\n%s", out);
-    shd_source_free(&src);
-}
-
-Test(shd, line_directives_number_each_file) {
-    const char *dirs[SHD_MAX_DIRS] = {variant, lab, common};
-    shd_source_t src;
-    cr_assert(shd_preprocess("main.frag", dirs, NULL, &src));
-    cr_expect(strstr(src.text, "#line 1 1\n// student\n") != NULL, "%s", src.text);
-    cr_expect(strstr(src.text, "#line 3 0\n") != NULL, "main.frag resumes at line 3 after its include:\n%s", src.text);
+    cr_expect(strstr(out, want) != NULL, "want %s, got:\n%s", want, out);
+    /* Lines without a location pass through. */
+    shd_map_log(&src, "warning: something\n", out, sizeof out);
+    cr_expect(strstr(out, "warning: something") != NULL);
     shd_source_free(&src);
 }

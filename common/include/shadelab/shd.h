@@ -3,9 +3,9 @@
  * Files are found along a search path (a lab's variant directory, then the
  * lab's directory, then common/shaders), so a solution or a submission only
  * carries the shader files it changes. `#include "name.glsl"` is resolved
- * along the same path, once per file. Each file becomes its own GLSL source
- * string number through `#line`, so the compiler's messages can be mapped
- * back to "path:line: message" of the file the student edits.
+ * along the same path, once per file. A line map of the expanded text turns
+ * the compiler's messages back into "path:line: message" of the file the
+ * student edits.
  *
  * In window mode shd_reload() rebuilds a program when one of its files
  * changed; a failed rebuild keeps the last good program and leaves the error
@@ -35,7 +35,10 @@ typedef struct shd_desc_t {
 typedef struct shd_source_t {
     char *text;
     int file_count;
-    char files[SHD_MAX_FILES][SHD_PATH_MAX]; /* index = GLSL source string number */
+    char files[SHD_MAX_FILES][SHD_PATH_MAX];
+    int line_count;      /* lines of text */
+    int *line_file;      /* per line of text: index into files */
+    int *line_no;        /* per line of text: line in that file (1-based) */
 } shd_source_t;
 
 /* Resolves `name` along dirs and expands its includes. On failure logs
