@@ -35,6 +35,11 @@ function(shadelab_lab_variant lab variant variant_dir)
     # The student's code as its own library, so tests and program share it.
     add_library(${lab}${suffix}_student STATIC ${student_sources})
     target_include_directories(${lab}${suffix}_student PUBLIC "${lab_dir}")
+    if(NOT is_solution)
+        # Work in progress has unused variables: warnings, never errors, in
+        # student code (the kit's own code stays -Werror in CI).
+        target_compile_options(${lab}${suffix}_student PRIVATE -Wno-error)
+    endif()
     target_link_libraries(${lab}${suffix}_student PUBLIC shadelab_common)
 
     add_executable(${lab}${suffix} "${lab_dir}/lab.c")

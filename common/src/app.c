@@ -56,8 +56,11 @@ struct app_t {
     /* window state */
     bool show_help;
     int reference_mode; /* 0 = own image, 1 = reference, 2 = difference */
-    tex_t reference;
-    char reference_key[256];
+    tex_t reference, frame_copy;
+    char reference_key[512];
+    bool reference_found;
+    bool camera_moved; /* orbited away from the preset: references do not apply */
+    char status[SHD_PATH_MAX + 160]; /* a line shown in the panel (saved screenshot, ...) */
     char asset_path[SHD_PATH_MAX];
     input_t input;
     int screenshot_count;
@@ -251,6 +254,7 @@ bool app_set_camera(app_t *app, const char *name) {
     for (int i = 0; i < lab->preset_count; i++)
         if (!strcmp(lab->presets[i].name, name)) {
             app->preset = i;
+            app->camera_moved = false;
             cam_from_preset(&app->cam, &lab->presets[i]);
             return true;
         }
@@ -263,6 +267,20 @@ bool app_set_camera(app_t *app, const char *name) {
 bool app_set(app_t *app, const char *assignment) { return par_set_string(&app->params, assignment); }
 
 int app_find_view(const app_t *app, const char *name) { return find_view(app->lab, name); }
+
+void app_reference_name(const app_t *app, int view, char *out, int size) {
+    const lab_def_t *lab = app->lab;
+    int used = snprintf(out, (size_t)size, "%s__%s", lab->preset_count ? lab->presets[app->preset].name : "default",
+                        lab->views[view].name);
+    par_set_t defaults;
+    par_init(&defaults, lab->params, lab->param_count);
+    for (int i = 0; i < app->params.count && used < size; i++) {
+        if (!memcmp(app->params.values[i], defaults.values[i], sizeof defaults.values[i])) continue;
+        char value[64];
+        par_format(&app->params, i, value, sizeof value);
+        used += snprintf(out + used, (size_t)(size - used), "__%s=%s", lab->params[i].name, value);
+    }
+}
 
 app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     app_t *app = calloc(1, sizeof *app);
@@ -328,6 +346,7 @@ void app_close(app_t *app) {
     if (!app) return;
     if (app->lab_ready && app->lab->cleanup) app->lab->cleanup(app);
     tex_destroy(&app->reference);
+    tex_destroy(&app->frame_copy);
     dbg_destroy(app->dbg);
     for (int i = 0; i < APP_MAX_PASSES; i++) free(app->pass_samples[i]);
     ctx_destroy(app->ctx);
@@ -342,6 +361,7 @@ dbg_t *app_dbg(app_t *app) { return app->dbg; }
 int app_view(const app_t *app) { return app->view; }
 const char *app_view_name(const app_t *app) { return app->lab->views[app->view].name; }
 bool app_is_window(const app_t *app) { return ctx_is_window(app->ctx); }
+bool app_show_extras(const app_t *app) { return ctx_is_window(app->ctx) && app->reference_mode == 0; }
 void app_size(const app_t *app, int *w, int *h) { ctx_size(app->ctx, w, h); }
 double app_time(const app_t *app) { return app->time; }
 const char *app_model_path(const app_t *app) { return app->opts.model; }
@@ -555,51 +575,92 @@ static bool pressed(app_t *app, int key) {
 }
 
 static void screenshot(app_t *app) {
-    char dir[SHD_PATH_MAX], path[SHD_PATH_MAX + 64];
+    char dir[SHD_PATH_MAX], path[SHD_PATH_MAX + 96];
     snprintf(dir, sizeof dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
     if (!dir[0]) snprintf(dir, sizeof dir, "out/%s", app->lab->name);
     img_t img = {0};
     if (make_dirs(dir) && ctx_read_rgba(app->ctx, &img)) {
-        snprintf(path, sizeof path, "%s/screenshot_%s_%03d.png", dir, app_view_name(app), app->screenshot_count++);
-        if (img_write(&img, path)) log_info("saved %s", path);
+        /* The next free number: earlier screenshots are never overwritten. */
+        struct stat st;
+        do snprintf(path, sizeof path, "%s/screenshot_%s_%03d.png", dir, app_view_name(app), app->screenshot_count++);
+        while (stat(path, &st) == 0 && app->screenshot_count < 10000);
+        if (img_write(&img, path)) {
+            log_info("saved %s", path);
+            snprintf(app->status, sizeof app->status, "saved %s", path);
+        }
     }
     img_free(&img);
 }
 
-/* Loads tests/golden/<lab>/<preset>__<view>.png for R/D, if it exists. */
+/* Loads the reference of the current view, preset and parameters for R/D
+ * (see app_reference_name), if there is one. */
 static bool load_reference(app_t *app) {
-    char key[256], path[SHD_PATH_MAX + 256];
-    const char *preset = app->lab->preset_count ? app->lab->presets[app->preset].name : "default";
-    snprintf(key, sizeof key, "%s__%s", preset, app_view_name(app));
-    if (!strcmp(key, app->reference_key)) return app->reference.id != 0;
+    char key[512], path[SHD_PATH_MAX + 512];
+    app_reference_name(app, app->view, key, sizeof key);
+    if (!strcmp(key, app->reference_key)) return app->reference_found;
     snprintf(app->reference_key, sizeof app->reference_key, "%s", key);
     tex_destroy(&app->reference);
+    app->reference_found = false;
     snprintf(path, sizeof path, "%s/tests/golden/%s/%s.png", app->lab->root_dir, app->lab->name, key);
     FILE *f = fopen(path, "rb");
     if (!f) return false;
     fclose(f);
     img_t img = {0};
-    bool ok = img_read(&img, path) &&
-              tex_create(&app->reference, &(tex_desc_t){.width = img.width, .height = img.height, .image = &img});
+    app->reference_found =
+        img_read(&img, path) &&
+        tex_create(&app->reference, &(tex_desc_t){.width = img.width, .height = img.height, .image = &img});
     img_free(&img);
-    return ok;
+    return app->reference_found;
+}
+
+/* R: the reference instead of the frame; D: their difference (x4). */
+static void draw_reference(app_t *app) {
+    int w, h;
+    ctx_size(app->ctx, &w, &h);
+    const vec3 warn = {1.0f, 0.6f, 0.4f};
+    if (app->camera_moved) {
+        dbg_text(app->dbg, 20, h - 40, 1.5f, warn, "references are at the camera presets: press C to return to one");
+        return;
+    }
+    if (!load_reference(app)) {
+        char text[700];
+        snprintf(text, sizeof text, "no reference image %s.png\n(references exist for the presets at default "
+                                    "parameters, and a few variants)", app->reference_key);
+        dbg_text(app->dbg, 20, h - 50, 1.5f, warn, text);
+        return;
+    }
+    if (app->reference_mode == 1) {
+        dbg_draw_texture(app->dbg, &app->reference, NULL);
+        dbg_text(app->dbg, 20, h - 40, 1.5f, (vec3){1, 1, 1}, "reference (R)");
+        return;
+    }
+    if (app->frame_copy.width != w || app->frame_copy.height != h) {
+        tex_destroy(&app->frame_copy);
+        tex_create(&app->frame_copy, &(tex_desc_t){.width = w, .height = h});
+    }
+    tex_bind(&app->frame_copy, 0);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, w, h);
+    dbg_draw_difference(app->dbg, &app->frame_copy, &app->reference, 4.0f, (dbg_rect_t){0});
+    dbg_text(app->dbg, 20, h - 40, 1.5f, (vec3){1, 1, 1}, "difference to the reference x4 (D): black = equal");
 }
 
 static void draw_help(app_t *app) {
     const lab_def_t *lab = app->lab;
-    char text[4096];
-    int used = snprintf(text, sizeof text, "%s\n\nviews:\n", lab->title);
+    char text[8192];
+    int used = snprintf(text, sizeof text, "%s\n\nviews (keys):\n", lab->title);
     for (int i = 0; i < lab->view_count && used < (int)sizeof text; i++)
-        used += snprintf(text + used, sizeof text - (size_t)used, " %d  %s: %s\n", i + 1, lab->views[i].name,
-                         lab->views[i].help ? lab->views[i].help : "");
-    for (int i = 0; i < lab->param_count && used < (int)sizeof text; i++)
-        if (lab->params[i].key)
-            used += snprintf(text + used, sizeof text - (size_t)used, " %c  toggles %s\n", lab->params[i].key,
-                             lab->params[i].name);
+        used += snprintf(text + used, sizeof text - (size_t)used, " %d  %s\n", i + 1, lab->views[i].name);
+    used += snprintf(text + used, sizeof text - (size_t)used, "\nparameters (panel, --set):\n");
+    for (int i = 0; i < lab->param_count && used < (int)sizeof text; i++) {
+        char key[16] = "";
+        if (lab->params[i].key) snprintf(key, sizeof key, " [%c]", lab->params[i].key);
+        used += snprintf(text + used, sizeof text - (size_t)used, " %s%s: %.60s\n", lab->params[i].name, key,
+                         lab->params[i].help ? lab->params[i].help : "");
+    }
     snprintf(text + used, sizeof text - (size_t)used,
-             "\n H help   P screenshot   C next camera   R reference   D difference   Esc quit\n"
-             " mouse drag: orbit   scroll: zoom");
-    dbg_text(app->dbg, 360, 20, 1.5f, (vec3){1, 1, 1}, text);
+             "\n H help  P screenshot  C next camera\n R reference  D difference  Esc quit\n"
+             " mouse drag: orbit  scroll: zoom");
+    dbg_text(app->dbg, 440, 20, 1.3f, (vec3){1, 1, 1}, text);
 }
 
 static void handle_keys(app_t *app, GLFWwindow *w) {
@@ -624,11 +685,17 @@ static void handle_keys(app_t *app, GLFWwindow *w) {
     }
     double x, y;
     glfwGetCursorPos(w, &x, &y);
-    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !ui_wants_mouse())
+    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !ui_wants_mouse() &&
+        (x != app->input.mouse_x || y != app->input.mouse_y)) {
+        app->camera_moved = true;
         cam_orbit(&app->cam, (float)(app->input.mouse_x - x) * 0.3f, (float)(y - app->input.mouse_y) * 0.3f);
+    }
     app->input.mouse_x = x;
     app->input.mouse_y = y;
-    if (app->input.scroll != 0.0f && !ui_wants_mouse()) cam_zoom(&app->cam, powf(0.9f, app->input.scroll));
+    if (app->input.scroll != 0.0f && !ui_wants_mouse()) {
+        app->camera_moved = true;
+        cam_zoom(&app->cam, powf(0.9f, app->input.scroll));
+    }
     app->input.scroll = 0.0f;
 }
 
@@ -651,7 +718,7 @@ static void draw_panel(app_t *app) {
     if (lab->ui) lab->ui(app);
     for (int i = 0; i < app->shader_count; i++)
         if (app->shaders[i]->error[0]) ui_error_text(app->shaders[i]->error);
-    if (app->reference_mode) ui_text(app->reference_mode == 1 ? "showing: reference (R)" : "showing: difference (D)");
+    if (app->status[0]) ui_text("%s", app->status);
     ui_text("H: keys and help");
     ui_panel_end();
 }
@@ -674,13 +741,7 @@ static int run_window(app_t *app) {
         handle_keys(app, w);
         app->view = app->view < app->lab->view_count ? app->view : 0;
         render_frame(app);
-        if (app->reference_mode && load_reference(app)) {
-            int fw, fh;
-            ctx_size(app->ctx, &fw, &fh);
-            dbg_draw_texture(app->dbg, &app->reference, NULL);
-        } else if (app->reference_mode) {
-            dbg_text(app->dbg, 360, 20, 2.0f, (vec3){1, 0.6f, 0.4f}, "no reference image for this view and camera");
-        }
+        if (app->reference_mode) draw_reference(app);
         if (app->show_help) draw_help(app);
         ui_frame_begin();
         draw_panel(app);

@@ -1,6 +1,7 @@
 #include "shadelab/log.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static char last_error[2048];
@@ -14,10 +15,13 @@ void log_msg(log_level_t level, const char *file, int line, const char *fmt, ...
     va_end(ap);
     if (level == LOG_ERROR) {
         snprintf(last_error, sizeof last_error, "%s", msg);
-        /* file:line of the framework's source (its base name) says where it
-         * was noticed; the message itself says what to fix. */
+        /* The message names the file and line of the problem (a shader, an
+         * asset, an option) and what to do. Where the framework noticed it
+         * is only for whoever debugs the framework: SHADELAB_DEBUG=1. */
+        const char *debug = getenv("SHADELAB_DEBUG");
         const char *base = strrchr(file, '/');
-        fprintf(stderr, "%s:%d: error: %s\n", base ? base + 1 : file, line, msg);
+        if (debug && *debug == '1') fprintf(stderr, "shadelab: error: %s [%s:%d]\n", msg, base ? base + 1 : file, line);
+        else fprintf(stderr, "shadelab: error: %s\n", msg);
     } else if (level == LOG_WARN) {
         fprintf(stderr, "shadelab: warning: %s\n", msg);
     } else if (!quiet) {

@@ -17,7 +17,7 @@ scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const 
     o->name = name;
     o->mesh = *mesh;
     memset(mesh, 0, sizeof *mesh);
-    if (!mesh_upload(&o->gpu, &o->mesh)) {
+    if (!s->cpu_only && !mesh_upload(&o->gpu, &o->mesh)) {
         mesh_free(&o->mesh);
         return NULL;
     }
@@ -31,7 +31,7 @@ scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const 
 void scene_destroy(scene_t *s) {
     for (int i = 0; i < s->count; i++) {
         mesh_free(&s->objects[i].mesh);
-        mesh_gpu_free(&s->objects[i].gpu);
+        if (!s->cpu_only) mesh_gpu_free(&s->objects[i].gpu);
     }
     s->count = 0;
 }

@@ -48,14 +48,26 @@ bool tex_create(tex_t *t, const tex_desc_t *d) {
         /* Expand to the upload format's channel count (img_t is float). */
         int want = fmt == GL_RED ? 1 : fmt == GL_RG ? 2 : fmt == GL_RGB ? 3 : 4;
         const img_t *im = d->image;
+        if (im->width != t->width || (t->target == GL_TEXTURE_2D && im->height != t->height)) {
+            log_error("tex_create: the image is %dx%d but the texture %dx%d", im->width, im->height, t->width,
+                      t->height);
+            glDeleteTextures(1, &t->id);
+            t->id = 0;
+            return false;
+        }
         size_t n = (size_t)im->width * (size_t)im->height;
         converted = malloc(n * (size_t)want * sizeof(float));
         if (!converted) return false;
-        for (size_t i = 0; i < n; i++)
+        /* img_t rows go top-down, GL's bottom-up: flip so the image's top is
+         * at t = 1 (tex_read flips back). */
+        for (size_t i = 0; i < n; i++) {
+            size_t x = i % (size_t)im->width, y = i / (size_t)im->width;
+            size_t dst = ((size_t)(im->height - 1) - y) * (size_t)im->width + x;
             for (int c = 0; c < want; c++)
-                converted[i * (size_t)want + (size_t)c] = c < im->channels
-                                                              ? im->data[i * (size_t)im->channels + (size_t)c]
-                                                              : (c == 3 ? 1.0f : im->data[i * (size_t)im->channels]);
+                converted[dst * (size_t)want + (size_t)c] = c < im->channels
+                                                                ? im->data[i * (size_t)im->channels + (size_t)c]
+                                                                : (c == 3 ? 1.0f : im->data[i * (size_t)im->channels]);
+        }
         pixels = converted;
     }
     if (t->target == GL_TEXTURE_CUBE_MAP) {

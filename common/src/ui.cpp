@@ -46,11 +46,15 @@ void ui_frame_end(void) {
 
 void ui_panel_begin(const char *title) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin(title);
+    ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::PushItemWidth(230); // leaves room for the longest parameter names
 }
 
-void ui_panel_end(void) { ImGui::End(); }
+void ui_panel_end(void) {
+    ImGui::PopItemWidth();
+    ImGui::End();
+}
 
 bool ui_choice(const char *label, const char *const *names, int count, int *current) {
     int before = *current;

@@ -21,7 +21,7 @@
 static const par_def_t params[] = {
     {"shadow_map_size", PAR_ENUM, .def = 2, .items = {"512", "1024", "2048", "4096"},
      .help = "shadow-map resolution in texels per side"},
-    {"bias", PAR_FLOAT, .def = 0.002f, .min = 0.0f, .max = 0.05f,
+    {"bias", PAR_FLOAT, .def = 0.004f, .min = 0.0f, .max = 0.05f,
      .help = "constant depth offset added to the stored depth in the comparison (depth units, [0,1])"},
     {"light_type", PAR_ENUM, .def = 0, .items = {"directional", "spot"}, .key = 'L',
      .help = "directional (sun, orthographic map) or spot (perspective map)"},
@@ -65,16 +65,17 @@ static struct {
 
 /* ---- scene ------------------------------------------------------------- */
 
-static void add(const char *name, mesh_cpu_t *mesh, vec3 pos, float yaw_deg, vec3 color, bool caster) {
+static void add(scene_t *scene, const char *name, mesh_cpu_t *mesh, vec3 pos, float yaw_deg, vec3 color,
+                bool caster) {
     mat4 m;
     glm_translate_make(m, pos);
     glm_rotate_y(m, glm_rad(yaw_deg), m);
-    scene_add(&state.scene, name, mesh, m, color, caster);
+    scene_add(scene, name, mesh, m, color, caster);
 }
 
 /* --model: a glTF model stands on the ground in front of the box, scaled to
  * 1.2 units high. */
-static bool add_model(const char *path) {
+static bool add_model(scene_t *scene, const char *path) {
     mesh_cpu_t m;
     if (!mesh_load_gltf(&m, path)) return false;
     mesh_bounds_t b = mesh_bounds(&m);
@@ -83,30 +84,31 @@ static bool add_model(const char *path) {
     glm_translate_make(t, (vec3){-0.6f, 0.0f, 0.9f});
     glm_scale_uni(t, s);
     glm_translate(t, (vec3){-0.5f * (b.min[0] + b.max[0]), -b.min[1], -0.5f * (b.min[2] + b.max[2])});
-    return scene_add(&state.scene, "model", &m, t, (vec3){0.80f, 0.80f, 0.78f}, true) != NULL;
+    return scene_add(scene, "model", &m, t, (vec3){0.80f, 0.80f, 0.78f}, true) != NULL;
 }
 
-static void build_scene(void) {
+bool lab01_build_scene(scene_t *scene, const char *model) {
     mesh_cpu_t m;
     mesh_plane(&m, &(mesh_plane_desc_t){.size = {8.0f, 8.0f}, .segments = 8});
     /* The ground is drawn into the shadow map too: it shadows nothing, but the
      * depth views then show the whole scene as the light sees it. */
-    add("ground", &m, (vec3){0, 0, 0}, 0, (vec3){0.72f, 0.70f, 0.66f}, true);
+    add(scene, "ground", &m, (vec3){0, 0, 0}, 0, (vec3){0.72f, 0.70f, 0.66f}, true);
     mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.6f, 1.0f}});
-    add("box", &m, (vec3){-1.5f, 0.8f, 0.0f}, 20, (vec3){0.80f, 0.35f, 0.25f}, true);
+    add(scene, "box", &m, (vec3){-1.5f, 0.8f, 0.0f}, 20, (vec3){0.80f, 0.35f, 0.25f}, true);
     mesh_box(&m, &(mesh_box_desc_t){.size = {2.2f, 0.35f, 1.4f}});
-    add("slab", &m, (vec3){1.9f, 0.175f, -0.9f}, -10, (vec3){0.35f, 0.55f, 0.75f}, true);
+    add(scene, "slab", &m, (vec3){1.9f, 0.175f, -0.9f}, -10, (vec3){0.35f, 0.55f, 0.75f}, true);
     mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.55f, .slices = 48, .stacks = 24});
-    add("sphere", &m, (vec3){1.6f, 1.35f, -0.8f}, 0, (vec3){0.85f, 0.75f, 0.30f}, true);
+    add(scene, "sphere", &m, (vec3){1.6f, 1.35f, -0.8f}, 0, (vec3){0.85f, 0.75f, 0.30f}, true);
     mesh_cylinder(&m, &(mesh_cylinder_desc_t){.radius = 0.22f, .height = 2.6f, .slices = 40});
-    add("pillar", &m, (vec3){0.1f, 1.3f, 1.6f}, 0, (vec3){0.55f, 0.70f, 0.45f}, true);
+    add(scene, "pillar", &m, (vec3){0.1f, 1.3f, 1.6f}, 0, (vec3){0.55f, 0.70f, 0.45f}, true);
     mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.45f, .tube_radius = 0.16f});
-    add("torus", &m, (vec3){-0.3f, 0.16f, -1.9f}, 0, (vec3){0.65f, 0.45f, 0.75f}, true);
+    add(scene, "torus", &m, (vec3){-0.3f, 0.16f, -1.9f}, 0, (vec3){0.65f, 0.45f, 0.75f}, true);
     mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.35f, .tube_radius = 0.12f});
     mat4 t;
     glm_translate_make(t, (vec3){-1.5f, 2.1f, 0.0f});
     glm_rotate_x(t, glm_rad(70.0f), t);
-    scene_add(&state.scene, "ring", &m, t, (vec3){0.90f, 0.90f, 0.92f}, true);
+    scene_add(scene, "ring", &m, t, (vec3){0.90f, 0.90f, 0.92f}, true);
+    return !model || add_model(scene, model);
 }
 
 /* ---- light ------------------------------------------------------------- */
@@ -125,7 +127,7 @@ void lab01_light_camera(mat4 view, mat4 proj) {
     glm_mat4_copy(state.light_proj, proj);
 }
 
-mesh_bounds_t lab01_bounds(void) { return scene_bounds(&state.scene, false); }
+mesh_bounds_t lab01_bounds(const scene_t *scene) { return scene_bounds(scene, false); }
 
 /* ---- passes ------------------------------------------------------------ */
 
@@ -143,7 +145,7 @@ static bool ensure_shadow_map(int size) {
 static void depth_pass(app_t *app) {
     par_set_t *p = app_params(app);
     lab01_light(p, &state.light);
-    mesh_bounds_t bounds = lab01_bounds();
+    mesh_bounds_t bounds = lab01_bounds(&state.scene);
     light_matrices(&state.light, &bounds, state.light_view, state.light_proj);
     glm_mat4_mul(state.light_proj, state.light_view, state.light_view_proj);
     /* Near/far of the light's projection, for linearising the depth view. */
@@ -209,10 +211,9 @@ static void show_shadow_map(app_t *app, dbg_rect_t rect) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
-    build_scene();
     app_set_scene(app, &state.scene);
-    if (app_model_path(app) && !add_model(app_model_path(app))) return false;
-    return app_shader(app, &state.scene_prog, "scene.vert", "scene.frag", NULL) &&
+    return lab01_build_scene(&state.scene, app_model_path(app)) &&
+           app_shader(app, &state.scene_prog, "scene.vert", "scene.frag", NULL) &&
            app_shader(app, &state.depth_prog, "depth.vert", "depth.frag", NULL) &&
            app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL) &&
            ensure_shadow_map(512 << par_i(app_params(app), "shadow_map_size"));
@@ -232,6 +233,8 @@ static void frame(app_t *app) {
     if (!strcmp(view, "shadow_map")) {
         show_shadow_map(app, (dbg_rect_t){(w - h) / 2, 0, h, h});
     } else if (!strcmp(view, "light_view")) {
+        /* The light's projection is square: show it square, like the map. */
+        glViewport((w - h) / 2, 0, h, h);
         draw_sky();
         mat4 inv;
         glm_mat4_inv(state.light_view, inv);
@@ -259,7 +262,7 @@ static void frame(app_t *app) {
         dbg_line(dbg, c, state.light.type == LIGHT_SPOT ? state.light.position : tip, (vec3){1, 1, 1});
         dbg_flush_lines(dbg, cam->view_proj, false);
     }
-    if (app_is_window(app) && !strcmp(view, "final")) show_shadow_map(app, (dbg_rect_t){w - 210, 10, 200, 200});
+    if (app_show_extras(app) && !strcmp(view, "final")) show_shadow_map(app, (dbg_rect_t){w - 210, 10, 200, 200});
 }
 
 static void cleanup(app_t *app) {

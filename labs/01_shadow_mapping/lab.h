@@ -11,7 +11,11 @@ void lab01_light(const par_set_t *params, light_t *out);
 /* The light camera used for the last frame (from the student's light_matrices). */
 void lab01_light_camera(mat4 view, mat4 proj);
 
+/* Builds the lab's scene into `scene` (set scene->cpu_only for tests that
+ * need no GL context); `model` is an optional glTF path (--model). */
+bool lab01_build_scene(scene_t *scene, const char *model);
+
 /* The world-space box the light's matrices must enclose. */
-mesh_bounds_t lab01_bounds(void);
+mesh_bounds_t lab01_bounds(const scene_t *scene);
 
 #endif

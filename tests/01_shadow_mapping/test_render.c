@@ -57,28 +57,29 @@ Test(render, mask_spot_overview, .timeout = 60) { check_mask("overview", "spot",
 Test(render, mask_spot_low, .timeout = 60) { check_mask("low", "spot", "render__mask_spot_low"); }
 Test(render, mask_spot_top, .timeout = 60) { check_mask("top", "spot", "render__mask_spot_top"); }
 
-static void check_golden(const char *preset, const char *light_type, const char *golden, const char *name) {
+static void check_golden(const char *preset, const char *light_type, const char *name) {
     char type[64];
     snprintf(type, sizeof type, "light_type=%s", light_type);
     const char *sets[] = {type, NULL};
     app_t *app = test_open(&lab_def, W, H, preset, sets);
     img_t img = {0};
     test_render(app, "final", &img);
-    char msg[512];
+    char golden[512], msg[1024];
+    app_reference_name(app, app_find_view(app, "final"), golden, sizeof golden);
     /* A pixel differs when a channel is off by more than 0.1; allow 1% of
      * pixels to differ (rasterisation on another driver, edge pixels). */
     double fraction = oracle_golden(SHADELAB_GOLDEN_DIR, golden, name, &img, 0.1, msg, sizeof msg);
     cr_expect(fraction <= 0.01,
-              "%s light, camera '%s': the final image does not match the reference: %s. See %s_difference.png; "
-              "shadows missing or in the wrong place point at shaders/shadow.glsl",
+              "%s light, camera '%s': the final image does not match the reference: %s. See %s_difference.png, "
+              "and compare the shadow_mask and light_frustum views with the README's pictures",
               light_type, preset, msg, name);
     img_free(&img);
     app_close(app);
 }
 
 Test(render, final_matches_reference_directional, .timeout = 60) {
-    check_golden("overview", "directional", "overview__final", "render__final_matches_reference_directional");
+    check_golden("overview", "directional", "render__final_matches_reference_directional");
 }
 Test(render, final_matches_reference_spot, .timeout = 60) {
-    check_golden("low", "spot", "low__final__spot", "render__final_matches_reference_spot");
+    check_golden("low", "spot", "render__final_matches_reference_spot");
 }

@@ -117,8 +117,10 @@ static void write_mask_report(const char *name, const img_t *truth, const img_t 
             float *pe = img_px(&e, x, y), *pa = img_px(&a, x, y), *pd = img_px(&d, x, y);
             bool bg = t < 0.0f;
             for (int c = 0; c < 3; c++) {
-                pe[c] = bg ? (c == 2 ? 0.5f : 0.15f) : t;
-                pa[c] = bg ? (c == 2 ? 0.5f : 0.15f) : (v > 0.5f ? 1.0f : 0.0f);
+                /* Background in the lab's slate blue, distinct from shadow. */
+                const float slate[3] = {0.16f, 0.18f, 0.26f};
+                pe[c] = bg ? slate[c] : t;
+                pa[c] = bg ? slate[c] : (v > 0.5f ? 1.0f : 0.0f);
                 pd[c] = 0.0f;
             }
             if (bg) continue;

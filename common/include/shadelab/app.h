@@ -116,6 +116,11 @@ int app_find_view(const app_t *app, const char *name); /* -1 if none */
 bool app_set(app_t *app, const char *assignment);      /* "name=value" */
 bool app_set_camera(app_t *app, const char *preset);
 
+/* The name of the reference image for a view under the current camera preset
+ * and parameters: "<preset>__<view>", then "__name=value" for each parameter
+ * that differs from its default. References live in tests/golden/<lab>/. */
+void app_reference_name(const app_t *app, int view, char *out, int size);
+
 /* ---- for labs ---------------------------------------------------------- */
 
 const lab_def_t *app_lab(const app_t *app);
@@ -124,6 +129,9 @@ dbg_t *app_dbg(app_t *app);
 int app_view(const app_t *app);
 const char *app_view_name(const app_t *app);
 bool app_is_window(const app_t *app);
+/* True in a window while the lab's own image is shown (not the reference or
+ * the difference): window-only extras such as insets go in then. */
+bool app_show_extras(const app_t *app);
 void app_size(const app_t *app, int *width, int *height);
 double app_time(const app_t *app);
 /* Optional files from --model / --env (NULL when not given). */

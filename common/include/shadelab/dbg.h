@@ -64,6 +64,10 @@ void dbg_begin(dbg_t *dbg, int target_width, int target_height);
 
 void dbg_draw_texture(dbg_t *dbg, const tex_t *tex, const dbg_tex_view_t *view);
 
+/* |a - b| per pixel (largest channel) times gain through the heat map;
+ * the textures may differ in size (both are stretched over the rect). */
+void dbg_draw_difference(dbg_t *dbg, const tex_t *a, const tex_t *b, float gain, dbg_rect_t rect);
+
 /* Lines: queued in world space and drawn by dbg_flush_lines with a matrix. */
 void dbg_line(dbg_t *dbg, const vec3 a, const vec3 b, const vec3 color);
 /* The 12 edges of the frustum whose clip-space cube maps through inv_view_proj. */

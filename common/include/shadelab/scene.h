@@ -31,9 +31,10 @@ typedef struct scene_object_t {
 typedef struct scene_t {
     scene_object_t objects[SCENE_MAX_OBJECTS];
     int count;
+    bool cpu_only; /* set before adding: keep meshes on the CPU (tests without a GL context) */
 } scene_t;
 
-/* Takes ownership of `mesh` (uploads it); returns the object or NULL. */
+/* Takes ownership of `mesh` (uploads it unless cpu_only); returns the object or NULL. */
 scene_object_t *scene_add(scene_t *scene, const char *name, mesh_cpu_t *mesh, const mat4 model, const vec3 color,
                           bool caster);
 void scene_destroy(scene_t *scene);
