@@ -1,6 +1,6 @@
 add_library(shadelab_common STATIC
-    src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/gl.c src/log.c src/mesh.c src/par.c
-    src/rt.c src/scene.c src/shd.c src/tex.c
+    src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/gl.c src/light.c src/log.c src/mesh.c src/par.c
+    src/rt.c src/scene.c src/shadow.c src/shd.c src/tex.c
     src/image.cpp src/gltf.cpp src/ui.cpp
     ${CMAKE_BINARY_DIR}/generated/gl_loader.c)
 target_include_directories(shadelab_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)

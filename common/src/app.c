@@ -59,7 +59,7 @@ struct app_t {
     tex_t reference, frame_copy;
     char reference_key[512];
     bool reference_found;
-    bool camera_moved; /* orbited away from the preset: references do not apply */
+    bool camera_moved;               /* orbited away from the preset: references do not apply */
     char status[SHD_PATH_MAX + 160]; /* a line shown in the panel (saved screenshot, ...) */
     char asset_path[SHD_PATH_MAX];
     input_t input;
@@ -553,8 +553,6 @@ static int run_bench(app_t *app) {
 
 /* ---- window ------------------------------------------------------------- */
 
-
-
 static void scroll_cb(GLFWwindow *w, double dx, double dy) {
     (void)dx;
     app_t *app = glfwGetWindowUserPointer(w);
@@ -624,8 +622,10 @@ static void draw_reference(app_t *app) {
     }
     if (!load_reference(app)) {
         char text[700];
-        snprintf(text, sizeof text, "no reference image %s.png\n(references exist for the presets at default "
-                                    "parameters, and a few variants)", app->reference_key);
+        snprintf(text, sizeof text,
+                 "no reference image %s.png\n(references exist for the presets at default "
+                 "parameters, and a few variants)",
+                 app->reference_key);
         dbg_text(app->dbg, 20, h - 50, 1.5f, warn, text);
         return;
     }

@@ -20,8 +20,10 @@ void log_msg(log_level_t level, const char *file, int line, const char *fmt, ...
          * is only for whoever debugs the framework: SHADELAB_DEBUG=1. */
         const char *debug = getenv("SHADELAB_DEBUG");
         const char *base = strrchr(file, '/');
-        if (debug && *debug == '1') fprintf(stderr, "shadelab: error: %s [%s:%d]\n", msg, base ? base + 1 : file, line);
-        else fprintf(stderr, "shadelab: error: %s\n", msg);
+        if (debug && *debug == '1')
+            fprintf(stderr, "shadelab: error: %s [%s:%d]\n", msg, base ? base + 1 : file, line);
+        else
+            fprintf(stderr, "shadelab: error: %s\n", msg);
     } else if (level == LOG_WARN) {
         fprintf(stderr, "shadelab: warning: %s\n", msg);
     } else if (!quiet) {

@@ -95,3 +95,47 @@ float rt_intersect(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float
     if (tri) *tri = (int)rh.hit.primID;
     return rh.ray.tfar;
 }
+
+void rt_unproject(const mat4 inv_vp, int x, int y, float depth, int w, int h, vec3 out) {
+    vec4 ndc = {2.0f * ((float)x + 0.5f) / (float)w - 1.0f, 1.0f - 2.0f * ((float)y + 0.5f) / (float)h,
+                2.0f * depth - 1.0f, 1.0f};
+    vec4 p;
+    glm_mat4_mulv((vec4 *)inv_vp, ndc, p);
+    glm_vec3_scale(p, 1.0f / p[3], out);
+}
+
+bool rt_shadow_mask(const mesh_cpu_t *world, const img_t *depth, const mat4 inv_vp, bool directional,
+                    const vec3 dir_or_pos, img_t *out) {
+    rt_scene_t *rt = rt_create(world);
+    if (!rt || !img_alloc(out, depth->width, depth->height, 1)) {
+        rt_destroy(rt);
+        return false;
+    }
+    mesh_bounds_t b = mesh_bounds(world);
+    /* Start the shadow ray a little off the surface: the reconstructed point
+     * carries depth-buffer quantisation, and the ray must not hit the very
+     * triangle it starts on. */
+    float t_min = 2e-3f * glm_vec3_distance(b.min, b.max);
+    for (int y = 0; y < depth->height; y++)
+        for (int x = 0; x < depth->width; x++) {
+            float d = *img_px(depth, x, y);
+            float *o = img_px(out, x, y);
+            if (d >= 1.0f) {
+                *o = -1.0f;
+                continue;
+            }
+            vec3 p, dir;
+            rt_unproject(inv_vp, x, y, d, depth->width, depth->height, p);
+            float t_max = INFINITY;
+            if (directional) {
+                glm_vec3_normalize_to((float *)dir_or_pos, dir);
+            } else {
+                glm_vec3_sub((float *)dir_or_pos, p, dir);
+                t_max = glm_vec3_norm(dir) - t_min;
+                glm_vec3_normalize(dir);
+            }
+            *o = rt_occluded(rt, p, dir, t_min, t_max) ? 0.0f : 1.0f;
+        }
+    rt_destroy(rt);
+    return true;
+}

@@ -88,7 +88,8 @@ static bool map_line(expand_t *e, int file, int line) {
     shd_source_t *s = e->src;
     if (s->line_count == e->map_cap) {
         int cap = e->map_cap ? 2 * e->map_cap : 256;
-        int *f = realloc(s->line_file, sizeof(int) * (size_t)cap), *l = f ? realloc(s->line_no, sizeof(int) * (size_t)cap) : NULL;
+        int *f = realloc(s->line_file, sizeof(int) * (size_t)cap),
+            *l = f ? realloc(s->line_no, sizeof(int) * (size_t)cap) : NULL;
         if (f) s->line_file = f;
         if (l) s->line_no = l;
         if (!f || !l) return false;
@@ -229,7 +230,8 @@ void shd_map_log(const shd_source_t *src, const char *log, char *out, size_t siz
         int file = 0, line = 0;
         int skip = parse_location(log, &file, &line);
         (void)file;
-        if (len > 0 && lines++ >= MAX_LINES) skipped++;
+        if (len > 0 && lines++ >= MAX_LINES)
+            skipped++;
         else if (len > 0 && used + 1 < size) {
             int n;
             if (skip && line >= 1 && line <= src->line_count)

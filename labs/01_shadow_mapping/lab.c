@@ -16,7 +16,7 @@
 
 #include "lab.h"
 #include "shadelab/gl.h"
-#include "shadelab/tex.h"
+#include "shadelab/shadow.h"
 
 static const par_def_t params[] = {
     {"shadow_map_size", PAR_ENUM, .def = 2, .items = {"512", "1024", "2048", "4096"},
@@ -55,18 +55,13 @@ static const cam_preset_t presets[] = {
 static struct {
     scene_t scene;
     shd_t scene_prog, depth_prog, sky_prog;
-    tex_t shadow_map;
-    fbo_t shadow_fbo;
-    int shadow_size;
+    shadow_map_t map;
     light_t light;
-    mat4 light_view, light_proj, light_view_proj;
-    float light_near, light_far;
 } state;
 
 /* ---- scene ------------------------------------------------------------- */
 
-static void add(scene_t *scene, const char *name, mesh_cpu_t *mesh, vec3 pos, float yaw_deg, vec3 color,
-                bool caster) {
+static void add(scene_t *scene, const char *name, mesh_cpu_t *mesh, vec3 pos, float yaw_deg, vec3 color, bool caster) {
     mat4 m;
     glm_translate_make(m, pos);
     glm_rotate_y(m, glm_rad(yaw_deg), m);
@@ -116,54 +111,30 @@ bool lab01_build_scene(scene_t *scene, const char *model) {
 void lab01_light(const par_set_t *p, light_t *l) {
     memset(l, 0, sizeof *l);
     l->type = (light_type_t)par_i(p, "light_type");
-    float az = glm_rad(par_f(p, "light_azimuth")), el = glm_rad(par_f(p, "light_elevation"));
-    glm_vec3_copy((vec3){cosf(el) * sinf(az), sinf(el), cosf(el) * cosf(az)}, l->direction);
+    light_direction(par_f(p, "light_azimuth"), par_f(p, "light_elevation"), l->direction);
     glm_vec3_copy((float *)par_v3(p, "spot_position"), l->position);
     glm_vec3_copy((vec3){0.0f, 0.5f, 0.0f}, l->target);
 }
 
 void lab01_light_camera(mat4 view, mat4 proj) {
-    glm_mat4_copy(state.light_view, view);
-    glm_mat4_copy(state.light_proj, proj);
+    glm_mat4_copy(state.map.view, view);
+    glm_mat4_copy(state.map.proj, proj);
 }
 
 mesh_bounds_t lab01_bounds(const scene_t *scene) { return scene_bounds(scene, false); }
 
 /* ---- passes ------------------------------------------------------------ */
 
-static bool ensure_shadow_map(int size) {
-    if (state.shadow_size == size) return true;
-    fbo_destroy(&state.shadow_fbo);
-    tex_destroy(&state.shadow_map);
-    state.shadow_size = size;
-    return tex_create(&state.shadow_map,
-                      &(tex_desc_t){
-                          .kind = TEX_DEPTH, .width = size, .height = size, .nearest = true, .border_white = true}) &&
-           fbo_create(&state.shadow_fbo, &(fbo_desc_t){.depth = &state.shadow_map});
-}
-
 static void depth_pass(app_t *app) {
     par_set_t *p = app_params(app);
     lab01_light(p, &state.light);
     mesh_bounds_t bounds = lab01_bounds(&state.scene);
-    light_matrices(&state.light, &bounds, state.light_view, state.light_proj);
-    glm_mat4_mul(state.light_proj, state.light_view, state.light_view_proj);
-    /* Near/far of the light's projection, for linearising the depth view. */
-    state.light_near = (state.light_proj[3][2] + 1.0f) / state.light_proj[2][2];
-    state.light_far = (state.light_proj[3][2] - 1.0f) / state.light_proj[2][2];
-    if (state.light.type == LIGHT_SPOT) {
-        state.light_near = state.light_proj[3][2] / (state.light_proj[2][2] - 1.0f);
-        state.light_far = state.light_proj[3][2] / (state.light_proj[2][2] + 1.0f);
-    }
-
+    mat4 view, proj;
+    light_matrices(&state.light, &bounds, view, proj);
+    shadow_map_set_camera(&state.map, view, proj);
     app_pass_begin(app, "shadow depth");
-    ensure_shadow_map(512 << par_i(p, "shadow_map_size"));
-    fbo_bind(&state.shadow_fbo);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    shd_use(&state.depth_prog);
-    shd_set_mat4(&state.depth_prog, "u_view_proj", (float *)state.light_view_proj);
-    scene_draw(&state.scene, &state.depth_prog, true);
+    shadow_map_resize(&state.map, 512 << par_i(p, "shadow_map_size"), 0);
+    shadow_map_render(&state.map, &state.scene, &state.depth_prog);
     app_pass_end(app);
 }
 
@@ -174,20 +145,10 @@ static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 ey
     shd_use(s);
     shd_set_int(s, "u_mode", mode);
     shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
-    shd_set_mat4(s, "u_light_view_proj", (float *)state.light_view_proj);
     shd_set_float(s, "u_bias", par_f(p, "bias"));
     shd_set_float(s, "u_diff_range", 0.02f);
-    shd_set_int(s, "u_light_type", state.light.type);
-    shd_set_vec3(s, "u_light_dir", state.light.direction);
-    shd_set_vec3(s, "u_light_pos", state.light.position);
-    vec3 axis;
-    glm_vec3_sub(state.light.target, state.light.position, axis);
-    glm_vec3_normalize(axis);
-    shd_set_vec3(s, "u_spot_axis", axis);
-    shd_set_float(s, "u_spot_cos", cosf(glm_rad(0.5f * par_f(p, "spot_angle"))));
-    shd_set_vec3(s, "u_eye", eye);
-    tex_bind(&state.shadow_map, 0);
-    shd_set_int(s, "u_shadow_map", 0);
+    light_set_uniforms(&state.light, par_f(p, "spot_angle"), eye, s);
+    shadow_map_bind(&state.map, s, 0);
     scene_draw(&state.scene, s, false);
 }
 
@@ -197,26 +158,16 @@ static void draw_sky(void) {
     mesh_draw_fullscreen();
 }
 
-/* The shadow map drawn as a square (full height, or an inset in a corner). */
-static void show_shadow_map(app_t *app, dbg_rect_t rect) {
-    dbg_draw_texture(app_dbg(app), &state.shadow_map,
-                     &(dbg_tex_view_t){.mode = DBG_TEX_DEPTH,
-                                       .znear = state.light_near,
-                                       .zfar = state.light_far,
-                                       .orthographic = state.light.type == LIGHT_DIRECTIONAL,
-                                       .rect = rect});
-}
-
 /* ---- lab ----------------------------------------------------------------- */
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
     app_set_scene(app, &state.scene);
     return lab01_build_scene(&state.scene, app_model_path(app)) &&
-           app_shader(app, &state.scene_prog, "scene.vert", "scene.frag", NULL) &&
-           app_shader(app, &state.depth_prog, "depth.vert", "depth.frag", NULL) &&
+           app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
+           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL) &&
            app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL) &&
-           ensure_shadow_map(512 << par_i(app_params(app), "shadow_map_size"));
+           shadow_map_resize(&state.map, 512 << par_i(app_params(app), "shadow_map_size"), 0);
 }
 
 static void frame(app_t *app) {
@@ -231,14 +182,14 @@ static void frame(app_t *app) {
 
     app_pass_begin(app, "eye pass");
     if (!strcmp(view, "shadow_map")) {
-        show_shadow_map(app, (dbg_rect_t){(w - h) / 2, 0, h, h});
+        shadow_map_show(&state.map, dbg, (dbg_rect_t){(w - h) / 2, 0, h, h});
     } else if (!strcmp(view, "light_view")) {
         /* The light's projection is square: show it square, like the map. */
         glViewport((w - h) / 2, 0, h, h);
         draw_sky();
         mat4 inv;
-        glm_mat4_inv(state.light_view, inv);
-        draw_scene(app, 1, state.light_view_proj, inv[3]);
+        glm_mat4_inv(state.map.view, inv);
+        draw_scene(app, 1, state.map.view_proj, inv[3]);
     } else {
         int mode = !strcmp(view, "shadow_mask") ? 2 : !strcmp(view, "depth_difference") ? 3 : 0;
         /* Data views get a flat slate background, distinct from black = shadow. */
@@ -254,7 +205,7 @@ static void frame(app_t *app) {
                    "fragment - stored depth");
     if (!strcmp(view, "light_frustum")) {
         mat4 inv;
-        glm_mat4_inv(state.light_view_proj, inv);
+        glm_mat4_inv(state.map.view_proj, inv);
         dbg_frustum(dbg, inv, (vec3){1.0f, 0.85f, 0.2f});
         vec3 c = {0, 0.5f, 0}, tip;
         glm_vec3_scale(state.light.direction, 2.5f, tip);
@@ -262,7 +213,8 @@ static void frame(app_t *app) {
         dbg_line(dbg, c, state.light.type == LIGHT_SPOT ? state.light.position : tip, (vec3){1, 1, 1});
         dbg_flush_lines(dbg, cam->view_proj, false);
     }
-    if (app_show_extras(app) && !strcmp(view, "final")) show_shadow_map(app, (dbg_rect_t){w - 210, 10, 200, 200});
+    if (app_show_extras(app) && !strcmp(view, "final"))
+        shadow_map_show(&state.map, dbg, (dbg_rect_t){w - 210, 10, 200, 200});
 }
 
 static void cleanup(app_t *app) {
@@ -271,8 +223,7 @@ static void cleanup(app_t *app) {
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.depth_prog);
     shd_destroy(&state.sky_prog);
-    fbo_destroy(&state.shadow_fbo);
-    tex_destroy(&state.shadow_map);
+    shadow_map_destroy(&state.map);
 }
 
 LAB_MAIN(.name = "01_shadow_mapping", .title = "Lab 01 - Shadow mapping",

@@ -7,16 +7,13 @@
 
 #include <cglm/cglm.h>
 
+/* light_t (shadelab/light.h):
+ *   type       LIGHT_DIRECTIONAL or LIGHT_SPOT
+ *   direction  DIRECTIONAL: unit vector from the scene towards the light
+ *   position   SPOT: where the light is
+ *   target     SPOT: the point it is aimed at (the spot's axis) */
+#include "shadelab/light.h"
 #include "shadelab/mesh.h"
-
-typedef enum light_type_t { LIGHT_DIRECTIONAL = 0, LIGHT_SPOT = 1 } light_type_t;
-
-typedef struct light_t {
-    light_type_t type;
-    vec3 direction; /* DIRECTIONAL: unit vector from the scene towards the light */
-    vec3 position;  /* SPOT: where the light is */
-    vec3 target;    /* SPOT: the point it is aimed at (the spot's axis) */
-} light_t;
 
 /* The light's camera for the depth pass.
  *

@@ -25,52 +25,12 @@ void test_render(app_t *app, const char *view, img_t *out) {
     cr_assert(app_render(app, v, out), "rendering view %s failed: %s", view, log_last_error());
 }
 
-void oracle_unproject(const app_t *app, int x, int y, float depth, int w, int h, vec3 out) {
-    const app_camera_t *c = app_camera(app);
-    vec4 ndc = {2.0f * ((float)x + 0.5f) / (float)w - 1.0f, 1.0f - 2.0f * ((float)y + 0.5f) / (float)h,
-                2.0f * depth - 1.0f, 1.0f};
-    vec4 p;
-    glm_mat4_mulv((vec4 *)c->inv_view_proj, ndc, p);
-    glm_vec3_scale(p, 1.0f / p[3], out);
-}
-
 bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out) {
     mesh_cpu_t world;
     if (!scene_world_mesh(app_scene(app), false, &world)) return false;
-    rt_scene_t *rt = rt_create(&world);
-    mesh_bounds_t b = mesh_bounds(&world);
+    bool ok = rt_shadow_mask(&world, depth, app_camera(app)->inv_view_proj, light.directional, light.dir_or_pos, out);
     mesh_free(&world);
-    if (!rt || !img_alloc(out, depth->width, depth->height, 1)) {
-        rt_destroy(rt);
-        return false;
-    }
-    float scale = glm_vec3_distance(b.min, b.max);
-    /* Start the shadow ray a little off the surface: the reconstructed point
-     * carries depth-buffer quantisation, and the ray must not hit the very
-     * triangle it starts on. */
-    float t_min = 2e-3f * scale;
-    for (int y = 0; y < depth->height; y++)
-        for (int x = 0; x < depth->width; x++) {
-            float d = *img_px(depth, x, y);
-            float *o = img_px(out, x, y);
-            if (d >= 1.0f) {
-                *o = -1.0f;
-                continue;
-            }
-            vec3 p, dir;
-            oracle_unproject(app, x, y, d, depth->width, depth->height, p);
-            float t_max = INFINITY;
-            if (light.directional) {
-                glm_vec3_normalize_to(light.dir_or_pos, dir);
-            } else {
-                glm_vec3_sub(light.dir_or_pos, p, dir);
-                t_max = glm_vec3_norm(dir) - t_min;
-                glm_vec3_normalize(dir);
-            }
-            *o = rt_occluded(rt, p, dir, t_min, t_max) ? 0.0f : 1.0f;
-        }
-    rt_destroy(rt);
-    return true;
+    return ok;
 }
 
 void oracle_edge_band(const img_t *truth, int r, img_t *band) {

@@ -20,18 +20,14 @@ app_t *test_open(const lab_def_t *lab, int width, int height, const char *camera
 /* Renders a view by name (asserting that it exists and renders). */
 void test_render(app_t *app, const char *view, img_t *out);
 
-/* World-space position of pixel (x, y) (top-left origin) from a window-space
- * depth value and the camera of the last frame. */
-void oracle_unproject(const app_t *app, int x, int y, float depth, int width, int height, vec3 out);
-
 typedef struct oracle_light_t {
     bool directional;
     vec3 dir_or_pos; /* towards the light (directional) or its position */
 } oracle_light_t;
 
 /* Ray-cast shadow mask over the depth buffer of the last frame: 1 = lit,
- * 0 = shadowed, -1 = background (depth 1). Rays go from each visible point
- * to the light against the scene's visible triangles. */
+ * 0 = shadowed, -1 = background (depth 1): rt_shadow_mask() over the
+ * scene's visible triangles. */
 bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out);
 
 /* 1 where a pixel lies within `radius` pixels of a change in `truth` (a

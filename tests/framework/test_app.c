@@ -51,7 +51,9 @@ static const lab_def_t test_lab = {
     .init = init,
     .frame = frame,
     .cleanup = cleanup,
-    .uses_model = true, .uses_env = true, .variant_dir = TESTLAB,
+    .uses_model = true,
+    .uses_env = true,
+    .variant_dir = TESTLAB,
     .lab_dir = TESTLAB,
     .root_dir = SHADELAB_ROOT_DIR,
 };
@@ -275,8 +277,8 @@ Test(render, error_in_included_file_names_that_file) {
     snprintf(common, sizeof common, "%s/common/shaders", SHADELAB_ROOT_DIR);
     shd_t s;
     log_clear_error();
-    cr_expect(!shd_create(&s, &(shd_desc_t){.vs = "fullscreen.vert", .fs = "broken_include.frag",
-                                            .dirs = {TESTLAB "/shaders", common}}));
+    cr_expect(!shd_create(
+        &s, &(shd_desc_t){.vs = "fullscreen.vert", .fs = "broken_include.frag", .dirs = {TESTLAB "/shaders", common}}));
     cr_expect(strstr(s.error, "broken_part.glsl:3:") != NULL, "the error should point at broken_part.glsl:3: %s",
               s.error);
     cr_expect(strstr(s.error, "u_not_declared") != NULL, "%s", s.error);

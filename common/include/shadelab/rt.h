@@ -7,6 +7,7 @@
 
 #include <stdbool.h>
 
+#include "shadelab/img.h"
 #include "shadelab/mesh.h"
 
 #ifdef __cplusplus
@@ -24,6 +25,18 @@ bool rt_occluded(rt_scene_t *scene, const vec3 origin, const vec3 dir, float tne
 
 /* Distance to the first hit (INFINITY when none); *triangle gets its index. */
 float rt_intersect(rt_scene_t *scene, const vec3 origin, const vec3 dir, float tnear, float tfar, int *triangle);
+
+/* World-space position of pixel (x, y) (top-left origin, pixel centre) of a
+ * width x height image with window depth `depth` in [0, 1]. */
+void rt_unproject(const mat4 inv_view_proj, int x, int y, float depth, int width, int height, vec3 out);
+
+/* Ground truth for shadows: for every pixel of a depth buffer (1 channel,
+ * top row first) seen through inv_view_proj, casts a ray from the visible
+ * point to the light against `world`. out: 1 = lit, 0 = shadowed, -1 =
+ * background (depth 1). directional: dir_or_pos is the unit vector towards
+ * the light; else the light's position. */
+bool rt_shadow_mask(const mesh_cpu_t *world, const img_t *depth, const mat4 inv_view_proj, bool directional,
+                    const vec3 dir_or_pos, img_t *out);
 
 #ifdef __cplusplus
 }

@@ -36,9 +36,9 @@ typedef struct shd_source_t {
     char *text;
     int file_count;
     char files[SHD_MAX_FILES][SHD_PATH_MAX];
-    int line_count;      /* lines of text */
-    int *line_file;      /* per line of text: index into files */
-    int *line_no;        /* per line of text: line in that file (1-based) */
+    int line_count; /* lines of text */
+    int *line_file; /* per line of text: index into files */
+    int *line_no;   /* per line of text: line in that file (1-based) */
 } shd_source_t;
 
 /* Resolves `name` along dirs and expands its includes. On failure logs

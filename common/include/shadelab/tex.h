@@ -24,7 +24,7 @@ typedef struct tex_desc_t {
     bool repeat;        /* GL_REPEAT instead of GL_CLAMP_TO_EDGE */
     bool compare;       /* depth only: GL_COMPARE_REF_TO_TEXTURE, for sampler2DShadow */
     bool border_white;  /* clamp to a border of 1.0 (depth maps: outside = far = lit) */
-    const img_t *image;  /* optional initial contents (2D/1D, same size; row 0 = top, i.e. t = 1) */
+    const img_t *image; /* optional initial contents (2D/1D, same size; row 0 = top, i.e. t = 1) */
 } tex_desc_t;
 
 typedef struct tex_t {

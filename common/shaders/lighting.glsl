@@ -1,4 +1,4 @@
-// Lab 01: light model shared by the final view and the light's-camera view.
+// The labs' light model (uniforms set by light_set_uniforms()).
 // Blinn-Phong from one light (directional or spot with a soft cone) plus a
 // hemisphere ambient term, tone-mapped and gamma-encoded for display.
 uniform int u_light_type;     // 0 directional, 1 spot

@@ -1,5 +1,5 @@
 #version 330 core
-// Lab 01: the eye (and light-camera) pass: world position and normal out.
+// World-space position and normal for the lit passes of the labs.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;

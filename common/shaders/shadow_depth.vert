@@ -1,5 +1,5 @@
 #version 330 core
-// Lab 01: the light's depth pass (pass 1). Only depth is written.
+// The depth pass into a shadow map: only depth is written.
 layout(location = 0) in vec3 a_position;
 uniform mat4 u_model;
 uniform mat4 u_view_proj;
