@@ -157,6 +157,9 @@ bool app_parse_args(app_opts_t *o, int argc, char **argv) {
         } else if (!strcmp(name, "--env")) {
             NEED_VALUE();
             o->env = value;
+        } else if (!strcmp(name, "--report")) {
+            NEED_VALUE();
+            o->report = value;
         } else if (!strcmp(name, "--set")) {
             NEED_VALUE();
             if (o->set_count >= (int)(sizeof o->sets / sizeof o->sets[0])) {
@@ -197,6 +200,7 @@ void app_print_help(const lab_def_t *lab) {
            "  --model FILE.gltf   replace the default model\n"
            "  --env FILE.exr      replace the default environment map\n"
            "  --bench N           time N frames and print per-pass median ms\n"
+           "  --report FILE       write the lab's measurements as Markdown (labs that have them)\n"
            "  --list              print parameters, views and camera presets\n"
            "  --quiet             print only errors\n"
            "  --help              this text\n"
@@ -447,6 +451,8 @@ bool app_render(app_t *app, int view, img_t *out) {
     render_frame(app);
     return gl_check("rendering a frame") && (!out || ctx_read_rgba(app->ctx, out));
 }
+
+bool app_read_color(app_t *app, img_t *out) { return ctx_read_rgba(app->ctx, out); }
 
 bool app_read_depth(app_t *app, img_t *out) {
     int w, h;
@@ -753,6 +759,22 @@ static int run_window(app_t *app) {
     return 0;
 }
 
+static int run_report(app_t *app) {
+    if (!app->lab->report) {
+        log_error("--report: lab %s has no measurements to report", app->lab->name);
+        return 2;
+    }
+    FILE *f = fopen(app->opts.report, "w");
+    if (!f) {
+        log_error("--report %s: cannot write the file (%s)", app->opts.report, strerror(errno));
+        return 1;
+    }
+    app->lab->report(app, f);
+    fclose(f);
+    printf("wrote %s\n", app->opts.report);
+    return 0;
+}
+
 int app_main(const lab_def_t *lab, int argc, char **argv) {
     app_opts_t opts;
     if (!app_parse_args(&opts, argc, argv)) return 2;
@@ -772,7 +794,9 @@ int app_main(const lab_def_t *lab, int argc, char **argv) {
     app_t *app = app_open(lab, &opts);
     if (!app) return 1;
     int rc;
-    if (opts.bench)
+    if (opts.report)
+        rc = run_report(app);
+    else if (opts.bench)
         rc = run_bench(app);
     else if (app_is_window(app))
         rc = run_window(app);

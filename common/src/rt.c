@@ -11,6 +11,7 @@
 struct rt_scene_t {
     RTCDevice device;
     RTCScene scene;
+    float diagonal; /* of the bounds: sets the shadow rays' start offset */
 };
 
 static void on_error(void *user, enum RTCError code, const char *str) {
@@ -48,6 +49,8 @@ rt_scene_t *rt_create(const mesh_cpu_t *m) {
     rtcCommitGeometry(g);
     rtcAttachGeometry(s->scene, g);
     rtcReleaseGeometry(g);
+    mesh_bounds_t b = mesh_bounds(m);
+    s->diagonal = glm_vec3_distance(b.min, b.max);
     rtcSetSceneBuildQuality(s->scene, RTC_BUILD_QUALITY_HIGH);
     rtcCommitScene(s->scene);
     return s;
@@ -104,18 +107,13 @@ void rt_unproject(const mat4 inv_vp, int x, int y, float depth, int w, int h, ve
     glm_vec3_scale(p, 1.0f / p[3], out);
 }
 
-bool rt_shadow_mask(const mesh_cpu_t *world, const img_t *depth, const mat4 inv_vp, bool directional,
-                    const vec3 dir_or_pos, img_t *out) {
-    rt_scene_t *rt = rt_create(world);
-    if (!rt || !img_alloc(out, depth->width, depth->height, 1)) {
-        rt_destroy(rt);
-        return false;
-    }
-    mesh_bounds_t b = mesh_bounds(world);
+bool rt_shadow_mask(rt_scene_t *rt, const img_t *depth, const mat4 inv_vp, bool directional, const vec3 dir_or_pos,
+                    img_t *out) {
+    if (!img_alloc(out, depth->width, depth->height, 1)) return false;
     /* Start the shadow ray a little off the surface: the reconstructed point
      * carries depth-buffer quantisation, and the ray must not hit the very
      * triangle it starts on. */
-    float t_min = 2e-3f * glm_vec3_distance(b.min, b.max);
+    float t_min = 2e-3f * rt->diagonal;
     for (int y = 0; y < depth->height; y++)
         for (int x = 0; x < depth->width; x++) {
             float d = *img_px(depth, x, y);
@@ -136,6 +134,5 @@ bool rt_shadow_mask(const mesh_cpu_t *world, const img_t *depth, const mat4 inv_
             }
             *o = rt_occluded(rt, p, dir, t_min, t_max) ? 0.0f : 1.0f;
         }
-    rt_destroy(rt);
     return true;
 }

@@ -7,6 +7,7 @@
 
 #include "lab.h"
 #include "oracle.h"
+#include "probe.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/mesh.h"
@@ -14,31 +15,14 @@
 
 extern const lab_def_t lab_def;
 
-#define N_POINTS 16
+/* The probe plus a 2x1 shadow map: left half stores map[0], right half map[1]. */
+typedef struct shadow_probe_t {
+    probe_t probe;
+    tex_t map;
+} shadow_probe_t;
 
-typedef struct probe_t {
-    app_t *app;
-    shd_t prog;
-    tex_t target, map;
-    fbo_t fbo;
-} probe_t;
-
-/* A 16x1 RGBA32F target and the probe program, built from the lab's own
- * shader search path so the student's shadow.glsl is the one included. */
-static void probe_open(probe_t *p, const float *map_left_right) {
-    memset(p, 0, sizeof *p);
-    p->app = test_open(&lab_def, 64, 64, NULL, NULL);
-    char variant[512], lab[512], common[512];
-    snprintf(variant, sizeof variant, "%s/shaders", lab_def.variant_dir);
-    snprintf(lab, sizeof lab, "%s/shaders", lab_def.lab_dir);
-    snprintf(common, sizeof common, "%s/common/shaders", lab_def.root_dir);
-    shd_desc_t d = {
-        .vs = "fullscreen.vert", .fs = "probe_shadow.frag", .dirs = {SHADELAB_TESTS_SHADER_DIR, variant, lab, common}};
-    cr_assert(shd_create(&p->prog, &d), "shaders/shadow.glsl does not compile with the lab:\n%s", p->prog.error);
-    cr_assert(
-        tex_create(&p->target, &(tex_desc_t){.width = N_POINTS, .height = 1, .format = GL_RGBA32F, .nearest = true}));
-    cr_assert(fbo_create(&p->fbo, &(fbo_desc_t){.color = &p->target}));
-    /* A 2x1 shadow map: left half stores map[0], right half map[1]. */
+static void probe_open_map(shadow_probe_t *p, const float *map_left_right) {
+    probe_open(&p->probe, &lab_def, "probe_shadow.frag");
     img_t img = {0};
     img_alloc(&img, 2, 1, 1);
     img.data[0] = map_left_right[0];
@@ -48,28 +32,21 @@ static void probe_open(probe_t *p, const float *map_left_right) {
     img_free(&img);
 }
 
-static void probe_run(probe_t *p, const mat4 light_view_proj, float bias, const vec3 *points, int n, vec4 *out) {
-    fbo_bind(&p->fbo);
-    glDisable(GL_DEPTH_TEST);
-    shd_use(&p->prog);
-    shd_set_mat4(&p->prog, "u_light_view_proj", (const float *)light_view_proj);
-    shd_set_float(&p->prog, "u_bias", bias);
+static void run_points(shadow_probe_t *p, const mat4 light_view_proj, float bias, const vec3 *points, int n,
+                       vec4 *out) {
+    const shd_t *s = &p->probe.prog;
+    probe_use(&p->probe);
+    shd_set_mat4(s, "u_light_view_proj", (const float *)light_view_proj);
+    shd_set_float(s, "u_bias", bias);
     tex_bind(&p->map, 0);
-    shd_set_int(&p->prog, "u_shadow_map", 0);
-    glUniform3fv(glGetUniformLocation(p->prog.id, "u_points"), n, (const float *)points);
-    mesh_draw_fullscreen();
-    img_t img = {0};
-    cr_assert(tex_read(&p->target, 0, &img));
-    for (int i = 0; i < n; i++) memcpy(out[i], img_px(&img, i, 0), sizeof(vec4));
-    img_free(&img);
+    shd_set_int(s, "u_shadow_map", 0);
+    glUniform3fv(glGetUniformLocation(s->id, "u_points"), n, (const float *)points);
+    probe_run(&p->probe, n, out);
 }
 
-static void probe_close(probe_t *p) {
-    shd_destroy(&p->prog);
-    fbo_destroy(&p->fbo);
-    tex_destroy(&p->target);
+static void probe_close_map(shadow_probe_t *p) {
     tex_destroy(&p->map);
-    app_close(p->app);
+    probe_close(&p->probe);
 }
 
 /* Expected shadow coordinate from the definition: B * M * p, divided by w. */
@@ -80,11 +57,11 @@ static void expected_coord(const mat4 m, const vec3 p, vec3 out) {
 }
 
 static void check_coords(const mat4 m, const char *what) {
-    probe_t p;
-    probe_open(&p, (float[2]){1.0f, 1.0f});
+    shadow_probe_t p;
+    probe_open_map(&p, (float[2]){1.0f, 1.0f});
     vec3 pts[8] = {{0, 0, 0}, {1, 0.5f, -1}, {-2, 1, 0.5f}, {0.5f, -0.5f, 2}, {2.5f, 1.5f, -2}, {-1, 2, -1}};
     vec4 got[8];
-    probe_run(&p, m, 0.0f, pts, 6, got);
+    run_points(&p, m, 0.0f, pts, 6, got);
     for (int i = 0; i < 6; i++) {
         vec3 want;
         expected_coord(m, pts[i], want);
@@ -94,7 +71,7 @@ static void check_coords(const mat4 m, const char *what) {
                   "transform by u_light_view_proj, divide by w, then map [-1,1] to [0,1]",
                   what, pts[i][0], pts[i][1], pts[i][2], got[i][0], got[i][1], got[i][2], want[0], want[1], want[2]);
     }
-    probe_close(&p);
+    probe_close_map(&p);
 }
 
 Test(shadow_test, coords_orthographic, .timeout = 30) {
@@ -117,8 +94,8 @@ Test(shadow_test, depth_comparison, .timeout = 30) {
     /* Identity matrix: a point's coordinate is simply p * 0.5 + 0.5, so the
      * points below choose the map texel and the depth directly. The map
      * stores 0.3 on the left half and 1.0 on the right. */
-    probe_t p;
-    probe_open(&p, (float[2]){0.3f, 1.0f});
+    shadow_probe_t p;
+    probe_open_map(&p, (float[2]){0.3f, 1.0f});
     mat4 id = GLM_MAT4_IDENTITY_INIT;
     /* z = 2 d - 1 gives depth d. */
     vec3 pts[] = {
@@ -135,11 +112,11 @@ Test(shadow_test, depth_comparison, .timeout = 30) {
         "behind the stored depth", "in front of the stored depth", "in front of the stored depth", "within the bias",
         "beyond the bias",         "outside the map (s < 0)",      "outside the map (t > 1)"};
     vec4 got[8];
-    probe_run(&p, id, 0.01f, pts, 7, got);
+    run_points(&p, id, 0.01f, pts, 7, got);
     for (int i = 0; i < 7; i++)
         cr_expect(fabsf(got[i][3] - want[i]) < 1e-3f,
                   "shadow_lit() = %.2f for a point %s, expected %.0f — compare the point's depth with the stored "
                   "depth plus u_bias, and count points outside the map as lit",
                   got[i][3], why[i], want[i]);
-    probe_close(&p);
+    probe_close_map(&p);
 }

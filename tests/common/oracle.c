@@ -28,8 +28,10 @@ void test_render(app_t *app, const char *view, img_t *out) {
 bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out) {
     mesh_cpu_t world;
     if (!scene_world_mesh(app_scene(app), false, &world)) return false;
-    bool ok = rt_shadow_mask(&world, depth, app_camera(app)->inv_view_proj, light.directional, light.dir_or_pos, out);
+    rt_scene_t *rt = rt_create(&world);
     mesh_free(&world);
+    bool ok = rt && rt_shadow_mask(rt, depth, app_camera(app)->inv_view_proj, light.directional, light.dir_or_pos, out);
+    rt_destroy(rt);
     return ok;
 }
 

@@ -11,6 +11,8 @@
 #define SHADELAB_APP_H
 
 #include <stdbool.h>
+#include <stdio.h>
+#include <stdio.h>
 
 #include <cglm/cglm.h>
 
@@ -42,6 +44,7 @@ typedef struct lab_def_t {
     void (*frame)(app_t *app); /* render app_view(app) into the target */
     void (*cleanup)(app_t *app);
     void (*ui)(app_t *app);    /* optional lines in the panel (window mode) */
+    void (*report)(app_t *app, FILE *out); /* optional: --report FILE writes Markdown measurements */
     bool uses_model, uses_env; /* whether --model / --env mean anything to this lab */
     /* Filled in by LAB_MAIN from the build: where this variant's files live. */
     const char *variant_dir, *lab_dir, *root_dir;
@@ -90,6 +93,7 @@ typedef struct app_opts_t {
     bool quiet;  /* --quiet: only errors */
     bool hidden; /* --hidden: invisible window (tests under Xvfb) */
     int frames;  /* --frames N: window mode quits after N frames (tests) */
+    const char *report; /* --report FILE: the lab's measurements as Markdown */
 } app_opts_t;
 
 /* Parses argv into opts. Returns false with a message for an unknown option
@@ -108,6 +112,8 @@ void app_close(app_t *app);
 
 /* Renders one frame of view `view` and reads it back (RGBA). */
 bool app_render(app_t *app, int view, img_t *out);
+/* The target's colour as it is now (RGBA, top row first). */
+bool app_read_color(app_t *app, img_t *out);
 /* After app_render: the target's depth buffer as 1-channel [0,1] window depth,
  * top row first. */
 bool app_read_depth(app_t *app, img_t *out);

@@ -32,10 +32,10 @@ void rt_unproject(const mat4 inv_view_proj, int x, int y, float depth, int width
 
 /* Ground truth for shadows: for every pixel of a depth buffer (1 channel,
  * top row first) seen through inv_view_proj, casts a ray from the visible
- * point to the light against `world`. out: 1 = lit, 0 = shadowed, -1 =
- * background (depth 1). directional: dir_or_pos is the unit vector towards
- * the light; else the light's position. */
-bool rt_shadow_mask(const mesh_cpu_t *world, const img_t *depth, const mat4 inv_view_proj, bool directional,
+ * point to the light. out: 1 = lit, 0 = shadowed, -1 = background (depth 1).
+ * directional: dir_or_pos is the unit vector towards the light; else the
+ * light's position. */
+bool rt_shadow_mask(rt_scene_t *scene, const img_t *depth, const mat4 inv_view_proj, bool directional,
                     const vec3 dir_or_pos, img_t *out);
 
 #ifdef __cplusplus
