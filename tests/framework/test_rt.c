@@ -66,14 +66,16 @@ Test(rt, shadow_mask_of_a_box_over_the_ground) {
     img_alloc(&depth, 16, 16, 1);
     for (int i = 0; i < 256; i++) depth.data[i] = 9.0f / 19.0f;
     depth.data[0] = 1.0f; /* a background pixel */
-    cr_assert(rt_shadow_mask(&world, &depth, inv, true, (vec3){0, 1, 0}, &mask));
+    rt_scene_t *rt = rt_create(&world);
+    cr_assert(rt);
+    cr_assert(rt_shadow_mask(rt, &depth, inv, true, (vec3){0, 1, 0}, &mask));
     cr_expect_float_eq(*img_px(&mask, 0, 0), -1.0f, 0.0f, "depth 1 is background");
     cr_expect_float_eq(*img_px(&mask, 8, 8), 0.0f, 0.0f, "under the box: shadow");
     cr_expect_float_eq(*img_px(&mask, 7, 7), 0.0f, 0.0f, "under the box: shadow");
     cr_expect_float_eq(*img_px(&mask, 1, 8), 1.0f, 0.0f, "beside the box: lit");
     cr_expect_float_eq(*img_px(&mask, 14, 3), 1.0f, 0.0f, "beside the box: lit");
     /* A point light beside the box: the shadow moves away from it. */
-    cr_assert(rt_shadow_mask(&world, &depth, inv, false, (vec3){-2, 4, 0}, &mask));
+    cr_assert(rt_shadow_mask(rt, &depth, inv, false, (vec3){-2, 4, 0}, &mask));
     int shadowed_right = 0, shadowed_left = 0;
     for (int y = 0; y < 16; y++)
         for (int x = 0; x < 16; x++) {
@@ -84,6 +86,7 @@ Test(rt, shadow_mask_of_a_box_over_the_ground) {
                 shadowed_left++;
         }
     cr_expect(shadowed_right > shadowed_left, "a light on the -x side throws the shadow towards +x");
+    rt_destroy(rt);
     img_free(&depth);
     img_free(&mask);
     mesh_free(&world);
