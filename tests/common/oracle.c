@@ -35,6 +35,46 @@ bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t lig
     return ok;
 }
 
+bool oracle_facing_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out) {
+    mesh_cpu_t world;
+    if (!scene_world_mesh(app_scene(app), false, &world)) return false;
+    rt_scene_t *rt = rt_create(&world);
+    if (!rt || !img_alloc(out, depth->width, depth->height, 1)) {
+        rt_destroy(rt);
+        mesh_free(&world);
+        return false;
+    }
+    const app_camera_t *cam = app_camera(app);
+    for (int y = 0; y < depth->height; y++)
+        for (int x = 0; x < depth->width; x++) {
+            float *o = img_px(out, x, y);
+            *o = -1.0f;
+            if (*img_px(depth, x, y) >= 1.0f) continue;
+            vec3 p, dir, to_light;
+            rt_unproject(cam->inv_view_proj, x, y, *img_px(depth, x, y), depth->width, depth->height, p);
+            glm_vec3_sub(p, (float *)cam->eye, dir);
+            glm_vec3_normalize(dir);
+            int tri = -1;
+            float t = rt_intersect(rt, cam->eye, dir, 0.0f, INFINITY, &tri);
+            if (!isfinite(t) || tri < 0) continue;
+            const uint32_t *idx = world.indices + 3 * tri;
+            vec3 e1, e2, n, hit;
+            glm_vec3_sub(world.positions[idx[1]], world.positions[idx[0]], e1);
+            glm_vec3_sub(world.positions[idx[2]], world.positions[idx[0]], e2);
+            glm_vec3_cross(e1, e2, n);
+            glm_vec3_scale(dir, t, hit);
+            glm_vec3_add(hit, (float *)cam->eye, hit);
+            if (light.directional)
+                glm_vec3_copy(light.dir_or_pos, to_light);
+            else
+                glm_vec3_sub(light.dir_or_pos, hit, to_light);
+            *o = glm_vec3_dot(n, to_light) > 0.0f ? 1.0f : 0.0f;
+        }
+    rt_destroy(rt);
+    mesh_free(&world);
+    return true;
+}
+
 void oracle_edge_band(const img_t *truth, int r, img_t *band) {
     img_alloc(band, truth->width, truth->height, 1);
     for (int y = 0; y < truth->height; y++)

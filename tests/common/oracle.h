@@ -30,6 +30,12 @@ typedef struct oracle_light_t {
  * scene's visible triangles. */
 bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out);
 
+/* 1 where the visible surface faces the light (its triangle's geometric
+ * normal has a positive dot product with the direction to the light), 0
+ * where it faces away, -1 for background. From rays cast through each
+ * pixel's centre, independent of the lab's normals. */
+bool oracle_facing_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out);
+
 /* 1 where a pixel lies within `radius` pixels of a change in `truth` (a
  * true shadow edge or a silhouette against the background), else 0. */
 void oracle_edge_band(const img_t *truth, int radius, img_t *band);
