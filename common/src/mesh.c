@@ -261,6 +261,15 @@ void mesh_transform(mesh_cpu_t *m, const mat4 model) {
     }
 }
 
+void mesh_flip(mesh_cpu_t *m) {
+    for (int t = 0; t + 2 < m->index_count; t += 3) {
+        uint32_t k = m->indices[t + 1];
+        m->indices[t + 1] = m->indices[t + 2];
+        m->indices[t + 2] = k;
+    }
+    for (int i = 0; i < m->vertex_count; i++) glm_vec3_negate(m->normals[i]);
+}
+
 bool mesh_append(mesh_cpu_t *dst, const mesh_cpu_t *src) {
     int nv = dst->vertex_count + src->vertex_count, ni = dst->index_count + src->index_count;
     vec3 *p = realloc(dst->positions, sizeof(vec3) * (size_t)nv);

@@ -156,3 +156,19 @@ Test(mesh, bad_alloc_is_refused) {
     cr_expect(!mesh_alloc(&m, 3, 4));
     mesh_free(&m); /* zeroed: a no-op */
 }
+
+Test(mesh, flip_turns_a_box_into_a_room) {
+    mesh_cpu_t m;
+    cr_assert(mesh_box(&m, &(mesh_box_desc_t){.size = {2, 2, 2}}));
+    mesh_flip(&m);
+    check_winding(&m, "flipped box", false);
+    for (int t = 0; t < m.index_count; t += 3) {
+        vec3 e1, e2, n, centroid = {0};
+        glm_vec3_sub(m.positions[m.indices[t + 1]], m.positions[m.indices[t]], e1);
+        glm_vec3_sub(m.positions[m.indices[t + 2]], m.positions[m.indices[t]], e2);
+        glm_vec3_cross(e1, e2, n);
+        for (int k = 0; k < 3; k++) glm_vec3_add(centroid, m.positions[m.indices[t + k]], centroid);
+        cr_assert(glm_vec3_dot(n, centroid) < 0.0f, "a room's faces point inwards");
+    }
+    mesh_free(&m);
+}

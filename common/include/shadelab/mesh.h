@@ -91,6 +91,10 @@ void mesh_free(mesh_cpu_t *mesh); /* safe on a zeroed mesh */
 /* Applies a model matrix to positions and (by the inverse transpose) normals. */
 void mesh_transform(mesh_cpu_t *mesh, const mat4 model);
 
+/* Turns the mesh inside out: reverses every triangle's winding and negates
+ * the normals (a box becomes a room seen from inside). */
+void mesh_flip(mesh_cpu_t *mesh);
+
 /* Appends src to dst (dst may be empty). */
 bool mesh_append(mesh_cpu_t *dst, const mesh_cpu_t *src);
 

@@ -1,0 +1,147 @@
+/* Lab 03 — graded tests of the cube-face matrices (student.c) against a CPU
+ * implementation of GL's cube-map face selection and (s, t) rules (OpenGL
+ * 4.5 core, §8.13, table 8.19), not against the solution; and of
+ * stored_distance() (shaders/cube_shadow.glsl). */
+#include <math.h>
+#include <stdio.h>
+
+#include <criterion/criterion.h>
+
+#include "lab.h"
+#include "probe.h"
+#include "shadelab/gl.h"
+
+extern const lab_def_t lab_def;
+
+static const char *names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+
+/* GL's rule: the face of the major axis, and (s, t) in [0, 1] on it. */
+static int gl_face(const vec3 r, float *s, float *t) {
+    float ax = fabsf(r[0]), ay = fabsf(r[1]), az = fabsf(r[2]), sc, tc, ma;
+    int face;
+    if (ax >= ay && ax >= az) {
+        face = r[0] > 0 ? 0 : 1;
+        sc = r[0] > 0 ? -r[2] : r[2];
+        tc = -r[1];
+        ma = ax;
+    } else if (ay >= az) {
+        face = r[1] > 0 ? 2 : 3;
+        sc = r[0];
+        tc = r[1] > 0 ? r[2] : -r[2];
+        ma = ay;
+    } else {
+        face = r[2] > 0 ? 4 : 5;
+        sc = r[2] > 0 ? r[0] : -r[0];
+        tc = -r[1];
+        ma = az;
+    }
+    *s = (sc / ma + 1.0f) * 0.5f;
+    *t = (tc / ma + 1.0f) * 0.5f;
+    return face;
+}
+
+/* Where the face's rendering puts direction r: NDC (x, y) -> (s, t) with
+ * t = 0 at the bottom row, the first row of the face's texture. */
+static bool rendered_st(int face, const vec3 r, float *s, float *t, float *depth) {
+    const vec3 light = {0.3f, 2.0f, 0.4f};
+    mat4 view, proj, vp;
+    cube_face_view(face, light, view);
+    cube_face_proj(0.05f, 20.0f, proj);
+    glm_mat4_mul(proj, view, vp);
+    vec4 c;
+    glm_mat4_mulv(vp, (vec4){light[0] + r[0], light[1] + r[1], light[2] + r[2], 1.0f}, c);
+    if (c[3] <= 0.0f) return false;
+    *s = (c[0] / c[3] + 1.0f) * 0.5f;
+    *t = (c[1] / c[3] + 1.0f) * 0.5f;
+    *depth = c[2] / c[3];
+    return true;
+}
+
+static void check_direction(int face, const vec3 r, const char *what) {
+    float s_gl, t_gl, s, t, depth;
+    int f = gl_face(r, &s_gl, &t_gl);
+    cr_assert_eq(f, face, "test setup: %s belongs to face %s", what, names[f]);
+    cr_assert(rendered_st(face, r, &s, &t, &depth),
+              "face %s: direction %s (%.2f, %.2f, %.2f) is behind the face's camera — does the view look along "
+              "the face's axis?",
+              names[face], what, r[0], r[1], r[2]);
+    cr_expect(fabsf(s - s_gl) < 1e-3f && fabsf(t - t_gl) < 1e-3f,
+              "face %s: direction %s (%.2f, %.2f, %.2f) is rendered at (s, t) = (%.3f, %.3f) of the face, but GL's "
+              "cube-map sampling looks for it at (%.3f, %.3f) — %s",
+              names[face], what, r[0], r[1], r[2], s, t, s_gl, t_gl,
+              fabsf(s - s_gl) > 1e-3f && fabsf(t - t_gl) > 1e-3f ? "both axes differ: check the up vector"
+              : fabsf(s - s_gl) > 1e-3f                          ? "s is mirrored: check the up vector"
+                                                                 : "t is flipped: check the up vector");
+    cr_expect(depth > -1.0f && depth < 1.0f, "face %s: a point at distance %.2f falls outside near..far", names[face],
+              glm_vec3_norm((float *)r));
+}
+
+static void check_face(int face) {
+    /* The axis, the four corners (ma = 1, the other two ±1 × 0.999), and a
+     * few points in between. */
+    vec3 axis = {0}, r;
+    axis[face / 2] = face % 2 ? -1.0f : 1.0f;
+    int a = (face / 2 + 1) % 3, b = (face / 2 + 2) % 3;
+    check_direction(face, axis, "the axis");
+    const float corner = 0.999f;
+    for (int i = 0; i < 4; i++) {
+        glm_vec3_copy(axis, r);
+        r[a] = i & 1 ? corner : -corner;
+        r[b] = i & 2 ? corner : -corner;
+        char what[32];
+        snprintf(what, sizeof what, "corner %d", i);
+        check_direction(face, r, what);
+    }
+    const float mids[3][2] = {{0.5f, -0.2f}, {-0.7f, 0.3f}, {0.1f, 0.8f}};
+    for (int i = 0; i < 3; i++) {
+        glm_vec3_scale(axis, 2.0f, r);
+        r[a] = 2.0f * mids[i][0];
+        r[b] = 2.0f * mids[i][1];
+        check_direction(face, r, "inside");
+    }
+}
+
+Test(faces, positive_x) { check_face(0); }
+Test(faces, negative_x) { check_face(1); }
+Test(faces, positive_y) { check_face(2); }
+Test(faces, negative_y) { check_face(3); }
+Test(faces, positive_z) { check_face(4); }
+Test(faces, negative_z) { check_face(5); }
+
+Test(faces, projection_covers_one_face) {
+    mat4 proj, want;
+    cube_face_proj(0.1f, 30.0f, proj);
+    glm_perspective(glm_rad(90.0f), 1.0f, 0.1f, 30.0f, want);
+    /* A 90° square frustum: a point at 45° off the axis lands on the edge. */
+    vec4 c;
+    glm_mat4_mulv(proj, (vec4){1.0f, 1.0f, -1.0f, 1.0f}, c);
+    cr_expect(fabsf(c[0] / c[3] - 1.0f) < 1e-4f && fabsf(c[1] / c[3] - 1.0f) < 1e-4f,
+              "a direction 45° off the axis must land on the face's corner, got NDC (%.3f, %.3f): use a 90° "
+              "field of view and aspect 1",
+              c[0] / c[3], c[1] / c[3]);
+    glm_mat4_mulv(proj, (vec4){0.0f, 0.0f, -0.1f, 1.0f}, c);
+    cr_expect(fabsf(c[2] / c[3] + 1.0f) < 1e-3f, "the near plane must be at znear");
+    glm_mat4_mulv(proj, (vec4){0.0f, 0.0f, -30.0f, 1.0f}, c);
+    cr_expect(fabsf(c[2] / c[3] - 1.0f) < 1e-3f, "the far plane must be at zfar");
+}
+
+Test(distance, stored_distance_is_normalised, .timeout = 30) {
+    probe_t p;
+    probe_open(&p, &lab_def, "probe_distance.frag");
+    probe_use(&p);
+    const vec3 light = {1.0f, 2.0f, -0.5f};
+    const float far = 16.0f;
+    shd_set_vec3(&p.prog, "u_light_pos", light);
+    shd_set_float(&p.prog, "u_far", far);
+    vec3 pts[4] = {{1, 2, -0.5f}, {4, 2, -0.5f}, {1, -6, -0.5f}, {-2, 5, 2.5f}};
+    glUniform3fv(glGetUniformLocation(p.prog.id, "u_points"), 4, (const float *)pts);
+    vec4 out[4];
+    probe_run(&p, 4, out);
+    for (int i = 0; i < 4; i++) {
+        float want = glm_vec3_distance(pts[i], (float *)light) / far;
+        cr_expect(fabsf(out[i][0] - want) < 1e-5f,
+                  "stored_distance(%.1f, %.1f, %.1f) = %g, expected |p - light| / far = %g", pts[i][0], pts[i][1],
+                  pts[i][2], out[i][0], want);
+    }
+    probe_close(&p);
+}

@@ -1,0 +1,59 @@
+/* Lab 03 — graded render tests: the shadow mask against the ray-cast truth
+ * for a point light, looking at each of the six directions, for the default
+ * light and one close to a wall. */
+#include <stdio.h>
+
+#include <criterion/criterion.h>
+
+#include "lab.h"
+#include "oracle.h"
+
+extern const lab_def_t lab_def;
+
+#define W        400
+#define H        300
+#define BAND     3
+#define REQUIRED 0.99
+
+static void check_mask(const char *preset, const char *light, const char *name) {
+    char pos[96];
+    snprintf(pos, sizeof pos, "light_position=%s", light);
+    const char *sets[] = {pos, NULL};
+    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
+    test_render(app, "shadow_mask", &mask);
+    cr_assert(app_read_depth(app, &depth));
+    oracle_light_t ol = {.directional = false};
+    lab03_light_position(app, ol.dir_or_pos);
+    cr_assert(oracle_shadow_mask(app, &depth, ol, &truth));
+    oracle_edge_band(&truth, BAND, &band);
+    mask_stats_t s = oracle_compare_mask(&truth, &band, &mask, REQUIRED, name);
+    cr_expect(s.compared > W * H / 2, "too few pixels to compare (%d)", s.compared);
+    cr_expect(s.agreement >= REQUIRED,
+              "light at (%s), camera '%s': the shadow mask agrees with the ray-cast truth on %.2f%% of %d pixels "
+              "(need %.0f%%): %d wrongly shadowed, %d wrongly lit. See %s_difference.png. The faces looked at "
+              "here are the ones to check in the cube_faces and face_id views",
+              light, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
+              name);
+    img_free(&mask);
+    img_free(&depth);
+    img_free(&truth);
+    img_free(&band);
+    app_close(app);
+}
+
+#define CENTRE "0.3,2,0.4"
+#define WALL   "3.3,2.6,-3.1"
+#define MASK_TEST(preset, where, light)                                                                                \
+    Test(render, preset##_##where, .timeout = 60) { check_mask(#preset, light, "render__" #preset "_" #where); }
+
+MASK_TEST(look_px, centre, CENTRE)
+MASK_TEST(look_nx, centre, CENTRE)
+MASK_TEST(look_py, centre, CENTRE)
+MASK_TEST(look_ny, centre, CENTRE)
+MASK_TEST(look_pz, centre, CENTRE)
+MASK_TEST(look_nz, centre, CENTRE)
+MASK_TEST(overview, wall, WALL)
+MASK_TEST(look_nx, wall, WALL)
+MASK_TEST(look_pz, wall, WALL)
+MASK_TEST(look_ny, wall, WALL)
