@@ -64,6 +64,7 @@ struct app_t {
     char asset_path[SHD_PATH_MAX];
     input_t input;
     int screenshot_count;
+    char out_dir[SHD_PATH_MAX];
 };
 
 static double now_seconds(void) {
@@ -485,6 +486,32 @@ static bool make_dirs(const char *path) {
         return false;
     }
     return true;
+}
+
+static int compare_double(const void *a, const void *b);
+
+const char *app_out_dir(app_t *app) {
+    if (!app->out_dir[0]) {
+        snprintf(app->out_dir, sizeof app->out_dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
+        if (!app->out_dir[0]) snprintf(app->out_dir, sizeof app->out_dir, "out/%s", app->lab->name);
+        make_dirs(app->out_dir);
+    }
+    return app->out_dir;
+}
+
+double app_time_view(app_t *app, int view, int frames) {
+    double samples[256];
+    if (frames > 256) frames = 256;
+    app_render(app, view, NULL); /* warm-up */
+    for (int i = 0; i < frames; i++) {
+        glFinish();
+        double t0 = now_seconds();
+        app_render(app, view, NULL);
+        glFinish();
+        samples[i] = (now_seconds() - t0) * 1000.0;
+    }
+    qsort(samples, (size_t)frames, sizeof(double), compare_double);
+    return samples[frames / 2];
 }
 
 static int run_headless(app_t *app) {

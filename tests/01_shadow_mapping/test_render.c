@@ -21,16 +21,11 @@ static void check_mask(const char *preset, const char *light_type, const char *n
     snprintf(type, sizeof type, "light_type=%s", light_type);
     const char *sets[] = {type, NULL};
     app_t *app = test_open(&lab_def, W, H, preset, sets);
-    img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
-    test_render(app, "shadow_mask", &mask);
-    cr_assert(app_read_depth(app, &depth));
     light_t light;
     lab01_light(app_params(app), &light);
     oracle_light_t ol = {.directional = light.type == LIGHT_DIRECTIONAL};
     glm_vec3_copy(ol.directional ? light.direction : light.position, ol.dir_or_pos);
-    cr_assert(oracle_shadow_mask(app, &depth, ol, &truth), "the ray-cast ground truth could not be computed");
-    oracle_edge_band(&truth, BAND, &band);
-    mask_stats_t s = oracle_compare_mask(&truth, &band, &mask, REQUIRED, name);
+    mask_stats_t s = oracle_check_mask(app, ol, BAND, REQUIRED, name);
     cr_expect(s.compared > W * H / 4, "too few scene pixels to compare (%d): is the scene drawn?", s.compared);
     cr_expect(s.agreement >= REQUIRED,
               "%s light, camera '%s': the shadow mask agrees with the ray-cast truth on %.2f%% of %d pixels "
@@ -39,10 +34,6 @@ static void check_mask(const char *preset, const char *light_type, const char *n
               "shadow_lit() in shaders/shadow.glsl, and that light_matrices() covers the scene",
               light_type, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
               name);
-    img_free(&mask);
-    img_free(&depth);
-    img_free(&truth);
-    img_free(&band);
     app_close(app);
 }
 

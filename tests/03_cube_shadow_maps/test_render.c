@@ -20,14 +20,9 @@ static void check_mask(const char *preset, const char *light, const char *name) 
     snprintf(pos, sizeof pos, "light_position=%s", light);
     const char *sets[] = {pos, NULL};
     app_t *app = test_open(&lab_def, W, H, preset, sets);
-    img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
-    test_render(app, "shadow_mask", &mask);
-    cr_assert(app_read_depth(app, &depth));
     oracle_light_t ol = {.directional = false};
     lab03_light_position(app, ol.dir_or_pos);
-    cr_assert(oracle_shadow_mask(app, &depth, ol, &truth));
-    oracle_edge_band(&truth, BAND, &band);
-    mask_stats_t s = oracle_compare_mask(&truth, &band, &mask, REQUIRED, name);
+    mask_stats_t s = oracle_check_mask(app, ol, BAND, REQUIRED, name);
     cr_expect(s.compared > W * H / 2, "too few pixels to compare (%d)", s.compared);
     cr_expect(s.agreement >= REQUIRED,
               "light at (%s), camera '%s': the shadow mask agrees with the ray-cast truth on %.2f%% of %d pixels "
@@ -35,10 +30,6 @@ static void check_mask(const char *preset, const char *light, const char *name) 
               "here are the ones to check in the cube_faces and face_id views",
               light, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
               name);
-    img_free(&mask);
-    img_free(&depth);
-    img_free(&truth);
-    img_free(&band);
     app_close(app);
 }
 

@@ -165,6 +165,20 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
     return s;
 }
 
+mask_stats_t oracle_check_mask(app_t *app, oracle_light_t light, int band_px, double required, const char *name) {
+    img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
+    test_render(app, "shadow_mask", &mask);
+    cr_assert(app_read_depth(app, &depth));
+    cr_assert(oracle_shadow_mask(app, &depth, light, &truth), "the ray-cast ground truth could not be computed");
+    oracle_edge_band(&truth, band_px, &band);
+    mask_stats_t s = oracle_compare_mask(&truth, &band, &mask, required, name);
+    img_free(&mask);
+    img_free(&depth);
+    img_free(&truth);
+    img_free(&band);
+    return s;
+}
+
 double oracle_golden(const char *golden_dir, const char *golden_name, const char *name, const img_t *actual,
                      double threshold, char *msg, int size) {
     char path[1024];

@@ -52,6 +52,11 @@ typedef struct mask_stats_t {
 mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const img_t *actual, double required,
                                  const char *name);
 
+/* The whole check of a lab's "shadow_mask" view: renders it, ray-casts the
+ * truth for `light`, leaves out a band of `band` pixels around true edges,
+ * compares, and writes report images `name`_* when below `required`. */
+mask_stats_t oracle_check_mask(app_t *app, oracle_light_t light, int band, double required, const char *name);
+
 /* Compares a rendered image with tests/golden/<lab>/<golden_name>.png (the
  * window's R/D keys look for <preset>__<view>.png there too): passes when
  * at most `max_fraction` of pixels differ by more than `threshold`. With

@@ -43,9 +43,9 @@ typedef struct lab_def_t {
     bool (*init)(app_t *app);  /* create resources; false = failed (message logged) */
     void (*frame)(app_t *app); /* render app_view(app) into the target */
     void (*cleanup)(app_t *app);
-    void (*ui)(app_t *app);    /* optional lines in the panel (window mode) */
+    void (*ui)(app_t *app);                /* optional lines in the panel (window mode) */
     void (*report)(app_t *app, FILE *out); /* optional: --report FILE writes Markdown measurements */
-    bool uses_model, uses_env; /* whether --model / --env mean anything to this lab */
+    bool uses_model, uses_env;             /* whether --model / --env mean anything to this lab */
     /* Filled in by LAB_MAIN from the build: where this variant's files live. */
     const char *variant_dir, *lab_dir, *root_dir;
     bool is_solution;
@@ -90,9 +90,9 @@ typedef struct app_opts_t {
     const char *env;    /* --env FILE.exr */
     int bench;          /* --bench N: frames to time; 0 = off */
     bool list, help, solution;
-    bool quiet;  /* --quiet: only errors */
-    bool hidden; /* --hidden: invisible window (tests under Xvfb) */
-    int frames;  /* --frames N: window mode quits after N frames (tests) */
+    bool quiet;         /* --quiet: only errors */
+    bool hidden;        /* --hidden: invisible window (tests under Xvfb) */
+    int frames;         /* --frames N: window mode quits after N frames (tests) */
     const char *report; /* --report FILE: the lab's measurements as Markdown */
 } app_opts_t;
 
@@ -143,6 +143,13 @@ double app_time(const app_t *app);
 /* Optional files from --model / --env (NULL when not given). */
 const char *app_model_path(const app_t *app);
 const char *app_env_path(const app_t *app);
+/* Where images go: --out, or out/<lab name>; created if missing. */
+const char *app_out_dir(app_t *app);
+
+/* Median milliseconds per frame of `frames` renders of `view` (glFinish
+ * around each), for a lab's --report. */
+double app_time_view(app_t *app, int view, int frames);
+
 /* An asset's path under assets/ (static buffer, valid until the next call). */
 const char *app_asset(const app_t *app, const char *name);
 

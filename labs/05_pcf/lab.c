@@ -1,0 +1,341 @@
+/* Lab 05 — Percentage-closer filtering and fake soft shadows
+ *
+ * What it shows: a shadow map answers "lit or not" per texel, so shadow
+ * edges are stair-stepped. PCF looks up several texels around the
+ * fragment, does the depth test for each, and averages the results: the
+ * percentage of the kernel that is lit. Hardware does 2x2 of it in one
+ * lookup; larger kernels cost more and give wider, fake soft edges; a
+ * rotated Poisson disk trades banding for noise; PCSS widens the kernel
+ * with the distance between blocker and receiver, as a real area light does.
+ *
+ * Student code: shaders/pcf.glsl and configure_compare_sampler() in student.c.
+ *
+ * Controls: 1-5 views, M next method, mouse orbits, H help. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lab.h"
+#include "shadelab/gl.h"
+#include "shadelab/light.h"
+#include "shadelab/rt.h"
+
+enum { M_HARD, M_HARDWARE, M_GRID, M_POISSON, M_PCSS, M_COUNT };
+
+static const par_def_t params[] = {
+    {"method", PAR_ENUM, .def = M_GRID, .key = 'M', .items = {"hard", "hardware_2x2", "grid", "poisson", "pcss"},
+     .help = "the filter: one test, hardware 2x2, N x N grid, rotated Poisson disk, PCSS"},
+    {"kernel", PAR_INT, .def = 5, .min = 1, .max = 7, .help = "grid (and PCSS) kernel: N x N samples"},
+    {"radius", PAR_FLOAT, .def = 1.5f, .min = 0.25f, .max = 4.0f, .help = "grid: spacing of the samples in texels"},
+    {"poisson_count", PAR_INT, .def = 16, .min = 4, .max = 32, .help = "Poisson disk: number of samples"},
+    {"poisson_radius", PAR_FLOAT, .def = 3.0f, .min = 0.5f, .max = 12.0f, .help = "Poisson disk: radius in texels"},
+    {"light_size", PAR_FLOAT, .def = 4.0f, .min = 0.25f, .max = 12.0f,
+     .help = "PCSS: the light's angular diameter in degrees (the sun is about 0.5)"},
+    {"shadow_map_size", PAR_ENUM, .def = 1, .items = {"512", "1024", "2048", "4096"},
+     .help = "shadow-map resolution in texels per side"},
+    {"bias", PAR_FLOAT, .def = 0.004f, .min = 0.0f, .max = 0.05f, .help = "depth bias of every comparison"},
+    {"pick", PAR_VEC3, .def3 = {-0.40f, 0.0f, 0.1f}, .min = -4.0f, .max = 4.0f,
+     .help = "kernel_footprint: the world point looked at (default: on the middle plate's shadow edge)"},
+};
+
+static const dbg_view_def_t views[] = {
+    {"final", "the lit scene with the chosen filter"},
+    {"lit_fraction", "the filter's result as heat: 0 umbra (black) .. 1 lit (yellow)"},
+    {"comparison", "hard | hardware 2x2 | grid | Poisson | PCSS on the same view"},
+    {"kernel_footprint", "the shadow map around the picked pixel with the grid's samples: green lit, red blocked"},
+    {"lit_value", "the lit fraction as grey: what the grader reads"},
+};
+
+static const cam_preset_t presets[] = {
+    {"overview", "the plates and their shadows", {0.0f, 0.4f, 0.6f}, 20.0f, 38.0f, 7.5f},
+    {"top", "straight down at the shadows (the grader's view)", {0.3f, 0.0f, 0.0f}, 0.0f, 89.0f, 8.5f, 40.0f},
+    {"close", "close to a shadow edge", {0.2f, 0.0f, 0.9f}, 30.0f, 45.0f, 2.5f},
+};
+
+/* Three plates at different heights: penumbrae of three widths. */
+const float lab05_plate_height[LAB05_PLATES] = {0.3f, 0.9f, 1.6f};
+const float lab05_plate_x[LAB05_PLATES] = {-2.2f, 0.0f, 2.2f};
+
+static const char *method_names[M_COUNT] = {"hard", "hardware 2x2", "grid", "Poisson", "PCSS"};
+
+static struct {
+    scene_t scene;
+    shd_t scene_prog, depth_prog, sky_prog;
+    shadow_map_t map;
+    unsigned nearest_sampler, compare_sampler;
+    vec2 poisson[32];
+    light_t light;
+} state;
+
+/* ---- scene --------------------------------------------------------------- */
+
+static void build_scene(void) {
+    mesh_cpu_t m;
+    mat4 t;
+    mesh_plane(&m, &(mesh_plane_desc_t){.size = {8.0f, 6.0f}, .segments = 4});
+    glm_mat4_identity(t);
+    scene_add(&state.scene, "ground", &m, t, (vec3){0.74f, 0.72f, 0.68f}, true);
+    static const float colors[3][3] = {{0.80f, 0.35f, 0.25f}, {0.35f, 0.55f, 0.75f}, {0.55f, 0.70f, 0.45f}};
+    for (int i = 0; i < LAB05_PLATES; i++) {
+        float h = lab05_plate_height[i];
+        mesh_box(&m, &(mesh_box_desc_t){.size = {1.2f, 0.02f, 1.2f}});
+        glm_translate_make(t, (vec3){lab05_plate_x[i], h + 0.01f, 0.0f});
+        scene_add(&state.scene, "plate", &m, t, (vec3){colors[i][0], colors[i][1], colors[i][2]}, true);
+        /* A thin post holds each plate up (off to the side of its shadow). */
+        mesh_cylinder(&m, &(mesh_cylinder_desc_t){.radius = 0.04f, .height = h});
+        glm_translate_make(t, (vec3){lab05_plate_x[i] - 0.5f, h * 0.5f, -0.5f});
+        scene_add(&state.scene, "post", &m, t, (vec3){0.3f, 0.3f, 0.3f}, true);
+    }
+    mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.35f, .slices = 48, .stacks = 24});
+    glm_translate_make(t, (vec3){-0.9f, 0.75f, 1.9f});
+    scene_add(&state.scene, "ball", &m, t, (vec3){0.85f, 0.75f, 0.30f}, true);
+}
+
+void lab05_light(const par_set_t *p, vec3 direction, float *angular_size_deg) {
+    /* High and from the side: the plates' edges along z throw penumbrae along x. */
+    light_direction(270.0f, 78.0f, direction);
+    if (angular_size_deg) *angular_size_deg = par_f(p, "light_size");
+}
+
+const shadow_map_t *lab05_shadow_map(void) { return &state.map; }
+unsigned lab05_compare_sampler(void) { return state.compare_sampler; }
+
+/* A fixed Poisson disk: rejection sampling with a minimum distance. */
+static void make_poisson(void) {
+    unsigned seed = 12345u;
+    int n = 0;
+    for (int tries = 0; n < 32 && tries < 100000; tries++) {
+        seed = seed * 1664525u + 1013904223u;
+        float x = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
+        seed = seed * 1664525u + 1013904223u;
+        float y = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
+        if (x * x + y * y > 1.0f) continue;
+        bool ok = true;
+        for (int k = 0; k < n && ok; k++) ok = glm_vec2_distance(state.poisson[k], (vec2){x, y}) > 0.28f;
+        if (ok) glm_vec2_copy((vec2){x, y}, state.poisson[n++]);
+    }
+}
+
+/* ---- passes ------------------------------------------------------------- */
+
+static void depth_pass(app_t *app) {
+    par_set_t *p = app_params(app);
+    lab05_light(p, state.light.direction, NULL);
+    mesh_bounds_t bounds = scene_bounds(&state.scene, false);
+    mat4 view, proj;
+    shadow_fit_directional(state.light.direction, &bounds, view, proj);
+    shadow_map_set_camera(&state.map, view, proj);
+    shadow_map_resize(&state.map, 512 << par_i(p, "shadow_map_size"), 0);
+    app_pass_begin(app, "shadow depth");
+    shadow_map_render(&state.map, &state.scene, &state.depth_prog);
+    app_pass_end(app);
+}
+
+void lab05_bind_filter(app_t *app, const shd_t *s) {
+    par_set_t *p = app_params(app);
+    const shadow_map_t *m = &state.map;
+    /* One depth texture, two samplers: plain reads and hardware comparison. */
+    tex_bind(&m->depth, 0);
+    glBindSampler(0, state.nearest_sampler);
+    tex_bind(&m->depth, 1);
+    glBindSampler(1, state.compare_sampler);
+    shd_set_int(s, "u_shadow_map", 0);
+    shd_set_int(s, "u_shadow_cmp", 1);
+    shd_set_vec2(s, "u_texel", (vec2){1.0f / (float)m->size, 1.0f / (float)m->size});
+    shd_set_float(s, "u_bias", par_f(p, "bias"));
+    shd_set_int(s, "u_kernel", par_i(p, "kernel"));
+    shd_set_float(s, "u_radius", par_f(p, "radius"));
+    shd_set_int(s, "u_poisson_count", par_i(p, "poisson_count"));
+    glUniform2fv(glGetUniformLocation(s->id, "u_poisson"), 32, (const float *)state.poisson);
+    shd_set_float(s, "u_poisson_radius", par_f(p, "poisson_radius"));
+    shd_set_float(s, "u_depth_range", m->zfar - m->znear);
+    shd_set_vec2(s, "u_map_world", (vec2){2.0f / fabsf(m->proj[0][0]), 2.0f / fabsf(m->proj[1][1])});
+    shd_set_float(s, "u_light_tan", 2.0f * tanf(glm_rad(0.5f * par_f(p, "light_size"))));
+    shd_set_float(s, "u_search_texels", 40.0f);
+}
+
+static void draw_scene(app_t *app, int mode, int method, const mat4 view_proj) {
+    const shd_t *s = &state.scene_prog;
+    const shadow_map_t *m = &state.map;
+    glEnable(GL_DEPTH_TEST);
+    shd_use(s);
+    shd_set_int(s, "u_mode", mode);
+    shd_set_int(s, "u_method", method);
+    shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
+    shd_set_mat4(s, "u_light_view_proj", (const float *)m->view_proj);
+    lab05_bind_filter(app, s);
+    light_set_uniforms(&state.light, 180.0f, app_camera(app)->eye, s);
+    scene_draw(&state.scene, s, false);
+    glBindSampler(0, 0);
+    glBindSampler(1, 0);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+static void draw_sky(void) {
+    glDisable(GL_DEPTH_TEST);
+    shd_use(&state.sky_prog);
+    mesh_draw_fullscreen();
+}
+
+static void comparison_view(app_t *app) {
+    int w, h;
+    app_size(app, &w, &h);
+    int pw = w / M_COUNT;
+    mat4 proj, view, vp;
+    cam_view(app_cam(app), view);
+    cam_proj(app_cam(app), (float)pw / (float)h, proj);
+    glm_mat4_mul(proj, view, vp);
+    for (int i = 0; i < M_COUNT; i++) {
+        glViewport(i * pw, 0, pw - 2, h);
+        draw_sky();
+        draw_scene(app, 0, i, vp);
+    }
+    glViewport(0, 0, w, h);
+    for (int i = 0; i < M_COUNT; i++) dbg_text(app_dbg(app), i * pw + 10, 12, 1.5f, (vec3){1, 1, 1}, method_names[i]);
+}
+
+/* The shadow map around the picked pixel, zoomed, with the grid kernel's
+ * sample positions and their comparison results. */
+static void kernel_view(app_t *app) {
+    par_set_t *p = app_params(app);
+    int w, h;
+    app_size(app, &w, &h);
+    const float *pick = par_v3(p, "pick");
+    img_t map = {0};
+    if (!tex_read(&state.map.depth, 0, &map)) return;
+    dbg_t *dbg = app_dbg(app);
+    vec4 world = {pick[0], pick[1], pick[2], 1.0f}, s;
+    glm_mat4_mulv(state.map.view_proj, world, s);
+    for (int k = 0; k < 3; k++) s[k] = s[k] / s[3] * 0.5f + 0.5f;
+    int n = par_i(p, "kernel"), size = state.map.size;
+    float radius = par_f(p, "radius"), half_n = (float)(n - 1) * 0.5f, bias = par_f(p, "bias");
+    /* Zoom to a window of +-span texels around the lookup. */
+    float span = fmaxf(half_n * radius + 3.0f, 6.0f);
+    int side = h - 40, ox = (w - side) / 2, oy = 30;
+    float texel_px = (float)side / (2.0f * span);
+    for (int ty = -(int)span; ty <= (int)span; ty++)
+        for (int tx = -(int)span; tx <= (int)span; tx++) {
+            int ix = (int)floorf(s[0] * (float)size) + tx, iy = (int)floorf(s[1] * (float)size) + ty;
+            if (ix < 0 || iy < 0 || ix >= size || iy >= size) continue;
+            float stored = *img_px(&map, ix, size - 1 - iy); /* img rows go down, texel rows up */
+            /* Grey by depth relative to the picked point: blockers darker. */
+            float g = fminf(fmaxf(0.7f + (stored - s[2]) * (state.map.zfar - state.map.znear) * 0.6f, 0.08f), 0.95f);
+            float cx = ((float)ix + 0.5f - s[0] * (float)size) * texel_px,
+                  cy = ((float)iy + 0.5f - s[1] * (float)size) * texel_px;
+            dbg_fill(dbg,
+                     (dbg_rect_t){ox + side / 2 + (int)(cx - texel_px / 2), oy + side / 2 - (int)(cy + texel_px / 2),
+                                  (int)texel_px + 1, (int)texel_px + 1},
+                     (vec4){g, g, g, 1.0f});
+        }
+    int lit = 0;
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            float ux = s[0] + ((float)i - half_n) * radius / (float)size,
+                  uy = s[1] + ((float)j - half_n) * radius / (float)size;
+            int ix = (int)floorf(ux * (float)size), iy = (int)floorf(uy * (float)size);
+            bool pass = ix < 0 || iy < 0 || ix >= size || iy >= size || s[2] - bias <= *img_px(&map, ix, size - 1 - iy);
+            lit += pass;
+            float cx = (ux - s[0]) * (float)size * texel_px, cy = (uy - s[1]) * (float)size * texel_px;
+            vec4 c = {pass ? 0.2f : 1.0f, pass ? 0.9f : 0.2f, 0.2f, 1.0f};
+            dbg_fill(dbg, (dbg_rect_t){ox + side / 2 + (int)cx - 4, oy + side / 2 - (int)cy - 4, 9, 9}, c);
+        }
+    img_free(&map);
+    char text[160];
+    snprintf(text, sizeof text, "at (%.2f, %.2f, %.2f): %dx%d grid, spacing %.2g texels: %d of %d samples lit = %.3f",
+             pick[0], pick[1], pick[2], n, n, radius, lit, n * n, (float)lit / (float)(n * n));
+    dbg_text(dbg, 20, 8, 1.5f, (vec3){1, 1, 1}, text);
+    dbg_text(dbg, 20, h - 26, 1.5f, (vec3){1, 1, 1},
+             "grey: stored depth (dark = near the light)   green: lit   red: blocked");
+}
+
+/* ---- lab ----------------------------------------------------------------- */
+
+static bool init(app_t *app) {
+    memset(&state, 0, sizeof state);
+    build_scene();
+    app_set_scene(app, &state.scene);
+    make_poisson();
+    glGenSamplers(1, &state.nearest_sampler);
+    glSamplerParameteri(state.nearest_sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(state.nearest_sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glGenSamplers(1, &state.compare_sampler);
+    /* Outside the map is far, i.e. lit, for both samplers. */
+    const float white[4] = {1, 1, 1, 1};
+    unsigned samplers[2] = {state.nearest_sampler, state.compare_sampler};
+    for (int i = 0; i < 2; i++) {
+        glSamplerParameteri(samplers[i], GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glSamplerParameteri(samplers[i], GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        glSamplerParameterfv(samplers[i], GL_TEXTURE_BORDER_COLOR, white);
+    }
+    configure_compare_sampler(state.compare_sampler);
+    return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
+           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL) &&
+           app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL);
+}
+
+static void frame(app_t *app) {
+    par_set_t *p = app_params(app);
+    depth_pass(app);
+    app_bind_target(app);
+    const char *view = app_view_name(app);
+    int w, h;
+    app_size(app, &w, &h);
+    app_pass_begin(app, "eye pass");
+    glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!strcmp(view, "comparison")) {
+        comparison_view(app);
+    } else if (!strcmp(view, "kernel_footprint")) {
+        kernel_view(app);
+    } else {
+        int mode = !strcmp(view, "lit_fraction") ? 1 : !strcmp(view, "lit_value") ? 2 : 0;
+        if (mode == 0) draw_sky();
+        draw_scene(app, mode, par_i(p, "method"), app_camera(app)->view_proj);
+        if (mode == 1)
+            dbg_legend(app_dbg(app), (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, 0.0f, 1.0f, "lit fraction");
+    }
+    app_pass_end(app);
+}
+
+/* --report: ms per frame per method (software rendering, as graded) beside
+ * a close-up of what each gives. */
+static void report(app_t *app, FILE *out) {
+    par_set_t *p = app_params(app);
+    int final = app_find_view(app, "final");
+    int w, h;
+    app_size(app, &w, &h);
+    app_set_camera(app, "close");
+    fprintf(out, "| method | settings | ms per frame (%dx%d, llvmpipe) | close-up |\n|---|---|---|---|\n", w, h);
+    for (int m = 0; m < M_COUNT; m++) {
+        float v[3] = {(float)m, 0, 0};
+        par_set_value(p, par_find(p, "method"), v);
+        double ms = app_time_view(app, final, 15);
+        img_t img = {0};
+        char path[600], settings[128] = "";
+        snprintf(path, sizeof path, "%s/method_%s.png", app_out_dir(app), params[0].items[m]);
+        if (app_render(app, final, &img)) img_write(&img, path);
+        img_free(&img);
+        if (m == M_GRID || m == M_PCSS)
+            snprintf(settings, sizeof settings, "%dx%d%s", par_i(p, "kernel"), par_i(p, "kernel"),
+                     m == M_GRID ? ", spacing 1.5" : ", light 4°");
+        if (m == M_POISSON) snprintf(settings, sizeof settings, "%d samples, radius 3", par_i(p, "poisson_count"));
+        fprintf(out, "| `%s` | %s | %.1f | ![](images/method_%s.png) |\n", params[0].items[m], settings, ms,
+                params[0].items[m]);
+    }
+}
+
+static void cleanup(app_t *app) {
+    (void)app;
+    scene_destroy(&state.scene);
+    shd_destroy(&state.scene_prog);
+    shd_destroy(&state.depth_prog);
+    shd_destroy(&state.sky_prog);
+    shadow_map_destroy(&state.map);
+    glDeleteSamplers(1, &state.nearest_sampler);
+    glDeleteSamplers(1, &state.compare_sampler);
+}
+
+LAB_MAIN(.name = "05_pcf", .title = "Lab 05 - Percentage-closer filtering",
+         .summary = "PCF: N x N, hardware 2x2 and Poisson kernels, and PCSS's variable penumbra.", .params = params,
+         .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views), .presets = presets,
+         .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup, .report = report);

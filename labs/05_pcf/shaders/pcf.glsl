@@ -1,0 +1,59 @@
+// Lab 05 — percentage-closer filtering: your GLSL (included by scene.frag).
+//
+// s is a fragment's shadow-map coordinate: s.xy in [0, 1] across the map,
+// s.z its depth as the light stores it. A texel passes when its stored depth
+// is not nearer than s.z - u_bias (the fragment is lit through that texel).
+uniform sampler2D u_shadow_map;       // the depths, nearest filtering, no comparison: texture(...).r
+uniform sampler2DShadow u_shadow_cmp; // the same depths through the sampler of configure_compare_sampler()
+uniform vec2 u_texel;                 // size of one texel in s.xy units (1 / resolution)
+uniform float u_bias;                 // depth bias
+uniform int u_kernel;                 // N of the N x N grid (1..7)
+uniform float u_radius;               // spacing of the grid's samples, in texels
+uniform int u_poisson_count;          // samples of the Poisson disk (<= 32)
+uniform vec2 u_poisson[32];           // points in the unit disk
+uniform float u_poisson_radius;       // the disk's radius, in texels
+// PCSS (going further), for the directional light of this lab:
+uniform float u_depth_range;          // world units between depth 0 and depth 1
+uniform vec2 u_map_world;             // world width and height the whole map covers
+uniform float u_light_tan;            // 2 tan(alpha / 2): the light's angular diameter alpha
+uniform float u_search_texels;        // blocker search radius in texels
+
+// One comparison: 1.0 when the texel at uv lets the light through to depth z.
+float shadow_test(vec2 uv, float z) { return z - u_bias <= texture(u_shadow_map, uv).r ? 1.0 : 0.0; }
+
+// The unfiltered test (given).
+float pcf_hard(vec3 s) { return shadow_test(s.xy, s.z); }
+
+// N x N percentage-closer filtering: the mean of the COMPARISON RESULTS of
+// the samples at s.xy + (i - (N - 1) / 2, j - (N - 1) / 2) * u_radius texels,
+// i, j = 0 .. N - 1 — never the comparison of a mean depth.
+float pcf_grid(vec3 s) {
+    // TODO(lab)
+    return pcf_hard(s);
+}
+
+// Hardware 2x2 PCF: one lookup through u_shadow_cmp (reference s.z - u_bias).
+float pcf_hardware(vec3 s) {
+    // TODO(lab)
+    return pcf_hard(s);
+}
+
+// A Poisson disk of u_poisson_count samples, radius u_poisson_radius texels,
+// rotated per pixel by an angle from poisson_angle(pixel) (given) so that the
+// same pattern does not repeat from pixel to pixel: banding becomes noise.
+float poisson_angle(vec2 pixel) { return 6.2831853 * fract(sin(dot(pixel, vec2(12.9898, 78.233))) * 43758.5453); }
+
+float pcf_poisson(vec3 s, vec2 pixel) {
+    // TODO(lab)
+    return pcf_hard(s);
+}
+
+// Going further — PCSS: (1) the mean depth d_b of the texels within
+// u_search_texels that are nearer than s.z (blockers; none: lit), (2) the
+// penumbra width in world units w = (s.z - d_b) * u_depth_range * u_light_tan
+// (similar triangles), which is w / u_map_world in s.xy units, (3) a grid of
+// u_kernel x u_kernel samples spread over that width.
+float pcss(vec3 s) {
+    // TODO(lab) (optional, graded separately)
+    return pcf_hard(s);
+}

@@ -1,0 +1,9 @@
+/* Lab 05 — percentage-closer filtering: your C code (see student.h). */
+#include "student.h"
+
+#include "shadelab/gl.h"
+
+void configure_compare_sampler(unsigned sampler) {
+    (void)sampler;
+    /* TODO(lab): glSamplerParameteri(sampler, ...) for comparison and linear filtering. */
+}
