@@ -393,6 +393,8 @@ bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const ch
 
 void app_bind_target(app_t *app) { ctx_bind_target(app->ctx); }
 
+bool app_benching(const app_t *app) { return app->benching; }
+
 void app_pass_begin(app_t *app, const char *name) {
     if (!app->benching) return;
     glFinish();
@@ -572,14 +574,24 @@ static int run_bench(app_t *app) {
     printf("bench %s: view %s, %dx%d, %d frames, %s\n", app->lab->name, app_view_name(app), w, h, frames,
            (const char *)glGetString(GL_RENDERER));
     qsort(totals, (size_t)frames, sizeof(double), compare_double);
-    double frame_ms = totals[frames / 2];
-    printf("  %-24s %10s %8s\n", "pass", "median ms", "share");
+    double frame_ms = totals[frames / 2], baseline = 0.0;
+    double medians[APP_MAX_PASSES];
     for (int p = 0; p < app->pass_count; p++) {
         qsort(app->pass_samples[p], (size_t)frames, sizeof(double), compare_double);
-        double m = app->pass_samples[p][frames / 2];
-        printf("  %-24s %10.3f %7.1f%%\n", app->pass_names[p], m, 100.0 * m / frame_ms);
+        medians[p] = app->pass_samples[p][frames / 2];
+        if (!strncmp(app->pass_names[p], "baseline", 8)) baseline = medians[p];
     }
-    printf("  %-24s %10.3f\n", "frame", frame_ms);
+    /* Ratios against the lab's plain-lit baseline pass (the scene drawn
+     * once, lit, without shadows), so numbers compare across machines. */
+    printf("  %-32s %10s %8s %10s\n", "pass", "median ms", "share", "x baseline");
+    for (int p = 0; p < app->pass_count; p++) {
+        printf("  %-32s %10.3f %7.1f%%", app->pass_names[p], medians[p], 100.0 * medians[p] / frame_ms);
+        if (baseline > 0.0) printf(" %10.2f", medians[p] / baseline);
+        printf("\n");
+    }
+    printf("  %-32s %10.3f %8s", "frame", frame_ms, "");
+    if (baseline > 0.0) printf(" %10.2f", frame_ms / baseline);
+    printf("\n");
     free(totals);
     return 0;
 }

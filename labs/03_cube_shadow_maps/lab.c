@@ -226,6 +226,12 @@ static void frame(app_t *app) {
     cube_pass(app);
     app_bind_target(app);
     const char *view = app_view_name(app);
+    if (app_benching(app)) { /* what the ratios of --bench refer to */
+        app_pass_begin(app, "baseline: lit, no shadows");
+        draw_scene(app, 4);
+        app_pass_end(app);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* the real pass starts afresh */
+    }
     app_pass_begin(app, "eye pass");
     glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -176,6 +176,9 @@ scene_t *app_scene(const app_t *app);
 /* Named pass timings for --bench (CPU time around glFinish). */
 void app_pass_begin(app_t *app, const char *name);
 void app_pass_end(app_t *app);
+/* True while --bench times frames: labs then also time a pass named
+ * "baseline ..." (the scene lit without shadows) that the ratios refer to. */
+bool app_benching(const app_t *app);
 
 #ifdef __cplusplus
 }

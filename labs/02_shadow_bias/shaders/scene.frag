@@ -10,7 +10,7 @@ in vec3 v_normal;
 out vec4 frag_color;
 
 uniform vec3 u_color;
-uniform int u_mode;             // 0 final, 1 shadow mask, 2 depth difference in texels, 3 facing the light
+uniform int u_mode; // 0 final, 1 shadow mask, 2 depth difference in texels, 3 facing the light, 4 lit without shadows
 uniform mat4 u_light_view_proj;
 uniform sampler2D u_shadow_map;
 uniform float u_light_depth_range; // far - near of the light's projection (world units)
@@ -44,6 +44,6 @@ void main() {
         float texels = (s.z - texture(u_shadow_map, s.xy).r) * u_light_depth_range / u_view_texel_world;
         frag_color = vec4(cmap_diverging(0.5 + 0.5 * texels / u_texel_range), 1.0);
     } else {
-        frag_color = vec4(shade(v_world_pos, n, u_color, lit_at(v_world_pos, n)), 1.0);
+        frag_color = vec4(shade(v_world_pos, n, u_color, u_mode == 4 ? 1.0 : lit_at(v_world_pos, n)), 1.0);
     }
 }

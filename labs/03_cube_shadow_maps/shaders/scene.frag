@@ -10,7 +10,7 @@ out vec4 frag_color;
 
 uniform vec3 u_color;
 uniform vec3 u_eye;
-uniform int u_mode; // 0 final, 1 shadow mask, 2 face of the lookup, 3 stored distance
+uniform int u_mode; // 0 final, 1 shadow mask, 2 face of the lookup, 3 stored distance, 4 lit without shadows
 uniform float u_shown_range; // distance view: world units shown as 0..1 of the heat map
 
 // The face GL's cube-map sampling picks for direction d (major axis).
@@ -27,7 +27,7 @@ const vec3 face_colors[6] = vec3[6](vec3(0.90, 0.25, 0.20), vec3(0.45, 0.12, 0.1
 void main() {
     vec3 n = normalize(v_normal);
     vec3 to_light = u_light_pos - v_world_pos;
-    float lit = cube_shadow_lit(v_world_pos);
+    float lit = u_mode == 4 ? 1.0 : cube_shadow_lit(v_world_pos);
     if (u_mode == 1) {
         frag_color = vec4(vec3(lit), 1.0);
     } else if (u_mode == 2) {

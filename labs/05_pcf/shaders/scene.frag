@@ -9,7 +9,7 @@ in vec3 v_normal;
 out vec4 frag_color;
 
 uniform vec3 u_color;
-uniform int u_mode;   // 0 final, 1 lit fraction as heat, 2 lit fraction as grey
+uniform int u_mode;   // 0 final, 1 lit fraction as heat, 2 lit fraction as grey, 3 lit without shadows
 uniform int u_method; // 0 hard, 1 hardware 2x2, 2 grid, 3 Poisson, 4 PCSS
 uniform mat4 u_light_view_proj;
 
@@ -24,7 +24,7 @@ float lit_fraction(vec3 s) {
 
 void main() {
     vec4 c = u_light_view_proj * vec4(v_world_pos, 1.0);
-    float lit = clamp(lit_fraction(c.xyz / c.w * 0.5 + 0.5), 0.0, 1.0);
+    float lit = u_mode == 3 ? 1.0 : clamp(lit_fraction(c.xyz / c.w * 0.5 + 0.5), 0.0, 1.0);
     if (u_mode == 1) frag_color = vec4(cmap_heat(lit), 1.0);
     else if (u_mode == 2) frag_color = vec4(vec3(lit), 1.0);
     else frag_color = vec4(shade(v_world_pos, normalize(v_normal), u_color, lit), 1.0);
