@@ -63,7 +63,12 @@ static const dbg_view_def_t views[] = {
 static const cam_preset_t presets[] = {
     {"overview", "the whole scene from the light's side", {0.0f, 0.3f, 0.0f}, 205.0f, 30.0f, 8.0f},
     {"grazing", "low over the ground, where the light grazes it", {0.0f, 0.3f, 0.0f}, 250.0f, 10.0f, 6.5f},
-    {"contact", "close to the thin casters on the ground", {-1.0f, 0.1f, 1.2f}, 215.0f, 32.0f, 3.4f},
+    {"contact",
+     "the thin casters' contact shadows, from the side away from the light",
+     {-1.0f, 0.1f, 1.2f},
+     55.0f,
+     32.0f,
+     3.6f},
 };
 
 static const unsigned depth_formats[] = {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32F};
@@ -193,9 +198,12 @@ static void final_in_rect(app_t *app, const bias_settings_t *b, dbg_rect_t r) {
     app_bind_target(app);
     glViewport(r.x, h - r.y - r.h, r.w, r.h);
     draw_sky();
+    /* Always at the contact preset: the thin casters show peter-panning best. */
+    cam_t cam = {0};
+    cam_from_preset(&cam, &presets[2]);
     mat4 proj, view, vp;
-    cam_view(app_cam(app), view);
-    cam_proj(app_cam(app), (float)r.w / (float)r.h, proj);
+    cam_view(&cam, view);
+    cam_proj(&cam, (float)r.w / (float)r.h, proj);
     glm_mat4_mul(proj, view, vp);
     draw_scene(0, b, vp, app_camera(app)->eye);
     glViewport(0, 0, w, h);
@@ -287,7 +295,7 @@ static void frame(app_t *app) {
         /* Not enough (none), the recommended settings, and far too much. */
         bias_settings_t none = {0}, rec = recommended_bias, much = {.constant = 0.03f, .normal_offset = 4.0f};
         const bias_settings_t *sets[3] = {&none, &rec, &much};
-        const char *labels[3] = {"not enough: no bias", "correct: recommended_bias", "too much: 0.03 + 4 texels"};
+        const char *labels[3] = {"no bias", "recommended", "too much"};
         for (int i = 0; i < 3; i++) {
             dbg_rect_t r = {i * w / 3, 0, w / 3 - (i < 2 ? 2 : 0), h};
             final_in_rect(app, sets[i], r);

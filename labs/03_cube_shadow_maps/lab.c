@@ -35,7 +35,7 @@ static const dbg_view_def_t views[] = {
     {"final", "the room lit by the point light, with shadows"},
     {"cube_faces", "the six faces unfolded as a cross: stored distance / far as heat"},
     {"face_id", "which cube face each fragment's lookup hits (+X red, +Y green, +Z blue; dark: minus)"},
-    {"distance", "the stored distance along the light-to-fragment vector (heat, 0..far)"},
+    {"distance", "the stored distance along the light-to-fragment vector (heat, 0..10 units)"},
     {"shadow_mask", "1 = lit, 0 = in shadow: what the grader checks"},
 };
 
@@ -83,9 +83,10 @@ static void build_scene(void) {
     add("room", &m, (vec3){0, 2.0f, 0}, 0, 0, (vec3){0.78f, 0.76f, 0.72f});
     /* Casters on every side of the default light at (0.3, 2, 0.4). */
     mesh_box(&m, &(mesh_box_desc_t){.size = {1.2f, 0.8f, 1.2f}});
-    add("table", &m, (vec3){0.3f, 0.4f, 0.4f}, 20, 0, (vec3){0.55f, 0.38f, 0.25f}); /* below */
+    /* Off the light's axis: a face turned by 180° must show in the tests. */
+    add("table", &m, (vec3){0.9f, 0.4f, 0.1f}, 20, 0, (vec3){0.55f, 0.38f, 0.25f}); /* below */
     mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.35f, .slices = 64, .stacks = 32});
-    add("lamp", &m, (vec3){0.3f, 3.2f, 0.4f}, 0, 0, (vec3){0.85f, 0.80f, 0.40f}); /* above */
+    add("lamp", &m, (vec3){-0.2f, 3.2f, 1.0f}, 0, 0, (vec3){0.85f, 0.80f, 0.40f}); /* above */
     mesh_cylinder(&m, &(mesh_cylinder_desc_t){.radius = 0.25f, .height = 3.0f});
     add("pillar", &m, (vec3){2.0f, 1.5f, 0.4f}, 0, 0, (vec3){0.55f, 0.70f, 0.45f}); /* +x */
     mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.5f, .tube_radius = 0.15f});
@@ -189,8 +190,7 @@ static void cube_faces_view(app_t *app) {
                          &(dbg_tex_view_t){.mode = DBG_TEX_HEAT, .face = f, .rect = r, .max = SHOWN_RANGE / far});
         dbg_text(dbg, r.x + 8, r.y + 8, 2.0f, (vec3){1, 1, 1}, face_names[f]);
     }
-    dbg_legend(dbg, (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, 0.0f, SHOWN_RANGE,
-               "distance to the light (world units)");
+    dbg_legend(dbg, (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, 0.0f, SHOWN_RANGE, "distance to the light");
 }
 
 static void face_legend(app_t *app) {
@@ -245,7 +245,7 @@ static void frame(app_t *app) {
             int w, h;
             app_size(app, &w, &h);
             dbg_legend(app_dbg(app), (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, 0.0f, SHOWN_RANGE,
-                       "stored distance (world units)");
+                       "stored distance");
         }
     }
     app_pass_end(app);

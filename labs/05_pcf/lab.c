@@ -92,8 +92,10 @@ static void build_scene(void) {
 }
 
 void lab05_light(const par_set_t *p, vec3 direction, float *angular_size_deg) {
-    /* High and from the side: the plates' edges along z throw penumbrae along x. */
-    light_direction(270.0f, 78.0f, direction);
+    /* High and from the side: the plates' edges along z throw penumbrae along
+     * x. 20° off the x axis, so the shadow map's texel grid is not aligned
+     * with the plates' edges and the hard shadow shows its stair steps. */
+    light_direction(250.0f, 78.0f, direction);
     if (angular_size_deg) *angular_size_deg = par_f(p, "light_size");
 }
 
@@ -211,13 +213,16 @@ static void kernel_view(app_t *app) {
     float radius = par_f(p, "radius"), half_n = (float)(n - 1) * 0.5f, bias = par_f(p, "bias");
     /* Zoom to a window of +-span texels around the lookup. */
     float span = fmaxf(half_n * radius + 3.0f, 6.0f);
-    int side = h - 40, ox = (w - side) / 2, oy = 30;
+    int side = h - 70, ox = (w - side) / 2, oy = 32;
     float texel_px = (float)side / (2.0f * span);
     for (int ty = -(int)span; ty <= (int)span; ty++)
         for (int tx = -(int)span; tx <= (int)span; tx++) {
             int ix = (int)floorf(s[0] * (float)size) + tx, iy = (int)floorf(s[1] * (float)size) + ty;
             if (ix < 0 || iy < 0 || ix >= size || iy >= size) continue;
             float stored = *img_px(&map, ix, size - 1 - iy); /* img rows go down, texel rows up */
+            if (fabsf(((float)ix + 0.5f - s[0] * (float)size) * texel_px) > (float)side / 2 - texel_px / 2 ||
+                fabsf(((float)iy + 0.5f - s[1] * (float)size) * texel_px) > (float)side / 2 - texel_px / 2)
+                continue; /* keep the window inside its square */
             /* Grey by depth relative to the picked point: blockers darker. */
             float g = fminf(fmaxf(0.7f + (stored - s[2]) * (state.map.zfar - state.map.znear) * 0.6f, 0.08f), 0.95f);
             float cx = ((float)ix + 0.5f - s[0] * (float)size) * texel_px,
@@ -241,8 +246,7 @@ static void kernel_view(app_t *app) {
         }
     img_free(&map);
     char text[160];
-    snprintf(text, sizeof text, "at (%.2f, %.2f, %.2f): %dx%d grid, spacing %.2g texels: %d of %d samples lit = %.3f",
-             pick[0], pick[1], pick[2], n, n, radius, lit, n * n, (float)lit / (float)(n * n));
+    snprintf(text, sizeof text, "%dx%d grid: %d of %d lit = %.3f", n, n, lit, n * n, (float)lit / (float)(n * n));
     dbg_text(dbg, 20, 8, 1.5f, (vec3){1, 1, 1}, text);
     dbg_text(dbg, 20, h - 26, 1.5f, (vec3){1, 1, 1},
              "grey: stored depth (dark = near the light)   green: lit   red: blocked");

@@ -3,6 +3,7 @@
  * leaking at the casters' contacts; and a check of the error view itself. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include <criterion/criterion.h>
 
@@ -109,6 +110,11 @@ static void check_leaks(float elevation, int size_item, const char *name) {
                 region++;
                 leaks += t.mask.data[4 * i] > 0.5f;
             }
+        if (!strcmp(obj->name, "tile") || !strcmp(obj->name, "fence"))
+            cr_assert(region >= 50,
+                      "test setup: the contact camera sees only %ld shadowed pixels near the %s at %g° — the leak "
+                      "check would be blind there",
+                      region, obj->name, elevation);
         double fraction = region ? (double)leaks / (double)region : 0.0;
         if (region >= 50 && fraction > worst_fraction) {
             worst_fraction = fraction;
@@ -161,8 +167,8 @@ Test(render, error_view_shows_acne, .timeout = 60) {
 }
 
 Test(render, final_matches_reference, .timeout = 60) {
-    /* Slope-scaled bias at the default amounts: exercises shadow_bias(). */
-    const char *sets[] = {"method=slope_scaled", NULL};
+    /* Slope-scaled bias alone (no constant): the image depends on shadow_bias(). */
+    const char *sets[] = {"method=slope_scaled", "bias_constant=0", NULL};
     app_t *app = test_open(&lab_def, W, H, "overview", sets);
     img_t img = {0};
     test_render(app, "final", &img);

@@ -131,6 +131,14 @@ Test(depth_pass, gl_state, .timeout = 30) {
     cr_expect(glIsEnabled(GL_POLYGON_OFFSET_FILL), "polygon offset must be enabled (GL_POLYGON_OFFSET_FILL)");
     cr_expect(factor == 2.5f && units == 7.0f, "glPolygonOffset(%g, %g), expected (2.5, 7)", factor, units);
     cr_expect(glIsEnabled(GL_CULL_FACE) && mode == GL_FRONT, "with cull_front, front faces must be culled");
+    depth_pass_state(&(bias_settings_t){.offset_units = 4.0f});
+    glGetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
+    cr_expect(glIsEnabled(GL_POLYGON_OFFSET_FILL) && units == 4.0f,
+              "with only offset_units set, polygon offset must still be enabled with units 4");
+    depth_pass_state(&(bias_settings_t){.offset_factor = 1.5f});
+    glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
+    cr_expect(glIsEnabled(GL_POLYGON_OFFSET_FILL) && factor == 1.5f,
+              "with only offset_factor set, polygon offset must still be enabled with factor 1.5");
     depth_pass_state(&(bias_settings_t){0});
     cr_expect(!glIsEnabled(GL_POLYGON_OFFSET_FILL), "with no offset, GL_POLYGON_OFFSET_FILL must be disabled");
     cr_expect(!glIsEnabled(GL_CULL_FACE), "without cull_front, culling must be disabled");

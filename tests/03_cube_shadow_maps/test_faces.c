@@ -57,6 +57,20 @@ static bool rendered_st(int face, const vec3 r, float *s, float *t, float *depth
     return true;
 }
 
+/* What a mismatch most likely means: a mirror (s -> 1 - s) or flip comes
+ * from the up vector; anything else from the projection. */
+static const char *diagnosis(float s, float t, float s_gl, float t_gl) {
+    bool s_ok = fabsf(s - s_gl) < 1e-3f, t_ok = fabsf(t - t_gl) < 1e-3f;
+    bool s_mirror = fabsf(s - (1.0f - s_gl)) < 1e-3f, t_mirror = fabsf(t - (1.0f - t_gl)) < 1e-3f;
+    bool swapped = fabsf(s - t_gl) < 1e-3f && fabsf(t - s_gl) < 1e-3f;
+    if ((s_ok || s_mirror) && (t_ok || t_mirror)) {
+        if (!s_ok && !t_ok) return "both axes are mirrored (the image is turned by 180°): check the up vector";
+        return !s_ok ? "s is mirrored: check the up vector" : "t is flipped: check the up vector";
+    }
+    if (swapped) return "s and t are swapped (turned by 90°): check the up vector";
+    return "the position is off in a way no up vector explains: check the projection (90°, aspect 1)";
+}
+
 static void check_direction(int face, const vec3 r, const char *what) {
     float s_gl, t_gl, s, t, depth;
     int f = gl_face(r, &s_gl, &t_gl);
@@ -68,10 +82,7 @@ static void check_direction(int face, const vec3 r, const char *what) {
     cr_expect(fabsf(s - s_gl) < 1e-3f && fabsf(t - t_gl) < 1e-3f,
               "face %s: direction %s (%.2f, %.2f, %.2f) is rendered at (s, t) = (%.3f, %.3f) of the face, but GL's "
               "cube-map sampling looks for it at (%.3f, %.3f) — %s",
-              names[face], what, r[0], r[1], r[2], s, t, s_gl, t_gl,
-              fabsf(s - s_gl) > 1e-3f && fabsf(t - t_gl) > 1e-3f ? "both axes differ: check the up vector"
-              : fabsf(s - s_gl) > 1e-3f                          ? "s is mirrored: check the up vector"
-                                                                 : "t is flipped: check the up vector");
+              names[face], what, r[0], r[1], r[2], s, t, s_gl, t_gl, diagnosis(s, t, s_gl, t_gl));
     cr_expect(depth > -1.0f && depth < 1.0f, "face %s: a point at distance %.2f falls outside near..far", names[face],
               glm_vec3_norm((float *)r));
 }

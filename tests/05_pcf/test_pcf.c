@@ -90,12 +90,13 @@ static float oracle_hardware(const frame_t *f, const vec3 s) {
            (1 - a) * b * texel_test(f, i0, j0 + 1, s[2]) + a * b * texel_test(f, i0 + 1, j0 + 1, s[2]);
 }
 
-static void check_grid(int n, float radius) {
-    char kernel[32], rad[32];
+static void check_grid(int n, float radius, const char *map_size) {
+    char kernel[32], rad[32], size[48];
     snprintf(kernel, sizeof kernel, "kernel=%d", n);
     snprintf(rad, sizeof rad, "radius=%g", radius);
+    snprintf(size, sizeof size, "shadow_map_size=%s", map_size);
     frame_t f;
-    render(&f, 640, 360, (const char *[]){"method=grid", kernel, rad, NULL});
+    render(&f, 640, 360, (const char *[]){"method=grid", kernel, rad, size, NULL});
     int penumbra = 0, good = 0, other = 0, other_good = 0;
     float worst_want = 0, worst_got = 0;
     const float tol = 1.0f / (float)(n * n) + 1.5f / 255.0f;
@@ -128,10 +129,11 @@ static void check_grid(int n, float radius) {
     release(&f);
 }
 
-Test(pcf, grid_3x3_exact, .timeout = 60) { check_grid(3, 1.0f); }
-Test(pcf, grid_5x5_spread_exact, .timeout = 60) { check_grid(5, 2.0f); }
-Test(pcf, grid_7x7_exact, .timeout = 60) { check_grid(7, 1.5f); }
-Test(pcf, grid_1x1_is_the_hard_test, .timeout = 60) { check_grid(1, 1.0f); }
+Test(pcf, grid_3x3_exact, .timeout = 60) { check_grid(3, 1.0f, "1024"); }
+Test(pcf, grid_5x5_spread_exact, .timeout = 60) { check_grid(5, 2.0f, "1024"); }
+Test(pcf, grid_7x7_exact, .timeout = 60) { check_grid(7, 1.5f, "1024"); }
+Test(pcf, grid_1x1_is_the_hard_test, .timeout = 60) { check_grid(1, 1.0f, "1024"); }
+Test(pcf, grid_4x4_2048_exact, .timeout = 60) { check_grid(4, 1.0f, "2048"); }
 
 Test(pcf, hardware_sampler_state, .timeout = 30) {
     app_t *app = test_open(&lab_def, 32, 32, NULL, NULL);
@@ -225,35 +227,73 @@ static void check_profile(int method, const char *name) {
 
 Test(pcf, grid_profile_across_an_edge, .timeout = 60) { check_profile(2, "grid"); }
 
-Test(pcf, poisson_umbra_lit_and_noise, .timeout = 60) {
-    frame_t f;
-    render(&f, 640, 360, (const char *[]){"method=poisson", "poisson_radius=4", NULL});
-    int penumbra = 0, distinct = 0;
-    float values[64];
-    int nv = 0;
-    for (int y = 0; y < f.h; y += 2)
-        for (int x = 0; x < f.w; x += 2) {
-            vec3 s;
-            if (!shadow_coord(&f, x, y, s)) continue;
-            float want = oracle_grid(&f, s, 9, 1.0f); /* a reference footprint of similar size */
-            float got = img_px(&f.lit, x, y)[0];
-            if (want == 1.0f && oracle_grid(&f, s, 21, 1.0f) == 1.0f)
-                cr_assert(got > 0.99f, "Poisson: a pixel far from any shadow has lit fraction %.3f", got);
-            if (want == 0.0f && oracle_grid(&f, s, 21, 1.0f) == 0.0f)
-                cr_assert(got < 0.01f, "Poisson: a pixel deep in the umbra has lit fraction %.3f", got);
-            if (want > 0.2f && want < 0.8f) {
-                penumbra++;
-                bool seen = false;
-                for (int k = 0; k < nv; k++) seen |= fabsf(values[k] - got) < 0.5f / 255.0f;
-                if (!seen && nv < 64) values[nv++] = got, distinct++;
-            }
-        }
-    cr_assert(penumbra > 20, "too few penumbra pixels (%d)", penumbra);
-    cr_expect(distinct >= 6,
-              "Poisson: the penumbra shows only %d different lit fractions: the disk must be rotated per pixel "
-              "(poisson_angle) and scaled by u_poisson_radius texels",
-              distinct);
-    release(&f);
+/* Poisson: at one shadow coordinate seen from many pixels (u_step = 0),
+ * the rotation must vary the result; the radius must set the footprint; the
+ * count must set the quantisation; and open ground / umbra stay 1 / 0. */
+static void poisson_at(const char *radius, const char *count, float x, vec4 *out, int n) {
+    char r[64], c[64];
+    snprintf(r, sizeof r, "poisson_radius=%s", radius);
+    snprintf(c, sizeof c, "poisson_count=%s", count);
+    app_t *app = test_open(&lab_def, 64, 64, "top", (const char *[]){r, c, NULL});
+    cr_assert(app_render(app, 0, NULL));
+    probe_line(app, 3, (vec3){x, 0.0f, 0.1f}, (vec3){0, 0, 0}, n, out);
+    app_close(app);
+}
+
+/* The middle plate's shadow edge along +x (lit for x above it). */
+static float middle_edge(void) {
+    vec3 dir;
+    lab05_light(NULL, dir, NULL);
+    return lab05_plate_x[1] + 0.6f - (lab05_plate_height[1] + 0.02f) * dir[0] / dir[1];
+}
+
+Test(pcf, poisson_rotates_per_pixel, .timeout = 60) {
+    enum { N = 64 };
+    static vec4 out[N];
+    poisson_at("4", "16", middle_edge() + 0.005f, out, N);
+    int distinct = 0;
+    float seen[N];
+    for (int i = 0; i < N; i++) {
+        bool dup = false;
+        for (int k = 0; k < distinct; k++) dup |= fabsf(seen[k] - out[i][0]) < 1e-4f;
+        if (!dup) seen[distinct++] = out[i][0];
+    }
+    cr_expect(distinct >= 4,
+              "Poisson: one shadow-map point seen from %d different pixels gives only %d different results: rotate "
+              "the disk by poisson_angle(pixel)",
+              N, distinct);
+}
+
+Test(pcf, poisson_radius_and_count, .timeout = 60) {
+    enum { N = 64 };
+    static vec4 out[N];
+    /* ~3 texels from the edge: a 1-texel disk sees only lit texels... */
+    float x = middle_edge() + 0.028f;
+    poisson_at("1", "16", x, out, N);
+    for (int i = 0; i < N; i++)
+        cr_assert(out[i][0] > 0.999f,
+                  "Poisson, radius 1 texel, 3 texels from the shadow: lit fraction %.3f, expected 1 — are the disk's "
+                  "points scaled by u_poisson_radius texels (u_texel)?",
+                  out[i][0]);
+    /* ... a 8-texel disk reaches into the shadow. */
+    poisson_at("8", "16", x, out, N);
+    int partial = 0;
+    for (int i = 0; i < N; i++) partial += out[i][0] < 0.999f;
+    cr_expect(partial > N / 2,
+              "Poisson, radius 8 texels, 3 texels from the shadow: only %d of %d pixels see the "
+              "shadow — is u_poisson_radius used?",
+              partial, N);
+    /* The count: with 5 samples every result is a multiple of 1/5. */
+    poisson_at("6", "5", middle_edge() + 0.005f, out, N);
+    for (int i = 0; i < N; i++)
+        cr_assert(fabsf(out[i][0] * 5.0f - roundf(out[i][0] * 5.0f)) < 1e-3f,
+                  "Poisson with poisson_count = 5 returned %.4f, not a multiple of 1/5: use u_poisson_count samples",
+                  out[i][0]);
+    /* Open ground and umbra. */
+    poisson_at("4", "16", middle_edge() + 0.3f, out, 4);
+    cr_expect(out[0][0] > 0.999f, "Poisson: open ground has lit fraction %.3f, expected 1", out[0][0]);
+    poisson_at("4", "16", middle_edge() - 0.3f, out, 4);
+    cr_expect(out[0][0] < 0.001f, "Poisson: deep in the umbra the lit fraction is %.3f, expected 0", out[0][0]);
 }
 
 /* ---- PCSS against a ray-traced disk light --------------------------------- */
