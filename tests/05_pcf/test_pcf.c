@@ -375,7 +375,5 @@ Test(pcss, penumbra_matches_area_light, .timeout = 120) {
               "PCSS: the penumbra must widen with the distance between blocker and receiver: %.3f, %.3f, %.3f for "
               "heights 0.3, 0.9, 1.6",
               widths[0], widths[1], widths[2]);
-    if (getenv("PCF_DEBUG"))
-        for (int k = 0; k < LAB05_PLATES; k++) fprintf(stderr, "plate %d: %.4f vs %.4f\n", k, widths[k], refs[k]);
     app_close(app);
 }
