@@ -1,0 +1,399 @@
+/* Lab 04 — Perspective aliasing: cascaded shadow maps and LiSPSM
+ *
+ * What it shows: a uniform shadow map spreads its texels evenly over the
+ * whole view, but perspective makes nearby ground large on screen: one
+ * texel there covers many pixels (stair-stepping), while far away many
+ * texels fall into one pixel. Splitting the view range into slices, each
+ * with its own map (cascades), and warping the map with a perspective of its
+ * own (LiSPSM) put the texels where the pixels are. The aliasing view
+ * measures it per pixel.
+ *
+ * Student code: student.c (split distances, cascade fitting with
+ * stabilisation, the LiSPSM matrix).
+ *
+ * Controls: 1-8 views, M next method, mouse orbits, H help. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lab.h"
+#include "shadelab/gl.h"
+#include "shadelab/rt.h"
+#include "shadelab/shadow.h"
+
+enum { M_UNIFORM, M_CASCADES, M_LISPSM, M_BOTH };
+enum { L_CUSTOM, L_BEHIND, L_FACING, L_PARALLEL };
+
+static const par_def_t params[] = {
+    {"method", PAR_ENUM, .def = M_CASCADES, .key = 'M', .items = {"uniform", "cascades", "lispsm", "both"},
+     .help = "one uniform map, split cascades, a LiSPSM warp, or LiSPSM per cascade"},
+    {"cascades", PAR_INT, .def = 4, .min = 1, .max = 4, .help = "number of slices (total texels stay the same)"},
+    {"lambda", PAR_FLOAT, .def = 0.75f, .min = 0.0f, .max = 1.0f,
+     .help = "split scheme: 0 uniform slices, 1 logarithmic"},
+    {"lispsm_n", PAR_FLOAT, .def = 0.0f, .min = 0.0f, .max = 200.0f,
+     .help = "LiSPSM near distance n (0 = the optimal n from the paper)"},
+    {"resolution", PAR_ENUM, .def = 1, .items = {"1024", "2048", "4096"},
+     .help = "texels per side of ONE map holding all the texels (cascades share them)"},
+    {"stabilize", PAR_BOOL, .def = 1, .help = "cascades: fixed size, texel-snapped (no shimmering)"},
+    {"light_case", PAR_ENUM, .def = L_CUSTOM, .items = {"custom", "behind", "facing", "parallel"},
+     .help = "custom = azimuth/elevation; or the hard cases: light behind / facing / along the view"},
+    {"light_azimuth", PAR_FLOAT, .def = 120.0f, .min = 0.0f, .max = 360.0f, .help = "custom light: compass angle"},
+    {"light_elevation", PAR_FLOAT, .def = 35.0f, .min = 5.0f, .max = 90.0f, .help = "custom light: elevation"},
+    {"bias", PAR_FLOAT, .def = 0.0015f, .min = 0.0f, .max = 0.02f, .help = "depth bias"},
+};
+
+static const dbg_view_def_t views[] = {
+    {"final", "the lit scene"},
+    {"aliasing", "screen size of one shadow-map texel, in pixels (log scale): bright = blocky"},
+    {"cascades", "which map each pixel uses (red, green, blue, yellow)"},
+    {"shadow_maps", "the maps as the light sees them (the warped space for LiSPSM)"},
+    {"texel_grid", "the shadow maps' texel grid drawn on the scene"},
+    {"overview", "from above: the view frustum, its splits, and each light frustum"},
+    {"shadow_mask", "1 = lit, 0 = shadow: what the grader checks"},
+    {"aliasing_value", "the aliasing measure as grey, log2(pixels) + 8 over 16: what the grader reads"},
+};
+
+/* The camera stands at the start of a long avenue, looking along it. */
+static const cam_preset_t presets[] = {
+    {"avenue", "along the avenue, eye at standing height", {0.0f, 1.2f, -20.0f}, 0.0f, 1.5f, 24.0f, 55.0f},
+    {"low", "lower, looking slightly down the avenue", {0.3f, 0.0f, -15.0f}, 8.0f, 4.0f, 16.0f, 60.0f},
+};
+
+static struct {
+    scene_t scene;
+    shd_t scene_prog, depth_prog, sky_prog;
+    shadow_map_t maps[4];
+    int count;
+    float split_far[4];
+    vec3 light;
+    vec3 frusta[4][8]; /* slices, for the overview */
+} state;
+
+/* ---- scene --------------------------------------------------------------- */
+
+static void merge(mesh_cpu_t *into, mesh_cpu_t *m, vec3 at) {
+    mat4 t;
+    glm_translate_make(t, at);
+    mesh_transform(m, t);
+    mesh_append(into, m);
+    mesh_free(m);
+}
+
+static void build_scene(void) {
+    mesh_cpu_t m, pillars = {0}, posts = {0}, trees = {0};
+    mat4 id = GLM_MAT4_IDENTITY_INIT, t;
+    mesh_plane(&m, &(mesh_plane_desc_t){.size = {14.0f, 110.0f}, .segments = 22});
+    glm_translate_make(t, (vec3){0, 0, -50.0f});
+    scene_add(&state.scene, "ground", &m, t, (vec3){0.72f, 0.70f, 0.66f}, true);
+    for (int i = 0; i < 20; i++) {
+        float z = 2.0f - 5.0f * (float)i;
+        for (int side = -1; side <= 1; side += 2) {
+            mesh_cylinder(&m, &(mesh_cylinder_desc_t){.radius = 0.25f, .height = 3.0f, .slices = 16});
+            merge(&pillars, &m, (vec3){3.2f * (float)side, 1.5f, z});
+        }
+        mesh_cylinder(&m, &(mesh_cylinder_desc_t){.radius = 0.12f, .height = 1.8f, .slices = 10});
+        merge(&trees, &m, (vec3){1.4f, 0.9f, z - 2.5f});
+        mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.6f, .slices = 16, .stacks = 8});
+        merge(&trees, &m, (vec3){1.4f, 2.1f, z - 2.5f});
+    }
+    for (int i = 0; i < 50; i++) { /* a fence of thin posts: the finest shadows */
+        mesh_box(&m, &(mesh_box_desc_t){.size = {0.08f, 0.9f, 0.08f}});
+        merge(&posts, &m, (vec3){-1.6f, 0.45f, 1.0f - 2.0f * (float)i});
+    }
+    mesh_box(&m, &(mesh_box_desc_t){.size = {0.06f, 0.06f, 98.0f}});
+    merge(&posts, &m, (vec3){-1.6f, 0.85f, -48.0f});
+    scene_add(&state.scene, "pillars", &pillars, id, (vec3){0.80f, 0.78f, 0.72f}, true);
+    scene_add(&state.scene, "fence", &posts, id, (vec3){0.55f, 0.38f, 0.25f}, true);
+    scene_add(&state.scene, "trees", &trees, id, (vec3){0.45f, 0.62f, 0.38f}, true);
+}
+
+void lab04_light(const par_set_t *p, vec3 dir) {
+    switch (par_i(p, "light_case")) {
+    case L_BEHIND: light_direction(175.0f, 30.0f, dir); break;  /* behind the camera (it looks along -z) */
+    case L_FACING: light_direction(5.0f, 25.0f, dir); break;    /* ahead, towards the camera */
+    case L_PARALLEL: light_direction(180.0f, 8.0f, dir); break; /* almost along the view direction */
+    default: light_direction(par_f(p, "light_azimuth"), par_f(p, "light_elevation"), dir); break;
+    }
+}
+
+/* ---- light cameras ------------------------------------------------------- */
+
+/* Corners of the view frustum between distances a and b. */
+static void slice_corners(app_t *app, float a, float b, vec3 out[8]) {
+    const app_camera_t *c = app_camera(app);
+    int w, h;
+    app_size(app, &w, &h);
+    cam_t *cam = app_cam(app);
+    float ty = tanf(glm_rad((cam->fov_y > 0 ? cam->fov_y : 45.0f) * 0.5f)), tx = ty * (float)w / (float)h;
+    vec3 fwd = {-c->view[0][2], -c->view[1][2], -c->view[2][2]}, right = {c->view[0][0], c->view[1][0], c->view[2][0]},
+         up = {c->view[0][1], c->view[1][1], c->view[2][1]};
+    for (int i = 0; i < 8; i++) {
+        float d = i & 4 ? b : a;
+        for (int k = 0; k < 3; k++)
+            out[i][k] = c->eye[k] + fwd[k] * d + right[k] * (i & 1 ? tx : -tx) * d + up[k] * (i & 2 ? ty : -ty) * d;
+    }
+}
+
+/* The part of a slice that holds geometry: the frustum's cross-sections at
+ * BODY_STEPS distances from a to b, each clamped to the scene's box (their
+ * hull approximates slice ∩ scene), then the same pushed towards the light,
+ * so casters outside the slice are inside the map's depth range. */
+#define BODY_STEPS  8
+#define BODY_POINTS (BODY_STEPS * 4 * 2)
+
+static int body_points(app_t *app, float a, float b, vec3 out[BODY_POINTS]) {
+    mesh_bounds_t box = scene_bounds(&state.scene, false);
+    int n = 0;
+    for (int k = 0; k < BODY_STEPS; k++) {
+        /* Geometric steps: cross-sections grow with distance. */
+        float d = a * powf(b / a, (float)k / (float)(BODY_STEPS - 1));
+        vec3 c[8];
+        slice_corners(app, d, d, c);
+        for (int i = 0; i < 4; i++, n++) {
+            glm_vec3_maxv(c[i], box.min, out[n]);
+            glm_vec3_minv(out[n], box.max, out[n]);
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        vec3 push;
+        glm_vec3_scale(state.light, LAB04_CASTER_REACH, push);
+        glm_vec3_add(out[i], push, out[n + i]);
+    }
+    return 2 * n;
+}
+
+static void light_cameras(app_t *app) {
+    par_set_t *p = app_params(app);
+    lab04_light(p, state.light);
+    int method = par_i(p, "method");
+    state.count = method == M_CASCADES || method == M_BOTH ? par_i(p, "cascades") : 1;
+    float c[5];
+    if (state.count > 1)
+        split_distances(LAB04_NEAR, LAB04_FAR, state.count, par_f(p, "lambda"), c);
+    else
+        c[0] = LAB04_NEAR, c[1] = LAB04_FAR;
+    /* Equal total texels: n maps of side total / sqrt(n). */
+    int total = 1024 << par_i(p, "resolution");
+    int size = (int)lroundf((float)total / sqrtf((float)state.count));
+    const app_camera_t *cam = app_camera(app);
+    vec3 view_dir = {-cam->view[0][2], -cam->view[1][2], -cam->view[2][2]};
+    for (int i = 0; i < state.count; i++) {
+        vec3 corners[8], body[BODY_POINTS];
+        slice_corners(app, c[i], c[i + 1], corners);
+        memcpy(state.frusta[i], corners, sizeof corners);
+        state.split_far[i] = c[i + 1];
+        shadow_map_resize(&state.maps[i], size, 0);
+        mat4 view, proj, vp;
+        if (method == M_LISPSM || method == M_BOTH) {
+            int n = body_points(app, c[i], c[i + 1], body);
+            lispsm_matrix(body, n, state.light, cam->eye, view_dir, fmaxf(c[i], LAB04_NEAR), c[i + 1],
+                          par_f(p, "lispsm_n"), vp);
+            glm_mat4_identity(view);
+            glm_mat4_copy(vp, proj);
+        } else if (method == M_UNIFORM) {
+            int n = body_points(app, c[i], c[i + 1], body);
+            mesh_bounds_t b = {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+            for (int k = 0; k < n; k++) {
+                glm_vec3_minv(b.min, body[k], b.min);
+                glm_vec3_maxv(b.max, body[k], b.max);
+            }
+            shadow_fit_directional(state.light, &b, view, proj);
+        } else {
+            fit_cascade(corners, state.light, size, par_b(p, "stabilize"), view, proj);
+        }
+        shadow_map_set_camera(&state.maps[i], view, proj);
+    }
+}
+
+/* ---- passes --------------------------------------------------------------- */
+
+static void depth_passes(app_t *app) {
+    app_pass_begin(app, "shadow depth");
+    for (int i = 0; i < state.count; i++) shadow_map_render(&state.maps[i], &state.scene, &state.depth_prog);
+    app_pass_end(app);
+}
+
+static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 eye) {
+    const shd_t *s = &state.scene_prog;
+    const app_camera_t *cam = app_camera(app);
+    glEnable(GL_DEPTH_TEST);
+    shd_use(s);
+    shd_set_int(s, "u_mode", mode);
+    shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
+    shd_set_int(s, "u_count", state.count);
+    static const char *maps[4] = {"u_map0", "u_map1", "u_map2", "u_map3"};
+    for (int i = 0; i < 4; i++) {
+        const shadow_map_t *m = &state.maps[i < state.count ? i : 0];
+        tex_bind(&m->depth, i);
+        shd_set_int(s, maps[i], i);
+        char name[32];
+        snprintf(name, sizeof name, "u_light_vp[%d]", i);
+        shd_set_mat4(s, name, (const float *)m->view_proj);
+        snprintf(name, sizeof name, "u_split_far[%d]", i);
+        shd_set_float(s, name, i < state.count ? state.split_far[i] : LAB04_FAR);
+    }
+    shd_set_float(s, "u_map_size", (float)state.maps[0].size);
+    shd_set_float(s, "u_bias", par_f(app_params(app), "bias"));
+    shd_set_vec3(s, "u_view_dir", (vec3){-cam->view[0][2], -cam->view[1][2], -cam->view[2][2]});
+    light_t light = {.type = LIGHT_DIRECTIONAL};
+    glm_vec3_copy(state.light, light.direction);
+    light_set_uniforms(&light, 180.0f, eye, s);
+    shd_set_vec3(s, "u_eye", cam->eye); /* the cascades are chosen by the eye's distance */
+    scene_draw(&state.scene, s, false);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+static void draw_sky(void) {
+    glDisable(GL_DEPTH_TEST);
+    shd_use(&state.sky_prog);
+    mesh_draw_fullscreen();
+}
+
+static void overview(app_t *app) {
+    int w, h;
+    app_size(app, &w, &h);
+    cam_t top = {.target = {0, 0, -30.0f}, .pitch = 75.0f, .yaw = 25.0f, .distance = 75.0f, .fov_y = 45.0f};
+    mat4 view, proj, vp;
+    cam_view(&top, view);
+    cam_proj(&top, (float)w / (float)h, proj);
+    glm_mat4_mul(proj, view, vp);
+    vec3 eye;
+    cam_eye(&top, eye);
+    draw_sky();
+    draw_scene(app, 3, vp, eye);
+    dbg_t *dbg = app_dbg(app);
+    static const float colors[4][3] = {{1, 0.45f, 0.4f}, {0.45f, 1, 0.45f}, {0.45f, 0.6f, 1}, {1, 0.95f, 0.4f}};
+    for (int i = 0; i < state.count; i++) {
+        const vec3 *c = state.frusta[i];
+        for (int k = 0; k < 8; k++)
+            for (int bit = 1; bit < 8; bit <<= 1)
+                if (!(k & bit)) dbg_line(dbg, c[k], c[k | bit], (vec3){1, 1, 1});
+        mat4 inv;
+        glm_mat4_inv(state.maps[i].view_proj, inv);
+        dbg_frustum(dbg, inv, (float *)colors[i]);
+    }
+    dbg_flush_lines(dbg, vp, false);
+    dbg_text(dbg, 12, 12, 1.5f, (vec3){1, 1, 1}, "white: view frustum slices   coloured: each map's light frustum");
+}
+
+/* ---- lab ------------------------------------------------------------------ */
+
+static bool init(app_t *app) {
+    memset(&state, 0, sizeof state);
+    app_cam(app)->znear = LAB04_NEAR;
+    app_cam(app)->zfar = LAB04_FAR;
+    build_scene();
+    app_set_scene(app, &state.scene);
+    return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
+           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL) &&
+           app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL);
+}
+
+static void frame(app_t *app) {
+    light_cameras(app);
+    depth_passes(app);
+    app_bind_target(app);
+    const app_camera_t *cam = app_camera(app);
+    const char *view = app_view_name(app);
+    int w, h;
+    app_size(app, &w, &h);
+    dbg_t *dbg = app_dbg(app);
+    glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (app_benching(app)) { /* what the ratios of --bench refer to */
+        app_pass_begin(app, "baseline: lit, no shadows");
+        draw_scene(app, 6, cam->view_proj, cam->eye);
+        app_pass_end(app);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* the real pass starts afresh */
+    }
+    app_pass_begin(app, "eye pass");
+    if (!strcmp(view, "shadow_maps")) {
+        int cols = state.count > 1 ? 2 : 1, side = state.count > 1 ? h / 2 : h;
+        for (int i = 0; i < state.count; i++)
+            shadow_map_show(
+                &state.maps[i], dbg,
+                (dbg_rect_t){(w - cols * side) / 2 + (i % cols) * side, (i / cols) * side, side - 2, side - 2});
+    } else if (!strcmp(view, "overview")) {
+        overview(app);
+    } else {
+        int mode = !strcmp(view, "aliasing")         ? 1
+                   : !strcmp(view, "aliasing_value") ? 2
+                   : !strcmp(view, "cascades")       ? 3
+                   : !strcmp(view, "texel_grid")     ? 4
+                   : !strcmp(view, "shadow_mask")    ? 5
+                                                     : 0;
+        if (mode != 5 && mode != 2) draw_sky();
+        draw_scene(app, mode, cam->view_proj, cam->eye);
+        if (mode == 1)
+            dbg_legend(dbg, (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, -2.0f, 6.0f,
+                       "log2 pixels per texel");
+    }
+    app_pass_end(app);
+}
+
+static int cmp_float(const void *a, const void *b) {
+    float x = *(const float *)a, y = *(const float *)b;
+    return (x > y) - (x < y);
+}
+
+/* --report: the screen size of a texel on lit ground (median and 95th
+ * percentile, in pixels; lower is better) per method and camera preset. */
+static void report(app_t *app, FILE *out) {
+    static const char *methods[] = {"uniform", "cascades", "lispsm", "both"};
+    int w, h;
+    app_size(app, &w, &h);
+    float *m = malloc(sizeof(float) * (size_t)w * (size_t)h);
+    fprintf(out, "| method |");
+    for (int c = 0; c < LAB_COUNT(presets); c++) fprintf(out, " `%s`: median / p95 |", presets[c].name);
+    fprintf(out, "\n|---|");
+    for (int c = 0; c < LAB_COUNT(presets); c++) fprintf(out, "---|");
+    fprintf(out, "\n");
+    for (int k = 0; k < 4; k++) {
+        fprintf(out, "| `%s` |", methods[k]);
+        for (int c = 0; c < LAB_COUNT(presets); c++) {
+            char set[64];
+            snprintf(set, sizeof set, "method=%s", methods[k]);
+            app_set(app, set);
+            app_set_camera(app, presets[c].name);
+            img_t mask = {0}, val = {0}, depth = {0};
+            app_render(app, app_find_view(app, "shadow_mask"), &mask);
+            app_render(app, app_find_view(app, "aliasing_value"), &val);
+            app_read_depth(app, &depth);
+            int n = 0;
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++) {
+                    float d = *img_px(&depth, x, y);
+                    if (d >= 1.0f || img_px(&mask, x, y)[0] < 0.5f) continue;
+                    vec3 p;
+                    rt_unproject(app_camera(app)->inv_view_proj, x, y, d, w, h, p);
+                    if (p[1] > 0.01f || p[2] < -60.0f) continue;
+                    m[n++] = powf(2.0f, img_px(&val, x, y)[0] * 16.0f - 8.0f);
+                }
+            qsort(m, (size_t)n, sizeof(float), cmp_float);
+            if (n)
+                fprintf(out, " %.2f / %.2f |", m[n / 2], m[(int)(0.95 * n)]);
+            else
+                fprintf(out, " – |");
+            img_free(&mask);
+            img_free(&val);
+            img_free(&depth);
+        }
+        fprintf(out, "\n");
+    }
+    free(m);
+}
+
+static void cleanup(app_t *app) {
+    (void)app;
+    scene_destroy(&state.scene);
+    shd_destroy(&state.scene_prog);
+    shd_destroy(&state.depth_prog);
+    shd_destroy(&state.sky_prog);
+    for (int i = 0; i < 4; i++) shadow_map_destroy(&state.maps[i]);
+}
+
+LAB_MAIN(.name = "04_perspective_aliasing", .title = "Lab 04 - Perspective aliasing",
+         .summary = "Cascaded shadow maps and light-space perspective shadow maps (LiSPSM).", .params = params,
+         .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views), .presets = presets,
+         .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup, .report = report);

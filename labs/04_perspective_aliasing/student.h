@@ -1,0 +1,41 @@
+/* Lab 04 — perspective aliasing: the functions you write in student.c.
+ *
+ * Conventions as in lab 01: cglm matrices, GL clip space. Light directions
+ * are unit vectors from the scene towards the light. */
+#ifndef LAB04_STUDENT_H
+#define LAB04_STUDENT_H
+
+#include <stdbool.h>
+
+#include <cglm/cglm.h>
+
+#define LAB04_CASTER_REACH 60.0f
+
+/* The practical split scheme (PSSM): for m slices of the view range [n, f],
+ *     c[i] = lambda * n * (f / n)^(i / m) + (1 - lambda) * (n + (f - n) * i / m)
+ * for i = 0 .. m (so c[0] = n and c[m] = f). */
+void split_distances(float n, float f, int m, float lambda, float *c);
+
+/* A light camera for one slice: looks along -light_dir, orthographic, and
+ * contains all eight corners of the slice (world space); its depth range
+ * reaches LAB04_CASTER_REACH units further towards the light, so casters
+ * outside the slice still throw their shadows into it. With `stabilize`,
+ * the box's size must not depend on the camera's orientation (use the
+ * slice's bounding sphere) and its position must move in whole texels of a
+ * `resolution`-texel map, so shadows do not shimmer when the camera moves. */
+void fit_cascade(const vec3 corners[8], const vec3 light_dir, int resolution, bool stabilize, mat4 view, mat4 proj);
+
+/* Light-space perspective shadow maps: one matrix (projection * view,
+ * mapping world to clip space like a light camera) for the `count` points
+ * of the body to cover (the view frustum's corners, clipped to the scene),
+ * seen by an eye at `eye` looking along `view_dir` (unit) with near/far
+ * z_near/z_far, and lit from `light_dir`. The warp is a perspective
+ * frustum whose axis is perpendicular to the light direction, along the
+ * view direction projected into the light's image plane, with near distance
+ *     n_opt = (z_near + sqrt(z_near * z_far)) / sin(gamma)
+ * (gamma: angle between view and light directions), or `n_override` when it
+ * is > 0. As gamma -> 0 the warp must fade to a uniform (orthographic) map. */
+void lispsm_matrix(const vec3 *body, int count, const vec3 light_dir, const vec3 eye, const vec3 view_dir, float z_near,
+                   float z_far, float n_override, mat4 out);
+
+#endif
