@@ -35,7 +35,8 @@ static const par_def_t params[] = {
      .help = "LiSPSM near distance n (0 = the optimal n from the paper)"},
     {"resolution", PAR_ENUM, .def = 1, .items = {"1024", "2048", "4096"},
      .help = "texels per side of ONE map holding all the texels (cascades share them)"},
-    {"stabilize", PAR_BOOL, .def = 1, .help = "cascades: fixed size, texel-snapped (no shimmering)"},
+    {"stabilize", PAR_BOOL, .def = 0,
+     .help = "cascades: fixed size, texel-snapped: no shimmering, but fewer useful texels"},
     {"light_case", PAR_ENUM, .def = L_CUSTOM, .items = {"custom", "behind", "facing", "parallel"},
      .help = "custom = azimuth/elevation; or the hard cases: light behind / facing / along the view"},
     {"light_azimuth", PAR_FLOAT, .def = 120.0f, .min = 0.0f, .max = 360.0f, .help = "custom light: compass angle"},
@@ -163,6 +164,22 @@ static int body_points(app_t *app, float a, float b, vec3 out[BODY_POINTS]) {
     return 2 * n;
 }
 
+/* An orthographic light camera fitted to points in light space. */
+static void fit_points(const vec3 *p, int n, mat4 view, mat4 proj) {
+    vec3 up = {0, 1, 0}, origin = {0, 0, 0}, back;
+    if (fabsf(state.light[1]) > 0.99f) glm_vec3_copy((vec3){0, 0, 1}, up);
+    glm_vec3_negate_to(state.light, back);
+    glm_lookat(origin, back, up, view);
+    vec3 lo = {INFINITY, INFINITY, INFINITY}, hi = {-INFINITY, -INFINITY, -INFINITY};
+    for (int i = 0; i < n; i++) {
+        vec3 q;
+        glm_mat4_mulv3(view, (float *)p[i], 1.0f, q);
+        glm_vec3_minv(lo, q, lo);
+        glm_vec3_maxv(hi, q, hi);
+    }
+    glm_ortho(lo[0], hi[0], lo[1], hi[1], -hi[2], -lo[2], proj);
+}
+
 static void light_cameras(app_t *app) {
     par_set_t *p = app_params(app);
     lab04_light(p, state.light);
@@ -192,15 +209,14 @@ static void light_cameras(app_t *app) {
             glm_mat4_identity(view);
             glm_mat4_copy(vp, proj);
         } else if (method == M_UNIFORM) {
+            /* The fair baseline: an orthographic box fitted tightly, in light
+             * space, to the same body LiSPSM gets. */
             int n = body_points(app, c[i], c[i + 1], body);
-            mesh_bounds_t b = {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
-            for (int k = 0; k < n; k++) {
-                glm_vec3_minv(b.min, body[k], b.min);
-                glm_vec3_maxv(b.max, body[k], b.max);
-            }
-            shadow_fit_directional(state.light, &b, view, proj);
+            fit_points(body, n, view, proj);
         } else {
-            fit_cascade(corners, state.light, size, par_b(p, "stabilize"), view, proj);
+            /* The cross-sections only: the cascade reaches towards the light itself. */
+            int n = body_points(app, c[i], c[i + 1], body) / 2;
+            fit_cascade((const vec3 *)body, n, state.light, size, par_b(p, "stabilize"), view, proj);
         }
         shadow_map_set_camera(&state.maps[i], view, proj);
     }
@@ -340,7 +356,7 @@ static int cmp_float(const void *a, const void *b) {
 /* --report: the screen size of a texel on lit ground (median and 95th
  * percentile, in pixels; lower is better) per method and camera preset. */
 static void report(app_t *app, FILE *out) {
-    static const char *methods[] = {"uniform", "cascades", "lispsm", "both"};
+    static const char *methods[] = {"uniform", "cascades", "cascades", "lispsm", "both"};
     int w, h;
     app_size(app, &w, &h);
     float *m = malloc(sizeof(float) * (size_t)w * (size_t)h);
@@ -349,8 +365,9 @@ static void report(app_t *app, FILE *out) {
     fprintf(out, "\n|---|");
     for (int c = 0; c < LAB_COUNT(presets); c++) fprintf(out, "---|");
     fprintf(out, "\n");
-    for (int k = 0; k < 4; k++) {
-        fprintf(out, "| `%s` |", methods[k]);
+    for (int k = 0; k < 5; k++) {
+        fprintf(out, "| `%s`%s |", methods[k], k == 2 ? " (stabilised)" : "");
+        app_set(app, k == 2 ? "stabilize=on" : "stabilize=off");
         for (int c = 0; c < LAB_COUNT(presets); c++) {
             char set[64];
             snprintf(set, sizeof set, "method=%s", methods[k]);

@@ -19,13 +19,14 @@ static void bounds_of(const vec3 *p, int count, mesh_bounds_t *b) {
     }
 }
 
-void fit_cascade(const vec3 corners[8], const vec3 light_dir, int resolution, bool stabilize, mat4 view, mat4 proj) {
+void fit_cascade(const vec3 *points, int count, const vec3 light_dir, int resolution, bool stabilize, mat4 view,
+                 mat4 proj) {
     (void)resolution;
     (void)stabilize;
-    /* TODO(lab): fit to the slice's corners in light space, and stabilise.
-     * Until then: the box around the corners, fitted by the framework. */
+    /* TODO(lab): fit to the points in light space, and stabilise.
+     * Until then: the box around the points, fitted by the framework. */
     mesh_bounds_t b;
-    bounds_of(corners, 8, &b);
+    bounds_of(points, count, &b);
     shadow_fit_directional(light_dir, &b, view, proj);
 }
 

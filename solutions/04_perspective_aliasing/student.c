@@ -18,27 +18,28 @@ static void up_for(const vec3 d, vec3 up) {
         glm_vec3_copy((vec3){0, 1, 0}, up);
 }
 
-void fit_cascade(const vec3 corners[8], const vec3 light_dir, int resolution, bool stabilize, mat4 view, mat4 proj) {
+void fit_cascade(const vec3 *points, int count, const vec3 light_dir, int resolution, bool stabilize, mat4 view,
+                 mat4 proj) {
     vec3 up, origin = {0, 0, 0}, back;
     up_for(light_dir, up);
     /* A rotation only, fixed in the world: camera moves cannot turn the grid. */
     glm_vec3_negate_to((float *)light_dir, back);
     glm_lookat(origin, back, up, view);
     vec3 lo = {INFINITY, INFINITY, INFINITY}, hi = {-INFINITY, -INFINITY, -INFINITY}, centre = {0};
-    for (int i = 0; i < 8; i++) {
+    for (int i = 0; i < count; i++) {
         vec3 p;
-        glm_mat4_mulv3(view, (float *)corners[i], 1.0f, p);
+        glm_mat4_mulv3(view, (float *)points[i], 1.0f, p);
         glm_vec3_minv(lo, p, lo);
         glm_vec3_maxv(hi, p, hi);
-        glm_vec3_muladds(p, 1.0f / 8.0f, centre);
+        glm_vec3_muladds(p, 1.0f / (float)count, centre);
     }
     if (stabilize) {
         /* Size from the bounding sphere (the same whatever the camera's
          * orientation), position snapped to whole texels. */
         float r = 0.0f;
-        for (int i = 0; i < 8; i++) {
+        for (int i = 0; i < count; i++) {
             vec3 p;
-            glm_mat4_mulv3(view, (float *)corners[i], 1.0f, p);
+            glm_mat4_mulv3(view, (float *)points[i], 1.0f, p);
             r = fmaxf(r, glm_vec3_distance(p, centre));
         }
         r = ceilf(r * 16.0f) / 16.0f; /* keep the size itself from creeping */

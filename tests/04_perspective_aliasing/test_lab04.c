@@ -45,7 +45,7 @@ static void slice(float yaw_deg, float a, float b, vec3 out[8]) {
 
 static void check_contains(const vec3 corners[8], const vec3 light, bool stabilize, const char *what) {
     mat4 view, proj, vp;
-    fit_cascade(corners, light, 1024, stabilize, view, proj);
+    fit_cascade(corners, 8, light, 1024, stabilize, view, proj);
     glm_mat4_mul(proj, view, vp);
     for (int i = 0; i < 8; i++) {
         vec4 c;
@@ -87,7 +87,7 @@ Test(cascades, contain_their_slice) {
 /* The world origin's texel coordinate in a cascade's map. */
 static void origin_texel(const vec3 corners[8], const vec3 light, float out[2], float *scale) {
     mat4 view, proj, vp;
-    fit_cascade(corners, light, 1024, true, view, proj);
+    fit_cascade(corners, 8, light, 1024, true, view, proj);
     glm_mat4_mul(proj, view, vp);
     out[0] = (vp[3][0] + 1.0f) * 0.5f * 1024.0f;
     out[1] = (vp[3][1] + 1.0f) * 0.5f * 1024.0f;
@@ -134,7 +134,8 @@ static int cmp_float(const void *a, const void *b) {
 static alias_t measure(const char *method) {
     char m[64];
     snprintf(m, sizeof m, "method=%s", method);
-    app_t *app = test_open(&lab_def, 480, 270, "avenue", (const char *[]){m, NULL});
+    /* Tightly fitted cascades: stabilisation trades texels for stability. */
+    app_t *app = test_open(&lab_def, 480, 270, "avenue", (const char *[]){m, "stabilize=off", NULL});
     img_t val = {0}, mask = {0}, depth = {0};
     test_render(app, "shadow_mask", &mask);
     test_render(app, "aliasing_value", &val);
