@@ -395,6 +395,16 @@ void app_bind_target(app_t *app) { ctx_bind_target(app->ctx); }
 
 bool app_benching(const app_t *app) { return app->benching; }
 
+bool app_baseline_begin(app_t *app) {
+    if (app->benching) app_pass_begin(app, "baseline: lit, no shadows");
+    return app->benching;
+}
+
+void app_baseline_end(app_t *app) {
+    app_pass_end(app);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* the real pass starts afresh */
+}
+
 void app_pass_begin(app_t *app, const char *name) {
     if (!app->benching) return;
     glFinish();

@@ -180,11 +180,9 @@ static void frame(app_t *app) {
     app_size(app, &w, &h);
     dbg_t *dbg = app_dbg(app);
 
-    if (app_benching(app)) { /* what the ratios of --bench refer to */
-        app_pass_begin(app, "baseline: lit, no shadows");
+    if (app_baseline_begin(app)) { /* what the ratios of --bench refer to */
         draw_scene(app, 1, cam->view_proj, cam->eye);
-        app_pass_end(app);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* the real pass starts afresh */
+        app_baseline_end(app);
     }
     app_pass_begin(app, "eye pass");
     if (!strcmp(view, "shadow_map")) {

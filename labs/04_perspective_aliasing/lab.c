@@ -317,11 +317,9 @@ static void frame(app_t *app) {
     dbg_t *dbg = app_dbg(app);
     glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (app_benching(app)) { /* what the ratios of --bench refer to */
-        app_pass_begin(app, "baseline: lit, no shadows");
+    if (app_baseline_begin(app)) { /* what the ratios of --bench refer to */
         draw_scene(app, 6, cam->view_proj, cam->eye);
-        app_pass_end(app);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* the real pass starts afresh */
+        app_baseline_end(app);
     }
     app_pass_begin(app, "eye pass");
     if (!strcmp(view, "shadow_maps")) {

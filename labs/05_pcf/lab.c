@@ -284,11 +284,9 @@ static void frame(app_t *app) {
     const char *view = app_view_name(app);
     int w, h;
     app_size(app, &w, &h);
-    if (app_benching(app)) { /* what the ratios of --bench refer to */
-        app_pass_begin(app, "baseline: lit, no shadows");
+    if (app_baseline_begin(app)) { /* what the ratios of --bench refer to */
         draw_scene(app, 3, M_HARD, app_camera(app)->view_proj);
-        app_pass_end(app);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* the real pass starts afresh */
+        app_baseline_end(app);
     }
     app_pass_begin(app, "eye pass");
     glClearColor(0.16f, 0.18f, 0.26f, 1.0f);

@@ -176,9 +176,14 @@ scene_t *app_scene(const app_t *app);
 /* Named pass timings for --bench (CPU time around glFinish). */
 void app_pass_begin(app_t *app, const char *name);
 void app_pass_end(app_t *app);
-/* True while --bench times frames: labs then also time a pass named
- * "baseline ..." (the scene lit without shadows) that the ratios refer to. */
+/* True while --bench times frames. */
 bool app_benching(const app_t *app);
+/* The pass --bench's ratios refer to: while benchmarking, begin returns true
+ * and starts timing; the lab draws its scene lit, without shadows, then calls
+ * end, which stops timing and clears the target for the real pass:
+ *     if (app_baseline_begin(app)) { draw_plain(...); app_baseline_end(app); } */
+bool app_baseline_begin(app_t *app);
+void app_baseline_end(app_t *app);
 
 #ifdef __cplusplus
 }
