@@ -22,7 +22,7 @@ typedef struct overlay_vertex_t {
 } overlay_vertex_t;
 
 struct dbg_t {
-    shd_t tex_prog, line_prog, overlay_prog, diff_prog;
+    shd_t tex_prog, line_prog, overlay_prog, diff_prog, sky_prog;
     GLuint line_vao, line_vbo, overlay_vao, overlay_vbo;
     line_vertex_t *lines;
     int line_count; /* vertices */
@@ -51,8 +51,10 @@ dbg_t *dbg_create(const char *dir) {
     shd_desc_t line = {.vs = "dbg_lines.vert", .fs = "dbg_lines.frag", .dirs = {dir}};
     shd_desc_t overlay = {.vs = "dbg_overlay.vert", .fs = "dbg_overlay.frag", .dirs = {dir}};
     shd_desc_t diff = {.vs = "fullscreen.vert", .fs = "dbg_difference.frag", .dirs = {dir}};
+    shd_desc_t sky = {.vs = "fullscreen.vert", .fs = "sky.frag", .dirs = {dir}};
     if (!d->lines || !shd_create(&d->tex_prog, &tex) || !shd_create(&d->line_prog, &line) ||
-        !shd_create(&d->overlay_prog, &overlay) || !shd_create(&d->diff_prog, &diff)) {
+        !shd_create(&d->overlay_prog, &overlay) || !shd_create(&d->diff_prog, &diff) ||
+        !shd_create(&d->sky_prog, &sky)) {
         log_error("the debug-drawing shaders in %s did not build; is the framework's shader directory intact?", dir);
         dbg_destroy(d);
         return NULL;
@@ -68,6 +70,7 @@ void dbg_destroy(dbg_t *d) {
     shd_destroy(&d->line_prog);
     shd_destroy(&d->overlay_prog);
     shd_destroy(&d->diff_prog);
+    shd_destroy(&d->sky_prog);
     if (d->line_vao) glDeleteVertexArrays(1, &d->line_vao);
     if (d->line_vbo) glDeleteBuffers(1, &d->line_vbo);
     if (d->overlay_vao) glDeleteVertexArrays(1, &d->overlay_vao);
@@ -120,6 +123,12 @@ void dbg_draw_texture(dbg_t *d, const tex_t *tex, const dbg_tex_view_t *v) {
     glBindTexture(tex->target, 0);
     glActiveTexture(GL_TEXTURE0);
     set_viewport(d, (dbg_rect_t){0});
+}
+
+void dbg_draw_sky(dbg_t *d) {
+    glDisable(GL_DEPTH_TEST);
+    shd_use(&d->sky_prog);
+    mesh_draw_fullscreen();
 }
 
 void dbg_draw_difference(dbg_t *d, const tex_t *a, const tex_t *b, float gain, dbg_rect_t rect) {

@@ -54,7 +54,7 @@ static const cam_preset_t presets[] = {
 
 static struct {
     scene_t scene;
-    shd_t scene_prog, depth_prog, sky_prog;
+    shd_t scene_prog, depth_prog;
     shadow_map_t map;
     light_t light;
 } state;
@@ -152,12 +152,6 @@ static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 ey
     scene_draw(&state.scene, s, false);
 }
 
-static void draw_sky(void) {
-    glDisable(GL_DEPTH_TEST);
-    shd_use(&state.sky_prog);
-    mesh_draw_fullscreen();
-}
-
 /* ---- lab ----------------------------------------------------------------- */
 
 static bool init(app_t *app) {
@@ -166,7 +160,6 @@ static bool init(app_t *app) {
     return lab01_build_scene(&state.scene, app_model_path(app)) &&
            app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
            app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL) &&
-           app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL) &&
            shadow_map_resize(&state.map, 512 << par_i(app_params(app), "shadow_map_size"), 0);
 }
 
@@ -190,7 +183,7 @@ static void frame(app_t *app) {
     } else if (!strcmp(view, "light_view")) {
         /* The light's projection is square: show it square, like the map. */
         glViewport((w - h) / 2, 0, h, h);
-        draw_sky();
+        dbg_draw_sky(app_dbg(app));
         mat4 inv;
         glm_mat4_inv(state.map.view, inv);
         draw_scene(app, 1, state.map.view_proj, inv[3]);
@@ -199,7 +192,7 @@ static void frame(app_t *app) {
         /* Data views get a flat slate background, distinct from black = shadow. */
         glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
-        if (mode == 0) draw_sky();
+        if (mode == 0) dbg_draw_sky(app_dbg(app));
         draw_scene(app, mode, cam->view_proj, cam->eye);
     }
     app_pass_end(app);
@@ -226,7 +219,6 @@ static void cleanup(app_t *app) {
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.depth_prog);
-    shd_destroy(&state.sky_prog);
     shadow_map_destroy(&state.map);
 }
 

@@ -76,7 +76,7 @@ static const unsigned depth_formats[] = {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONEN
 static struct {
     scene_t scene;
     rt_scene_t *rt;
-    shd_t scene_prog, depth_prog, sky_prog;
+    shd_t scene_prog, depth_prog;
     shadow_map_t map;
     light_t light;
     tex_t error_tex;
@@ -184,12 +184,6 @@ static void draw_scene(int mode, const bias_settings_t *b, const mat4 view_proj,
     scene_draw(&state.scene, s, false);
 }
 
-static void draw_sky(void) {
-    glDisable(GL_DEPTH_TEST);
-    shd_use(&state.sky_prog);
-    mesh_draw_fullscreen();
-}
-
 /* Lit frame for one setting into a rect of the target (the triptych's thirds). */
 static void final_in_rect(app_t *app, const bias_settings_t *b, dbg_rect_t r) {
     int w, h;
@@ -197,7 +191,7 @@ static void final_in_rect(app_t *app, const bias_settings_t *b, dbg_rect_t r) {
     depth_pass(app, b);
     app_bind_target(app);
     glViewport(r.x, h - r.y - r.h, r.w, r.h);
-    draw_sky();
+    dbg_draw_sky(app_dbg(app));
     /* Always at the contact preset: the thin casters show peter-panning best. */
     cam_t cam = {0};
     cam_from_preset(&cam, &presets[2]);
@@ -225,7 +219,7 @@ static void error_view(app_t *app, const bias_settings_t *b) {
     draw_scene(3, b, cam->view_proj, cam->eye);
     ok = ok && app_read_color(app, &facing);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    draw_sky();
+    dbg_draw_sky(app_dbg(app));
     draw_scene(0, b, cam->view_proj, cam->eye);
     ok = ok && app_read_color(app, &final);
     long lit = 0, shadowed = 0, acne = 0, leak = 0;
@@ -278,8 +272,7 @@ static bool init(app_t *app) {
     state.rt = rt_create(&world);
     mesh_free(&world);
     return state.rt && app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
-           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL) &&
-           app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL);
+           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL);
 }
 
 static void frame(app_t *app) {
@@ -319,7 +312,7 @@ static void frame(app_t *app) {
         int mode = !strcmp(view, "shadow_mask") ? 1 : !strcmp(view, "depth_texels") ? 2 : 0;
         glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
-        if (mode == 0) draw_sky();
+        if (mode == 0) dbg_draw_sky(app_dbg(app));
         draw_scene(mode, &b, cam->view_proj, cam->eye);
         if (mode == 2)
             dbg_legend(dbg, (dbg_rect_t){w - 260, h - 60, 220, 16}, DBG_CMAP_DIVERGING, -3.0f, 3.0f,
@@ -369,7 +362,6 @@ static void cleanup(app_t *app) {
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.depth_prog);
-    shd_destroy(&state.sky_prog);
     shadow_map_destroy(&state.map);
     tex_destroy(&state.error_tex);
 }

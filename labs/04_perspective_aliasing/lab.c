@@ -63,7 +63,7 @@ static const cam_preset_t presets[] = {
 
 static struct {
     scene_t scene;
-    shd_t scene_prog, depth_prog, sky_prog;
+    shd_t scene_prog, depth_prog;
     shadow_map_t maps[4];
     int count;
     float split_far[4];
@@ -260,12 +260,6 @@ static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 ey
     glActiveTexture(GL_TEXTURE0);
 }
 
-static void draw_sky(void) {
-    glDisable(GL_DEPTH_TEST);
-    shd_use(&state.sky_prog);
-    mesh_draw_fullscreen();
-}
-
 static void overview(app_t *app) {
     int w, h;
     app_size(app, &w, &h);
@@ -276,7 +270,7 @@ static void overview(app_t *app) {
     glm_mat4_mul(proj, view, vp);
     vec3 eye;
     cam_eye(&top, eye);
-    draw_sky();
+    dbg_draw_sky(app_dbg(app));
     draw_scene(app, 3, vp, eye);
     dbg_t *dbg = app_dbg(app);
     static const float colors[4][3] = {{1, 0.45f, 0.4f}, {0.45f, 1, 0.45f}, {0.45f, 0.6f, 1}, {1, 0.95f, 0.4f}};
@@ -302,8 +296,7 @@ static bool init(app_t *app) {
     build_scene();
     app_set_scene(app, &state.scene);
     return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
-           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL) &&
-           app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL);
+           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL);
 }
 
 static void frame(app_t *app) {
@@ -337,7 +330,7 @@ static void frame(app_t *app) {
                    : !strcmp(view, "texel_grid")     ? 4
                    : !strcmp(view, "shadow_mask")    ? 5
                                                      : 0;
-        if (mode != 5 && mode != 2) draw_sky();
+        if (mode != 5 && mode != 2) dbg_draw_sky(app_dbg(app));
         draw_scene(app, mode, cam->view_proj, cam->eye);
         if (mode == 1)
             dbg_legend(dbg, (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, -2.0f, 6.0f,
@@ -404,7 +397,6 @@ static void cleanup(app_t *app) {
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.depth_prog);
-    shd_destroy(&state.sky_prog);
     for (int i = 0; i < 4; i++) shadow_map_destroy(&state.maps[i]);
 }
 

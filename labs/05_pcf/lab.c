@@ -60,7 +60,7 @@ static const char *method_names[M_COUNT] = {"hard", "hardware 2x2", "grid", "Poi
 
 static struct {
     scene_t scene;
-    shd_t scene_prog, depth_prog, sky_prog;
+    shd_t scene_prog, depth_prog;
     shadow_map_t map;
     unsigned nearest_sampler, compare_sampler;
     vec2 poisson[32];
@@ -173,12 +173,6 @@ static void draw_scene(app_t *app, int mode, int method, const mat4 view_proj) {
     glActiveTexture(GL_TEXTURE0);
 }
 
-static void draw_sky(void) {
-    glDisable(GL_DEPTH_TEST);
-    shd_use(&state.sky_prog);
-    mesh_draw_fullscreen();
-}
-
 static void comparison_view(app_t *app) {
     int w, h;
     app_size(app, &w, &h);
@@ -189,7 +183,7 @@ static void comparison_view(app_t *app) {
     glm_mat4_mul(proj, view, vp);
     for (int i = 0; i < M_COUNT; i++) {
         glViewport(i * pw, 0, pw - 2, h);
-        draw_sky();
+        dbg_draw_sky(app_dbg(app));
         draw_scene(app, 0, i, vp);
     }
     glViewport(0, 0, w, h);
@@ -273,8 +267,7 @@ static bool init(app_t *app) {
     }
     configure_compare_sampler(state.compare_sampler);
     return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
-           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL) &&
-           app_shader(app, &state.sky_prog, "fullscreen.vert", "sky.frag", NULL);
+           app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL);
 }
 
 static void frame(app_t *app) {
@@ -297,7 +290,7 @@ static void frame(app_t *app) {
         kernel_view(app);
     } else {
         int mode = !strcmp(view, "lit_fraction") ? 1 : !strcmp(view, "lit_value") ? 2 : 0;
-        if (mode == 0) draw_sky();
+        if (mode == 0) dbg_draw_sky(app_dbg(app));
         draw_scene(app, mode, par_i(p, "method"), app_camera(app)->view_proj);
         if (mode == 1)
             dbg_legend(app_dbg(app), (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, 0.0f, 1.0f, "lit fraction");
@@ -337,7 +330,6 @@ static void cleanup(app_t *app) {
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.depth_prog);
-    shd_destroy(&state.sky_prog);
     shadow_map_destroy(&state.map);
     glDeleteSamplers(1, &state.nearest_sampler);
     glDeleteSamplers(1, &state.compare_sampler);

@@ -64,6 +64,10 @@ void dbg_begin(dbg_t *dbg, int target_width, int target_height);
 
 void dbg_draw_texture(dbg_t *dbg, const tex_t *tex, const dbg_tex_view_t *view);
 
+/* The labs' background: a gradient from the horizon to the zenith over the
+ * whole target (depth test off; draw it before the scene). */
+void dbg_draw_sky(dbg_t *dbg);
+
 /* |a - b| per pixel (largest channel) times gain through the heat map;
  * the textures may differ in size (both are stretched over the rect). */
 void dbg_draw_difference(dbg_t *dbg, const tex_t *a, const tex_t *b, float gain, dbg_rect_t rect);
