@@ -9,7 +9,8 @@ option(SHADELAB_TESTS "Build the framework tests and the graded tests" ON)
 # staging copy of a submission; everything else always comes from the tree.
 set(SHADELAB_STUDENT_ROOT "${CMAKE_SOURCE_DIR}/labs" CACHE PATH "Directory holding NN_topic/ student files")
 # The labs, in order. Each has labs/NN_topic, solutions/NN_topic, tests/NN_topic.
-set(SHADELAB_LABS 01_shadow_mapping 02_shadow_bias 03_cube_shadow_maps 04_perspective_aliasing 05_pcf CACHE STRING "Labs to build")
+set(SHADELAB_LABS 01_shadow_mapping 02_shadow_bias 03_cube_shadow_maps 04_perspective_aliasing 05_pcf
+    06_shadow_volumes CACHE STRING "Labs to build")
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -68,3 +69,9 @@ include(cmake/shadelab_lab.cmake)
 foreach(lab IN LISTS SHADELAB_LABS)
     shadelab_add_lab(${lab})
 endforeach()
+
+# Lab 06's solution is the kit's shadow-volume library (its handout writes
+# the same functions itself and is not linked against it).
+if(TARGET 06_shadow_volumes_solution_student)
+    target_link_libraries(06_shadow_volumes_solution_student PUBLIC shadelab_volume)
+endif()

@@ -1,6 +1,6 @@
 add_library(shadelab_common STATIC
     src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/gl.c src/light.c src/log.c src/mesh.c src/par.c
-    src/rt.c src/scene.c src/shadow.c src/shd.c src/tex.c
+    src/rt.c src/scene.c src/shadow.c src/shd.c src/tex.c src/volume.c
     src/image.cpp src/gltf.cpp src/ui.cpp
     ${CMAKE_BINARY_DIR}/generated/gl_loader.c)
 target_include_directories(shadelab_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
@@ -14,4 +14,14 @@ endif()
 if(EGL_FOUND)
     target_link_libraries(shadelab_common PRIVATE PkgConfig::EGL)
     target_compile_definitions(shadelab_common PRIVATE SHADELAB_HAVE_EGL)
+endif()
+
+# The kit's own shadow-volume steps (adjacency, silhouettes, extrusion, the
+# z-pass passes). Lab 06's students write these themselves, so its handout
+# variant does not link this library; its solution and later labs do.
+# A handout leaves the file out (it holds lab 06's answers): then there is
+# no such library, and no lab 06 solution either.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/volume_reference.c")
+    add_library(shadelab_volume STATIC src/volume_reference.c)
+    target_link_libraries(shadelab_volume PUBLIC shadelab_common)
 endif()

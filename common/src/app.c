@@ -482,6 +482,22 @@ bool app_read_depth(app_t *app, img_t *out) {
     return gl_check("reading the depth buffer");
 }
 
+bool app_read_stencil(app_t *app, img_t *out) {
+    int w, h;
+    ctx_size(app->ctx, &w, &h);
+    if (!img_alloc(out, w, h, 1)) return false;
+    unsigned char *tmp = malloc((size_t)w * (size_t)h);
+    if (!tmp) return false;
+    ctx_bind_target(app->ctx);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, tmp);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) out->data[(size_t)y * (size_t)w + (size_t)x] = tmp[(size_t)(h - 1 - y) * (size_t)w + (size_t)x];
+    free(tmp);
+    return gl_check("reading the stencil buffer");
+}
+
 /* ---- headless ----------------------------------------------------------- */
 
 static bool make_dirs(const char *path) {
@@ -593,13 +609,16 @@ static int run_bench(app_t *app) {
     }
     /* Ratios against the lab's plain-lit baseline pass (the scene drawn
      * once, lit, without shadows), so numbers compare across machines. */
-    printf("  %-32s %10s %8s %10s\n", "pass", "median ms", "share", "x baseline");
+    int name_width = 32; /* the widest pass name sets the column */
+    for (int p = 0; p < app->pass_count; p++)
+        if ((int)strlen(app->pass_names[p]) > name_width) name_width = (int)strlen(app->pass_names[p]);
+    printf("  %-*s %10s %8s %10s\n", name_width, "pass", "median ms", "share", "x baseline");
     for (int p = 0; p < app->pass_count; p++) {
-        printf("  %-32s %10.3f %7.1f%%", app->pass_names[p], medians[p], 100.0 * medians[p] / frame_ms);
+        printf("  %-*s %10.3f %7.1f%%", name_width, app->pass_names[p], medians[p], 100.0 * medians[p] / frame_ms);
         if (baseline > 0.0) printf(" %10.2f", medians[p] / baseline);
         printf("\n");
     }
-    printf("  %-32s %10.3f %8s", "frame", frame_ms, "");
+    printf("  %-*s %10.3f %8s", name_width, "frame", frame_ms, "");
     if (baseline > 0.0) printf(" %10.2f", frame_ms / baseline);
     printf("\n");
     free(totals);

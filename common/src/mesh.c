@@ -123,6 +123,46 @@ bool mesh_torus(mesh_cpu_t *m, const mesh_torus_desc_t *d) {
     return make_grid(m, or_default_i(d->ring_segments, 48), or_default_i(d->tube_segments, 24), torus_fn, &t);
 }
 
+typedef struct knot_par_t {
+    int p, q;
+    float R, r;
+} knot_par_t;
+/* The (p, q) torus knot c(phi) = R/3 ((2 + cos q phi) cos p phi, -sin q phi,
+ * (2 + cos q phi) sin p phi), with a tube of radius r around it. The frame
+ * is built from the tangent and the y axis (never parallel: the horizontal
+ * speed is at least p R / 3), so it is periodic and the seam closes. */
+static void knot_point(const knot_par_t *k, float phi, vec3 c, vec3 dc) {
+    float s = k->R / 3.0f, cq = cosf((float)k->q * phi), sq = sinf((float)k->q * phi);
+    float cp = cosf((float)k->p * phi), sp = sinf((float)k->p * phi), rad = 2.0f + cq;
+    glm_vec3_copy((vec3){s * rad * cp, -s * sq, s * rad * sp}, c);
+    float drad = -(float)k->q * sq;
+    glm_vec3_copy((vec3){s * (drad * cp - (float)k->p * rad * sp), -s * (float)k->q * cq,
+                         s * (drad * sp + (float)k->p * rad * cp)},
+                  dc);
+}
+static void knot_fn(const void *user, float u, float v, vec3 p, vec3 n) {
+    const knot_par_t *k = user;
+    vec3 c, t, side, up;
+    knot_point(k, u * 2.0f * PI_F, c, t);
+    glm_vec3_normalize(t);
+    glm_vec3_cross(t, (vec3){0.0f, 1.0f, 0.0f}, side);
+    glm_vec3_normalize(side);
+    glm_vec3_cross(side, t, up);
+    /* Angle decreasing with v: with u along the tangent this winds the
+     * grid's triangles counter-clockwise seen from outside the tube. */
+    float b = -v * 2.0f * PI_F;
+    for (int i = 0; i < 3; i++) n[i] = cosf(b) * side[i] + sinf(b) * up[i];
+    for (int i = 0; i < 3; i++) p[i] = c[i] + k->r * n[i];
+}
+
+bool mesh_torus_knot(mesh_cpu_t *m, const mesh_torus_knot_desc_t *d) {
+    mesh_torus_knot_desc_t z = {0};
+    if (!d) d = &z;
+    knot_par_t k = {or_default_i(d->p, 2), or_default_i(d->q, 3), or_default_f(d->radius, 0.5f),
+                    or_default_f(d->tube_radius, 0.08f)};
+    return make_grid(m, or_default_i(d->segments, 256), or_default_i(d->tube_segments, 16), knot_fn, &k);
+}
+
 /* Box and cylinder are built from flat faces: quads given by a corner and
  * two edge vectors whose cross product points outward. */
 static void add_quad(mesh_cpu_t *m, int *nv, int *ni, const vec3 o, const vec3 eu, const vec3 ev) {
@@ -143,27 +183,6 @@ static void add_quad(mesh_cpu_t *m, int *nv, int *ni, const vec3 o, const vec3 e
     *ni += 6;
 }
 
-/* Merges vertices with equal positions (for adjacency); normals are then the
- * average of the faces around each corner. */
-static void weld(mesh_cpu_t *m) {
-    int *remap = malloc(sizeof(int) * (size_t)m->vertex_count);
-    int count = 0;
-    for (int i = 0; i < m->vertex_count; i++) {
-        remap[i] = -1;
-        for (int j = 0; j < count; j++)
-            if (glm_vec3_distance(m->positions[i], m->positions[j]) < 1e-6f) remap[i] = j;
-        if (remap[i] < 0) {
-            glm_vec3_copy(m->positions[i], m->positions[count]);
-            glm_vec2_copy(m->uvs[i], m->uvs[count]);
-            remap[i] = count++;
-        }
-    }
-    for (int i = 0; i < m->index_count; i++) m->indices[i] = (uint32_t)remap[m->indices[i]];
-    m->vertex_count = count;
-    free(remap);
-    mesh_compute_normals(m);
-}
-
 bool mesh_box(mesh_cpu_t *m, const mesh_box_desc_t *d) {
     mesh_box_desc_t z = {0};
     if (!d) d = &z;
@@ -177,8 +196,7 @@ bool mesh_box(mesh_cpu_t *m, const mesh_box_desc_t *d) {
     add_quad(m, &nv, &ni, (vec3){-sx, -sy, -sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 0, 2 * sz}); /* -y */
     add_quad(m, &nv, &ni, (vec3){-sx, -sy, sz}, (vec3){2 * sx, 0, 0}, (vec3){0, 2 * sy, 0});  /* +z */
     add_quad(m, &nv, &ni, (vec3){sx, -sy, -sz}, (vec3){-2 * sx, 0, 0}, (vec3){0, 2 * sy, 0}); /* -z */
-    if (d->welded) weld(m);
-    return true;
+    return !d->welded || mesh_weld(m, 1e-6f);
 }
 
 bool mesh_cylinder(mesh_cpu_t *m, const mesh_cylinder_desc_t *d) {
@@ -291,6 +309,66 @@ bool mesh_append(mesh_cpu_t *dst, const mesh_cpu_t *src) {
         dst->indices[dst->index_count + i] = src->indices[i] + (uint32_t)dst->vertex_count;
     dst->vertex_count = nv;
     dst->index_count = ni;
+    return true;
+}
+
+/* Welding: vertices sorted by x, then each merged into the first earlier
+ * vertex within `tolerance` (only neighbours in x need comparing), so a
+ * 100k-vertex mesh welds in well under a second. */
+typedef struct weld_key_t {
+    float x;
+    int index;
+} weld_key_t;
+static int by_x(const void *a, const void *b) {
+    const weld_key_t *p = a, *q = b;
+    return p->x < q->x ? -1 : p->x > q->x ? 1 : p->index - q->index;
+}
+
+bool mesh_weld(mesh_cpu_t *m, float tolerance) {
+    int n = m->vertex_count;
+    weld_key_t *keys = malloc(sizeof *keys * (size_t)n);
+    int *remap = malloc(sizeof(int) * (size_t)n), *order = malloc(sizeof(int) * (size_t)n);
+    if (!keys || !remap || !order) {
+        free(keys), free(remap), free(order);
+        log_error("mesh_weld: out of memory for %d vertices", n);
+        return false;
+    }
+    for (int i = 0; i < n; i++) keys[i] = (weld_key_t){m->positions[i][0], i};
+    qsort(keys, (size_t)n, sizeof *keys, by_x);
+    for (int i = 0; i < n; i++) remap[i] = -1;
+    /* The representative of a cluster is its lowest original index, so the
+     * result does not depend on the sort's tie order. */
+    for (int s = 0; s < n; s++) {
+        int i = keys[s].index;
+        if (remap[i] >= 0) continue;
+        remap[i] = i;
+        for (int t = s + 1; t < n && keys[t].x - keys[s].x <= tolerance; t++) {
+            int j = keys[t].index;
+            if (remap[j] < 0 && glm_vec3_distance(m->positions[i], m->positions[j]) <= tolerance) remap[j] = i;
+        }
+    }
+    /* Compact: kept vertices keep their order. */
+    int count = 0;
+    for (int i = 0; i < n; i++)
+        if (remap[i] == i) {
+            order[i] = count;
+            glm_vec3_copy(m->positions[i], m->positions[count]);
+            glm_vec2_copy(m->uvs[i], m->uvs[count]);
+            count++;
+        }
+    int kept = 0;
+    for (int t = 0; t + 2 < m->index_count; t += 3) {
+        uint32_t a = (uint32_t)order[remap[m->indices[t]]], b = (uint32_t)order[remap[m->indices[t + 1]]],
+                 c = (uint32_t)order[remap[m->indices[t + 2]]];
+        if (a == b || b == c || a == c) continue; /* collapsed (a sphere's pole) */
+        m->indices[kept++] = a;
+        m->indices[kept++] = b;
+        m->indices[kept++] = c;
+    }
+    m->vertex_count = count;
+    m->index_count = kept;
+    free(keys), free(remap), free(order);
+    mesh_compute_normals(m);
     return true;
 }
 

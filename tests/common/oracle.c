@@ -75,6 +75,70 @@ bool oracle_facing_mask(const app_t *app, const img_t *depth, oracle_light_t lig
     return true;
 }
 
+/* Light-facing caster triangles on the segment from p towards the light. */
+static int count_entries(rt_scene_t *casters, const mesh_cpu_t *m, const vec3 p, oracle_light_t light) {
+    vec3 dir;
+    float tfar = INFINITY;
+    if (light.directional) {
+        glm_vec3_normalize_to(light.dir_or_pos, dir);
+    } else {
+        glm_vec3_sub(light.dir_or_pos, (float *)p, dir);
+        tfar = glm_vec3_norm(dir);
+        glm_vec3_normalize(dir);
+    }
+    int count = 0;
+    float t = 2e-4f;
+    for (int guard = 0; guard < 256; guard++) {
+        int tri = -1;
+        float hit = rt_intersect(casters, p, dir, t, tfar, &tri);
+        if (!isfinite(hit) || tri < 0) break;
+        const uint32_t *idx = m->indices + 3 * tri;
+        vec3 e1, e2, n, to_light;
+        glm_vec3_sub(m->positions[idx[1]], m->positions[idx[0]], e1);
+        glm_vec3_sub(m->positions[idx[2]], m->positions[idx[0]], e2);
+        glm_vec3_cross(e1, e2, n);
+        if (light.directional)
+            glm_vec3_copy(light.dir_or_pos, to_light);
+        else
+            glm_vec3_sub(light.dir_or_pos, m->positions[idx[0]], to_light);
+        count += glm_vec3_dot(n, to_light) > 0.0f;
+        t = hit + 2e-4f;
+    }
+    return count;
+}
+
+bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int height, img_t *out, int *eye_count) {
+    mesh_cpu_t all, casters;
+    if (!scene_world_mesh(app_scene(app), false, &all)) return false;
+    if (!scene_world_mesh(app_scene(app), true, &casters)) {
+        mesh_free(&all);
+        return false;
+    }
+    rt_scene_t *rt_all = rt_create(&all), *rt_casters = rt_create(&casters);
+    bool ok = rt_all && rt_casters && img_alloc(out, width, height, 1);
+    const app_camera_t *cam = app_camera(app);
+    for (int y = 0; ok && y < height; y++)
+        for (int x = 0; x < width; x++) {
+            vec3 near, dir, p;
+            rt_unproject(cam->inv_view_proj, x, y, 0.0f, width, height, near);
+            glm_vec3_sub(near, (float *)cam->eye, dir);
+            glm_vec3_normalize(dir);
+            float t = rt_intersect(rt_all, cam->eye, dir, 0.0f, INFINITY, NULL);
+            float *o = img_px(out, x, y);
+            *o = -1.0f;
+            if (!isfinite(t)) continue;
+            glm_vec3_scale(dir, t, p);
+            glm_vec3_add(p, (float *)cam->eye, p);
+            *o = (float)count_entries(rt_casters, &casters, p, light);
+        }
+    if (ok && eye_count) *eye_count = count_entries(rt_casters, &casters, cam->eye, light);
+    rt_destroy(rt_all);
+    rt_destroy(rt_casters);
+    mesh_free(&all);
+    mesh_free(&casters);
+    return ok;
+}
+
 void oracle_edge_band(const img_t *truth, int r, img_t *band) {
     img_alloc(band, truth->width, truth->height, 1);
     for (int y = 0; y < truth->height; y++)

@@ -36,6 +36,16 @@ bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t lig
  * pixel's centre, independent of the lab's normals. */
 bool oracle_facing_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out);
 
+/* Shadow-volume counts from their definition: for the eye ray through
+ * each pixel's centre, the visible point p (first hit against every
+ * visible triangle), then the number of the casters' light-facing
+ * triangles the segment from p to the light crosses — the number of times
+ * that segment enters a closed caster, i.e. how many volumes (counted with
+ * multiplicity, as the stencil counts them) hold p. -1 where the ray sees
+ * nothing. *eye_count gets the same count for the eye itself (z-pass
+ * assumes 0). */
+bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int height, img_t *out, int *eye_count);
+
 /* 1 where a pixel lies within `radius` pixels of a change in `truth` (a
  * true shadow edge or a silhouette against the background), else 0. */
 void oracle_edge_band(const img_t *truth, int radius, img_t *band);

@@ -115,21 +115,58 @@ Test(mesh, cylinder) {
 
 /* Closed: every undirected edge is used by exactly two triangles, once in
  * each direction (consistent orientation). */
+static void check_closed(const mesh_cpu_t *m, const char *what) {
+    int n = m->index_count;
+    for (int i = 0; i < n; i++) {
+        uint32_t a = m->indices[i], b = m->indices[i / 3 * 3 + (i + 1) % 3];
+        int forward = 0, backward = 0;
+        for (int j = 0; j < n; j++) {
+            uint32_t c = m->indices[j], d = m->indices[j / 3 * 3 + (j + 1) % 3];
+            forward += c == a && d == b;
+            backward += c == b && d == a;
+        }
+        cr_assert(forward == 1 && backward == 1, "%s: edge %u-%u: %d forward, %d backward uses", what, a, b, forward,
+                  backward);
+    }
+}
+
 Test(mesh, welded_box_is_closed) {
     mesh_cpu_t m;
     cr_assert(mesh_box(&m, &(mesh_box_desc_t){.welded = true}));
     cr_expect_eq(m.vertex_count, 8);
-    int n = m.index_count;
-    for (int i = 0; i < n; i++) {
-        uint32_t a = m.indices[i], b = m.indices[i / 3 * 3 + (i + 1) % 3];
-        int forward = 0, backward = 0;
-        for (int j = 0; j < n; j++) {
-            uint32_t c = m.indices[j], d = m.indices[j / 3 * 3 + (j + 1) % 3];
-            forward += c == a && d == b;
-            backward += c == b && d == a;
-        }
-        cr_assert(forward == 1 && backward == 1, "edge %u-%u: %d forward, %d backward uses", a, b, forward, backward);
-    }
+    check_closed(&m, "welded box");
+    mesh_free(&m);
+}
+
+/* The grid shapes duplicate their seams; welding closes them, and drops
+ * the triangles that collapse at a sphere's poles. */
+Test(mesh, weld_closes_grid_shapes) {
+    mesh_cpu_t m;
+    cr_assert(mesh_torus(&m, &(mesh_torus_desc_t){.ring_segments = 24, .tube_segments = 12}));
+    cr_assert(mesh_weld(&m, 1e-5f));
+    cr_expect_eq(m.vertex_count, 24 * 12, "a welded torus has one vertex per grid cell");
+    check_closed(&m, "welded torus");
+    check_winding(&m, "welded torus", false);
+    mesh_free(&m);
+    cr_assert(mesh_sphere(&m, &(mesh_sphere_desc_t){.slices = 16, .stacks = 8}));
+    cr_assert(mesh_weld(&m, 1e-5f));
+    cr_expect_eq(m.vertex_count, 16 * 7 + 2);
+    cr_expect_eq(m.index_count, 3 * (2 * 16 * 8 - 2 * 16), "the pole triangles that collapse are dropped");
+    check_closed(&m, "welded sphere");
+    check_winding(&m, "welded sphere", true);
+    mesh_free(&m);
+}
+
+Test(mesh, torus_knot) {
+    mesh_cpu_t m;
+    cr_assert(mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.segments = 96, .tube_segments = 8}));
+    check_winding(&m, "torus knot", false);
+    check_unit_normals(&m, "torus knot");
+    mesh_bounds_t b = mesh_bounds(&m);
+    cr_expect(b.max[0] <= 0.5f + 0.08f + 1e-4f && b.max[0] > 0.4f, "the knot reaches radius + tube (%g)", b.max[0]);
+    cr_assert(mesh_weld(&m, 1e-5f));
+    cr_expect_eq(m.vertex_count, 96 * 8, "the knot's seam closes");
+    check_closed(&m, "welded torus knot");
     mesh_free(&m);
 }
 

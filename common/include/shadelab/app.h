@@ -118,6 +118,9 @@ bool app_read_color(app_t *app, img_t *out);
  * top row first. */
 bool app_read_depth(app_t *app, img_t *out);
 
+/* After app_render: the target's stencil values (0..255 as floats), top row first. */
+bool app_read_stencil(app_t *app, img_t *out);
+
 int app_find_view(const app_t *app, const char *name); /* -1 if none */
 bool app_set(app_t *app, const char *assignment);      /* "name=value" */
 bool app_set_camera(app_t *app, const char *preset);

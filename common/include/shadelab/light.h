@@ -11,12 +11,12 @@
 extern "C" {
 #endif
 
-typedef enum light_type_t { LIGHT_DIRECTIONAL = 0, LIGHT_SPOT = 1 } light_type_t;
+typedef enum light_type_t { LIGHT_DIRECTIONAL = 0, LIGHT_SPOT = 1, LIGHT_POINT = 2 } light_type_t;
 
 typedef struct light_t {
     light_type_t type;
     vec3 direction; /* DIRECTIONAL: unit vector from the scene towards the light */
-    vec3 position;  /* SPOT: where the light is */
+    vec3 position;  /* SPOT, POINT: where the light is */
     vec3 target;    /* SPOT: the point it is aimed at (the spot's axis) */
 } light_t;
 

@@ -67,11 +67,23 @@ typedef struct mesh_cylinder_desc_t {
     int slices;
 } mesh_cylinder_desc_t;
 
+/* Tube around a (p, q) torus knot lying in the xz plane; p default 2 (turns
+ * around the y axis), q default 3 (turns through the hole), radius default
+ * 0.5 (the knot reaches 0.5 from the axis), tube_radius default 0.08,
+ * segments default 256 along the knot and 16 around the tube. Its seam
+ * vertices are duplicated (for uvs): weld for adjacency. */
+typedef struct mesh_torus_knot_desc_t {
+    int p, q;
+    float radius, tube_radius;
+    int segments, tube_segments;
+} mesh_torus_knot_desc_t;
+
 bool mesh_plane(mesh_cpu_t *out, const mesh_plane_desc_t *desc);
 bool mesh_box(mesh_cpu_t *out, const mesh_box_desc_t *desc);
 bool mesh_sphere(mesh_cpu_t *out, const mesh_sphere_desc_t *desc);
 bool mesh_torus(mesh_cpu_t *out, const mesh_torus_desc_t *desc);
 bool mesh_cylinder(mesh_cpu_t *out, const mesh_cylinder_desc_t *desc);
+bool mesh_torus_knot(mesh_cpu_t *out, const mesh_torus_knot_desc_t *desc);
 
 /* Loads the mesh of every node of the default scene (else scene 0, else all
  * root nodes) of a .gltf/.glb file (chosen by extension) into one mesh, in
@@ -102,6 +114,13 @@ bool mesh_append(mesh_cpu_t *dst, const mesh_cpu_t *src);
 void mesh_compute_normals(mesh_cpu_t *mesh);
 
 mesh_bounds_t mesh_bounds(const mesh_cpu_t *mesh);
+
+/* Merges vertices closer than `tolerance` into one (the first of them) and
+ * drops the triangles that collapse; normals are recomputed from the faces.
+ * Procedural shapes duplicate their seam vertices for texture coordinates,
+ * and glTF files split them at hard edges: weld before building edge
+ * adjacency. */
+bool mesh_weld(mesh_cpu_t *mesh, float tolerance);
 
 /* A GPU mesh: one VAO with attributes 0 = position, 1 = normal, 2 = uv. */
 typedef struct mesh_gpu_t {

@@ -1,0 +1,720 @@
+/* Lab 06 — Stencil shadow volumes, z-pass
+ *
+ * What it shows: the region an occluder hides from a light is a volume,
+ * bounded by quads extruded from the occluder's silhouette edges away from
+ * the light. A point is in shadow when it lies inside a volume. Counting, per
+ * pixel, the volume faces the eye ray crosses before the visible surface
+ * (+1 entering through a front face, -1 leaving through a back face) gives
+ * the number of volumes around the visible point: 0 is lit. The stencil
+ * buffer does the counting, and the light's share is added only where it
+ * stays 0. Pixel-exact shadows, at the price of fill rate and CPU work.
+ *
+ * Student code: student.c — edge adjacency, silhouettes, extrusion and the
+ * GL state of the three passes.
+ *
+ * Controls: 1-6 views, L light type, V show volumes, S single/two-pass
+ * stencil, A animate the light, mouse orbits, H help. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "lab.h"
+#include "shadelab/gl.h"
+#include "shadelab/light.h"
+#include "shadelab/log.h"
+#include "shadelab/rt.h"
+#include "shadelab/ui.h"
+
+static const par_def_t params[] = {
+    {"light_type", PAR_ENUM, .def = 0, .key = 'L', .items = {"point", "directional"},
+     .help = "a point light at light_position, or a directional light from azimuth/elevation"},
+    {"light_position", PAR_VEC3, .def3 = {0.6f, 3.4f, 1.4f}, .min = -6.0f, .max = 6.0f,
+     .help = "the point light in world units (the casters stand within 3 units of the origin)"},
+    {"azimuth", PAR_FLOAT, .def = 35.0f, .min = 0.0f, .max = 360.0f,
+     .help = "directional light: compass angle in degrees (0 = from +z, 90 = from +x)"},
+    {"elevation", PAR_FLOAT, .def = 50.0f, .min = 10.0f, .max = 90.0f,
+     .help = "directional light: degrees above the horizon"},
+    {"animate", PAR_BOOL, .def = 0, .key = 'A', .help = "move the light around the scene"},
+    {"box", PAR_BOOL, .def = 1, .help = "the box caster"},
+    {"torus", PAR_BOOL, .def = 1, .help = "the upright torus caster (light through it: counts of 2)"},
+    {"knot", PAR_BOOL, .def = 1, .help = "the torus-knot caster (many silhouette loops)"},
+    {"bunny", PAR_BOOL, .def = 1, .help = "the bunny caster (assets/bunny.gltf, or the --model file)"},
+    {"stencil", PAR_ENUM, .def = 0, .key = 'S', .items = {"two_pass", "single_pass"},
+     .help = "two draws with culling and saturating +1/-1, or one draw with glStencilOpSeparate and wrapping"},
+    {"show_volumes", PAR_BOOL, .def = 0, .key = 'V', .help = "final view: draw the volumes over the scene"},
+    {"extrude_distance", PAR_FLOAT, .def = 40.0f, .min = 2.0f, .max = 200.0f,
+     .help = "how far the volumes reach beyond the silhouette (world units); too short and far receivers light up"},
+    {"probe_x", PAR_FLOAT, .def = 0.765f, .min = 0.0f, .max = 1.0f,
+     .help = "probe view: the picked pixel, fraction of the width from the left"},
+    {"probe_y", PAR_FLOAT, .def = 0.575f, .min = 0.0f, .max = 1.0f,
+     .help = "probe view: the picked pixel, fraction of the height from the top"},
+};
+
+static const dbg_view_def_t views[] = {
+    {"final", "ambient everywhere, plus the light where the stencil count is 0"},
+    {"stencil_counts", "the stencil count per pixel: 0, 1, 2, 3+ volumes (and wrapped negatives)"},
+    {"silhouette", "the silhouette edges for the light, drawn over the scene"},
+    {"volumes", "the volumes' sides, translucent: front faces (+1) orange, back faces (-1) blue"},
+    {"probe", "the faces the eye ray through the picked pixel crosses before the surface, with +1/-1"},
+    {"shadow_mask", "1 = lit (count 0), 0 = in a volume: what the grader checks"},
+};
+
+/* Every preset keeps the eye outside all volumes: z-pass needs it (lab 07). */
+static const cam_preset_t presets[] = {
+    {"overview", "the casters and their shadows", {0.0f, 0.3f, -0.4f}, 20.0f, 36.0f, 6.6f, 50.0f},
+    {"low", "low over the ground, across the shadows", {0.2f, 0.5f, -0.6f}, -35.0f, 16.0f, 7.5f, 55.0f},
+    {"top", "straight down: overlapping shadows", {0.0f, 0.0f, -0.5f}, 0.0f, 80.0f, 8.0f, 55.0f},
+    {"torus", "close to the torus: the light goes through it twice", {-0.8f, 0.8f, -1.0f}, 160.0f, 28.0f, 4.5f,
+     50.0f},
+};
+
+enum { VIEW_FINAL, VIEW_COUNTS, VIEW_SILHOUETTE, VIEW_VOLUMES, VIEW_PROBE, VIEW_MASK };
+/* scene.frag's u_mode */
+enum { MODE_AMBIENT, MODE_LIT, MODE_MASK_AMBIENT, MODE_MASK_LIT, MODE_NO_SHADOWS, MODE_FLAT, MODE_EMISSIVE };
+
+static const char *caster_names[LAB06_CASTERS] = {"box", "torus", "knot", "bunny"};
+
+/* Triangles of the knot --bench times silhouettes and extrusion on. */
+#define BENCH_KNOT_SEGMENTS 2500
+#define BENCH_KNOT_TUBE     20
+
+static struct {
+    scene_t scene;
+    lab06_caster_t casters[LAB06_CASTERS];
+    shd_t scene_prog, volume_prog;
+    /* The volumes of this frame, all casters in one vertex buffer. */
+    vec3 *volume_vertices;
+    int volume_vertex_count, volume_capacity;
+    unsigned vao, vbo;
+    mesh_gpu_t bulb;
+    vol_light_t light;
+    double ms_silhouette, ms_extrusion; /* CPU time of this frame's steps */
+    lab06_caster_t bench_knot;          /* built on the first --bench frame */
+    bool bench_knot_ready;
+    bool warned_count; /* a bad count from student code was reported */
+} state;
+
+/* ---- casters --------------------------------------------------------------- */
+
+/* The caster as drawn (smooth normals, seams split for uvs) goes into the
+ * scene; the copy the volumes are built from is the same triangles in world
+ * space with the shared vertices merged, so silhouettes follow exactly what
+ * is drawn and ray-cast. */
+static bool caster_prepare(lab06_caster_t *c, const char *name, const mesh_cpu_t *drawn, const mat4 model) {
+    c->name = name;
+    memset(&c->mesh, 0, sizeof c->mesh);
+    if (!mesh_append(&c->mesh, drawn)) return false;
+    mesh_transform(&c->mesh, model);
+    if (!mesh_weld(&c->mesh, 1e-5f) || !vol_adjacency_alloc(&c->adj, &c->mesh)) return false;
+    char why[512] = "";
+    if (!build_adjacency(&c->mesh, &c->adj, why, (int)sizeof why)) {
+        log_error("caster '%s': %s. Shadow volumes are built from silhouette edges, and an edge is a silhouette "
+                  "edge only between two triangles: the mesh must be closed (watertight, every edge shared by "
+                  "exactly two triangles). Close the model's holes, or give another model with --model",
+                  name, why[0] ? why : "build_adjacency() refused the mesh");
+        return false;
+    }
+    if (c->adj.edge_count < 0 || c->adj.edge_count > c->adj.capacity) {
+        log_error("caster '%s': build_adjacency() set edge_count to %d, outside 0..%d (the room in adj->edges)", name,
+                  c->adj.edge_count, c->adj.capacity);
+        return false;
+    }
+    c->silhouette = calloc((size_t)(c->adj.edge_count > 0 ? c->adj.edge_count : 1), sizeof *c->silhouette);
+    return c->silhouette != NULL;
+}
+
+static void caster_free(lab06_caster_t *c) {
+    mesh_free(&c->mesh);
+    vol_adjacency_free(&c->adj);
+    free(c->silhouette);
+    memset(c, 0, sizeof *c);
+}
+
+static bool load_model(app_t *app, mesh_cpu_t *m) {
+    const char *path = app_model_path(app) ? app_model_path(app) : app_asset(app, "bunny.gltf");
+    if (!mesh_load_gltf(m, path)) return false;
+    /* Any model stands on the ground at the bunny's place and size. */
+    mesh_bounds_t b = mesh_bounds(m);
+    float height = b.max[1] - b.min[1], s = height > 0.0f ? 1.5f / height : 1.0f;
+    mat4 t;
+    glm_scale_make(t, (vec3){s, s, s});
+    glm_translate(t, (vec3){-0.5f * (b.min[0] + b.max[0]), -b.min[1], -0.5f * (b.min[2] + b.max[2])});
+    mesh_transform(m, t);
+    return true;
+}
+
+static bool add_caster(int i, mesh_cpu_t *m, vec3 pos, float yaw, float tilt, vec3 color) {
+    mat4 t;
+    glm_translate_make(t, pos);
+    glm_rotate_y(t, glm_rad(yaw), t);
+    glm_rotate_x(t, glm_rad(tilt), t);
+    bool ok = caster_prepare(&state.casters[i], caster_names[i], m, t);
+    state.casters[i].object = scene_add(&state.scene, caster_names[i], m, t, color, true);
+    return ok && state.casters[i].object;
+}
+
+static bool build_scene(app_t *app) {
+    mesh_cpu_t m;
+    mat4 t;
+    /* The ground receives shadows but casts none: it is not closed. */
+    mesh_plane(&m, &(mesh_plane_desc_t){.size = {16.0f, 16.0f}, .segments = 8});
+    glm_mat4_identity(t);
+    scene_add(&state.scene, "ground", &m, t, (vec3){0.72f, 0.71f, 0.68f}, false);
+    bool ok = true;
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+    ok = ok && add_caster(0, &m, (vec3){-1.7f, 0.5f, 0.5f}, 25.0f, 0.0f, (vec3){0.80f, 0.36f, 0.26f});
+    mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.62f, .tube_radius = 0.2f, .ring_segments = 48,
+                                         .tube_segments = 20});
+    ok = ok && add_caster(1, &m, (vec3){-0.6f, 0.86f, -1.5f}, 15.0f, 90.0f, (vec3){0.36f, 0.56f, 0.80f});
+    mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f, .segments = 200,
+                                                   .tube_segments = 14});
+    ok = ok && add_caster(2, &m, (vec3){1.7f, 1.25f, -0.2f}, 0.0f, 70.0f, (vec3){0.55f, 0.72f, 0.42f});
+    if (!load_model(app, &m)) return false;
+    ok = ok && add_caster(3, &m, (vec3){0.3f, 0.0f, 1.1f}, -30.0f, 0.0f, (vec3){0.85f, 0.78f, 0.62f});
+    return ok;
+}
+
+const lab06_caster_t *lab06_caster(int i) { return i >= 0 && i < LAB06_CASTERS ? &state.casters[i] : NULL; }
+
+/* ---- the light ---------------------------------------------------------------- */
+
+void lab06_light(const app_t *app, vol_light_t *out) {
+    const par_set_t *p = app_params((app_t *)app);
+    out->directional = par_i(p, "light_type") == 1;
+    float t = par_b(p, "animate") ? (float)app_time(app) * 0.5f : 0.0f;
+    if (out->directional) {
+        light_direction(par_f(p, "azimuth") + glm_deg(t), par_f(p, "elevation"), out->vector);
+    } else {
+        glm_vec3_copy((float *)par_v3(p, "light_position"), out->vector);
+        out->vector[0] += 1.5f * sinf(t);
+        out->vector[2] += 1.5f * (1.0f - cosf(t));
+    }
+}
+
+static void set_light_uniforms(app_t *app, const shd_t *s) {
+    light_t l = {.type = state.light.directional ? LIGHT_DIRECTIONAL : LIGHT_POINT};
+    glm_vec3_copy(state.light.vector, state.light.directional ? l.direction : l.position);
+    light_set_uniforms(&l, 0.0f, app_camera(app)->eye, s);
+}
+
+/* ---- silhouettes and extrusion (CPU, every frame) ------------------------------ */
+
+static double now_ms(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/* A count from student code outside what the buffers hold is clamped, and
+ * reported once. */
+static int checked_count(int n, int max, const char *what) {
+    if (n >= 0 && n <= max) return n;
+    if (!state.warned_count) log_error("%s returned %d, outside 0..%d; using 0", what, n, max);
+    state.warned_count = true;
+    return 0;
+}
+
+static void find_silhouettes(lab06_caster_t *c) {
+    c->silhouette_count = checked_count(find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette),
+                                        c->adj.edge_count, "find_silhouette()");
+}
+
+static int extrude(lab06_caster_t *c, vec3 *out, float distance) {
+    int max = VOL_VERTICES_PER_EDGE * c->silhouette_count;
+    c->volume_vertex_count = checked_count(
+        extrude_silhouette(&c->mesh, c->silhouette, c->silhouette_count, &state.light, distance, out), max,
+        "extrude_silhouette()");
+    return c->volume_vertex_count;
+}
+
+static bool caster_on(const app_t *app, int i) { return par_b(app_params((app_t *)app), caster_names[i]); }
+
+static void update_volumes(app_t *app) {
+    float distance = par_f(app_params(app), "extrude_distance");
+    app_pass_begin(app, "silhouette + extrusion (CPU)");
+    double t0 = now_ms();
+    for (int i = 0; i < LAB06_CASTERS; i++) {
+        state.casters[i].object->hidden = !caster_on(app, i);
+        state.casters[i].silhouette_count = 0;
+        if (caster_on(app, i)) find_silhouettes(&state.casters[i]);
+    }
+    double t1 = now_ms();
+    int n = 0;
+    for (int i = 0; i < LAB06_CASTERS; i++) {
+        lab06_caster_t *c = &state.casters[i];
+        c->first_vertex = n;
+        c->volume_vertex_count = 0;
+        if (caster_on(app, i)) n += extrude(c, state.volume_vertices + n, distance);
+    }
+    state.volume_vertex_count = n;
+    state.ms_silhouette = t1 - t0;
+    state.ms_extrusion = now_ms() - t1;
+    app_pass_end(app);
+    glBindBuffer(GL_ARRAY_BUFFER, state.vbo);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(vec3) * (size_t)(n > 0 ? n : 1)), state.volume_vertices,
+                 GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+const vec3 *lab06_volume_vertices(int *count) {
+    *count = state.volume_vertex_count;
+    return state.volume_vertices;
+}
+
+/* --bench: the same steps on a 100k-triangle knot, which is not drawn. */
+static void bench_big_mesh(app_t *app) {
+    if (!state.bench_knot_ready) {
+        state.bench_knot_ready = true;
+        mesh_cpu_t m;
+        mat4 id;
+        glm_mat4_identity(id);
+        if (!mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
+                                                            .segments = BENCH_KNOT_SEGMENTS,
+                                                            .tube_segments = BENCH_KNOT_TUBE}))
+            return;
+        bool ok = caster_prepare(&state.bench_knot, "bench knot", &m, id);
+        mesh_free(&m);
+        if (!ok) return;
+    }
+    lab06_caster_t *c = &state.bench_knot;
+    if (!c->silhouette) return;
+    static vec3 *scratch;
+    static int scratch_size;
+    if (scratch_size < VOL_VERTICES_PER_EDGE * c->adj.edge_count) {
+        free(scratch);
+        scratch_size = VOL_VERTICES_PER_EDGE * c->adj.edge_count;
+        scratch = malloc(sizeof(vec3) * (size_t)scratch_size);
+        if (!scratch) return;
+    }
+    app_pass_begin(app, "silhouette + extrusion, 100k-triangle knot (CPU)");
+    find_silhouettes(c);
+    extrude(c, scratch, par_f(app_params(app), "extrude_distance"));
+    app_pass_end(app);
+}
+
+/* ---- passes ------------------------------------------------------------------- */
+
+static void draw_scene(app_t *app, int mode) {
+    const shd_t *s = &state.scene_prog;
+    shd_use(s);
+    shd_set_int(s, "u_mode", mode);
+    shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
+    set_light_uniforms(app, s);
+    scene_draw(&state.scene, s, false);
+}
+
+typedef struct volume_draw_t {
+    app_t *app;
+    int first, count; /* vertices */
+} volume_draw_t;
+
+/* The callback stencil_pass() calls: the volumes' sides, once. */
+static void draw_volumes(void *user) {
+    const volume_draw_t *d = user;
+    const shd_t *s = &state.volume_prog;
+    mat4 id;
+    glm_mat4_identity(id);
+    shd_use(s);
+    shd_set_mat4(s, "u_view_proj", (const float *)app_camera(d->app)->view_proj);
+    shd_set_mat4(s, "u_model", (float *)id);
+    shd_set_mat4(s, "u_normal_matrix", (float *)id);
+    glBindVertexArray(state.vao);
+    glDrawArrays(GL_TRIANGLES, d->first, d->count);
+    glBindVertexArray(0);
+}
+
+/* What the framework expects between passes: student code may leave any state. */
+static void default_state(void) {
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xff);
+    glStencilFunc(GL_ALWAYS, 0, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+}
+
+/* The three z-pass passes with the student's state. The stencil buffer
+ * keeps the counts afterwards (the views and the grader read them). */
+static void zpass(app_t *app, bool mask) {
+    default_state();
+    ambient_pass_state();
+    draw_scene(app, mask ? MODE_MASK_AMBIENT : MODE_AMBIENT);
+    default_state();
+    volume_draw_t d = {app, 0, state.volume_vertex_count};
+    stencil_pass(par_i(app_params(app), "stencil") == 1, draw_volumes, &d);
+    default_state();
+    lit_pass_state();
+    draw_scene(app, mask ? MODE_MASK_LIT : MODE_LIT);
+    default_state();
+}
+
+static void draw_bulb(app_t *app) {
+    if (state.light.directional) return;
+    mat4 m;
+    glm_translate_make(m, state.light.vector);
+    glm_scale_uni(m, 0.09f);
+    const shd_t *s = &state.scene_prog;
+    shd_use(s);
+    shd_set_int(s, "u_mode", MODE_EMISSIVE);
+    shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
+    shd_set_mat4(s, "u_model", (float *)m);
+    shd_set_mat4(s, "u_normal_matrix", (float *)m);
+    shd_set_vec3(s, "u_color", (vec3){1.0f, 0.93f, 0.7f});
+    mesh_draw(&state.bulb);
+}
+
+/* ---- views ------------------------------------------------------------------- */
+
+/* Classes of the counts view: a stencil test each (GL compares ref & mask
+ * with stencil & mask), a colour and a label. Negative counts wrap to
+ * 128..255 (bit 7 set); "3+" also passes them, so they are drawn after it. */
+static const struct {
+    unsigned func;
+    int ref, mask;
+    float rgba[4];
+    const char *label;
+} count_classes[] = {
+    {GL_EQUAL, 0, 0xff, {0.25f, 0.50f, 0.90f, 0.30f}, "0 (lit)"},
+    {GL_EQUAL, 1, 0xff, {0.98f, 0.80f, 0.20f, 0.75f}, "1"},
+    {GL_EQUAL, 2, 0xff, {0.96f, 0.45f, 0.12f, 0.75f}, "2"},
+    {GL_LESS, 2, 0xff, {0.82f, 0.08f, 0.32f, 0.75f}, "3+"},
+    {GL_EQUAL, 0x80, 0x80, {0.70f, 0.25f, 0.95f, 0.90f}, "<0 (wrapped)"},
+};
+
+static void counts_view(app_t *app) {
+    /* The scene is redrawn at its own depth once per class, tinted where the
+     * stencil holds a value of that class (the sky has no count). */
+    int w, h;
+    app_size(app, &w, &h);
+    for (int k = 0; k < LAB_COUNT(count_classes); k++) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_EQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_STENCIL_TEST);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        glStencilFunc(count_classes[k].func, count_classes[k].ref, (unsigned)count_classes[k].mask);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        shd_use(&state.scene_prog);
+        shd_set_vec4(&state.scene_prog, "u_flat", (float *)count_classes[k].rgba);
+        draw_scene(app, MODE_FLAT);
+        default_state();
+        dbg_rect_t r = {16 + k * 104, h - 34, 16, 16};
+        dbg_fill(app_dbg(app), r,
+                 (vec4){count_classes[k].rgba[0], count_classes[k].rgba[1], count_classes[k].rgba[2], 1.0f});
+        dbg_text(app_dbg(app), r.x + 22, r.y + 2, 1.5f, (vec3){1, 1, 1}, count_classes[k].label);
+    }
+    dbg_text(app_dbg(app), 16, h - 58, 1.5f, (vec3){1, 1, 1}, "stencil count = volumes around the visible point");
+}
+
+static void silhouette_view(app_t *app) {
+    dbg_t *dbg = app_dbg(app);
+    int edges = 0;
+    for (int i = 0; i < LAB06_CASTERS; i++) {
+        const lab06_caster_t *c = &state.casters[i];
+        for (int e = 0; e < c->silhouette_count; e++) {
+            const uint32_t *v = c->silhouette[e].v;
+            dbg_line(dbg, c->mesh.positions[v[0]], c->mesh.positions[v[1]], (vec3){1.0f, 0.9f, 0.1f});
+        }
+        edges += c->silhouette_count;
+    }
+    dbg_flush_lines(dbg, app_camera(app)->view_proj, false);
+    char line[128];
+    snprintf(line, sizeof line, "%d silhouette edges", edges);
+    dbg_text(dbg, 16, 16, 2.0f, (vec3){1.0f, 0.9f, 0.1f}, line);
+}
+
+static void volumes_view(app_t *app) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const shd_t *s = &state.volume_prog;
+    shd_use(s);
+    shd_set_vec4(s, "u_front_color", (vec4){1.0f, 0.50f, 0.10f, 0.35f});
+    shd_set_vec4(s, "u_back_color", (vec4){0.20f, 0.50f, 1.0f, 0.35f});
+    volume_draw_t d = {app, 0, state.volume_vertex_count};
+    draw_volumes(&d);
+    default_state();
+}
+
+/* ---- the pixel probe ----------------------------------------------------------- */
+
+/* Möller–Trumbore: distance along the ray to triangle (a, b, c), or -1. */
+static float ray_triangle(const vec3 o, const vec3 d, const vec3 a, const vec3 b, const vec3 c) {
+    vec3 e1, e2, p, s, q;
+    glm_vec3_sub((float *)b, (float *)a, e1);
+    glm_vec3_sub((float *)c, (float *)a, e2);
+    glm_vec3_cross((float *)d, e2, p);
+    float det = glm_vec3_dot(e1, p);
+    if (fabsf(det) < 1e-12f) return -1.0f;
+    glm_vec3_sub((float *)o, (float *)a, s);
+    float u = glm_vec3_dot(s, p) / det;
+    if (u < 0.0f || u > 1.0f) return -1.0f;
+    glm_vec3_cross(s, e1, q);
+    float v = glm_vec3_dot((float *)d, q) / det;
+    if (v < 0.0f || u + v > 1.0f) return -1.0f;
+    return glm_vec3_dot(e2, q) / det;
+}
+
+void lab06_probe_pixel(const app_t *app, int *x, int *y) {
+    int w, h;
+    app_size(app, &w, &h);
+    const par_set_t *p = app_params((app_t *)app);
+    *x = (int)(par_f(p, "probe_x") * (float)(w - 1) + 0.5f);
+    *y = (int)(par_f(p, "probe_y") * (float)(h - 1) + 0.5f);
+}
+
+int lab06_probe(const app_t *app, float surface_t, lab06_crossing_t *out, int max) {
+    int w, h, px, py;
+    app_size(app, &w, &h);
+    lab06_probe_pixel(app, &px, &py);
+    const app_camera_t *cam = app_camera(app);
+    vec3 target, dir;
+    rt_unproject(cam->inv_view_proj, px, py, 0.5f, w, h, target);
+    glm_vec3_sub(target, (float *)cam->eye, dir);
+    glm_vec3_normalize(dir);
+    int n = 0;
+    for (int i = 0; i < LAB06_CASTERS; i++) {
+        const lab06_caster_t *c = &state.casters[i];
+        for (int k = 0; k + 2 < c->volume_vertex_count && n < max; k += 3) {
+            const vec3 *v = state.volume_vertices + c->first_vertex + k;
+            float t = ray_triangle(cam->eye, dir, v[0], v[1], v[2]);
+            if (t <= 0.0f || t >= surface_t) continue;
+            vec3 e1, e2, nrm;
+            glm_vec3_sub((float *)v[1], (float *)v[0], e1);
+            glm_vec3_sub((float *)v[2], (float *)v[0], e2);
+            glm_vec3_cross(e1, e2, nrm);
+            out[n++] = (lab06_crossing_t){t, glm_vec3_dot(nrm, dir) < 0.0f ? +1 : -1, i, (k / 3) / 2};
+        }
+    }
+    /* In order along the ray. */
+    for (int a = 1; a < n; a++)
+        for (int b = a; b > 0 && out[b].t < out[b - 1].t; b--) {
+            lab06_crossing_t tmp = out[b];
+            out[b] = out[b - 1];
+            out[b - 1] = tmp;
+        }
+    return n;
+}
+
+static void probe_view(app_t *app) {
+    int w, h, px, py;
+    app_size(app, &w, &h);
+    lab06_probe_pixel(app, &px, &py);
+    float depth = 1.0f;
+    unsigned char stencil = 0;
+    glReadPixels(px, h - 1 - py, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(px, h - 1 - py, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &stencil);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    const app_camera_t *cam = app_camera(app);
+    float surface_t = INFINITY;
+    if (depth < 1.0f) {
+        vec3 p;
+        rt_unproject(cam->inv_view_proj, px, py, depth, w, h, p);
+        surface_t = glm_vec3_distance(p, (float *)cam->eye);
+    }
+    lab06_crossing_t hits[24];
+    int n = lab06_probe(app, surface_t, hits, LAB_COUNT(hits));
+    dbg_t *dbg = app_dbg(app);
+    /* The crosshair. */
+    dbg_fill(dbg, (dbg_rect_t){px - 12, py, 9, 1}, (vec4){1, 1, 1, 1});
+    dbg_fill(dbg, (dbg_rect_t){px + 4, py, 9, 1}, (vec4){1, 1, 1, 1});
+    dbg_fill(dbg, (dbg_rect_t){px, py - 12, 1, 9}, (vec4){1, 1, 1, 1});
+    dbg_fill(dbg, (dbg_rect_t){px, py + 4, 1, 9}, (vec4){1, 1, 1, 1});
+    /* The slide's diagram: the eye ray as a bar from the eye to the surface,
+     * a tick per crossing, and the running count under it. */
+    int x0 = 24, x1 = w - 24, y = 44;
+    float t_end = isfinite(surface_t) ? surface_t : (n ? hits[n - 1].t * 1.15f : 1.0f);
+    dbg_fill(dbg, (dbg_rect_t){x0, y, x1 - x0, 3}, (vec4){0.9f, 0.9f, 0.9f, 1});
+    dbg_text(dbg, x0, y - 24, 1.5f, (vec3){1, 1, 1}, "eye");
+    dbg_text(dbg, x1 - 70, y - 24, 1.5f, (vec3){1, 1, 1}, isfinite(surface_t) ? "surface" : "sky");
+    int count = 0;
+    char line[160];
+    for (int i = 0; i < n; i++) {
+        count += hits[i].sign;
+        int x = x0 + (int)((float)(x1 - x0) * hits[i].t / t_end);
+        vec4 col = {hits[i].sign > 0 ? 1.0f : 0.3f, hits[i].sign > 0 ? 0.55f : 0.6f, hits[i].sign > 0 ? 0.15f : 1.0f,
+                    1.0f};
+        dbg_fill(dbg, (dbg_rect_t){x - 1, y - 8, 3, 19}, col);
+        snprintf(line, sizeof line, "%+d", hits[i].sign);
+        dbg_text(dbg, x - 8, y + 16, 1.2f, (vec3){col[0], col[1], col[2]}, line);
+    }
+    /* The list. */
+    int ly = 90;
+    snprintf(line, sizeof line, "pixel (%d, %d): %d volume faces before the %s", px, py, n,
+             isfinite(surface_t) ? "visible surface" : "sky (no surface: nothing is lit or shadowed)");
+    dbg_text(dbg, 24, ly, 1.5f, (vec3){1, 1, 1}, line);
+    count = 0;
+    for (int i = 0; i < n && i < 14; i++) {
+        count += hits[i].sign;
+        snprintf(line, sizeof line, "%2d. t = %6.2f  %s of %-5s  quad %4d  %+d  -> %d", i + 1, hits[i].t,
+                 hits[i].sign > 0 ? "front" : "back ", caster_names[hits[i].caster], hits[i].quad, hits[i].sign,
+                 count);
+        dbg_text(dbg, 24, ly + 18 * (i + 1), 1.5f, (vec3){0.9f, 0.9f, 0.9f}, line);
+    }
+    for (int i = 14; i < n; i++) count += hits[i].sign;
+    if (isfinite(surface_t)) {
+        snprintf(line, sizeof line, "surface at t = %.2f: count %d -> %s   (stencil buffer: %d)", surface_t, count,
+                 count == 0 ? "lit" : "in shadow", stencil < 128 ? (int)stencil : (int)stencil - 256);
+        dbg_text(dbg, 24, ly + 18 * ((n < 14 ? n : 14) + 1) + 6, 1.5f,
+                 count == 0 ? (vec3){0.5f, 1.0f, 0.5f} : (vec3){1.0f, 0.6f, 0.5f}, line);
+    }
+}
+
+/* ---- lab ----------------------------------------------------------------------- */
+
+static bool init(app_t *app) {
+    memset(&state, 0, sizeof state);
+    if (!build_scene(app)) return false;
+    app_set_scene(app, &state.scene);
+    int capacity = 0;
+    for (int i = 0; i < LAB06_CASTERS; i++) capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count;
+    state.volume_capacity = capacity;
+    state.volume_vertices = calloc((size_t)(capacity > 0 ? capacity : 1), sizeof(vec3));
+    if (!state.volume_vertices) return false;
+    glGenVertexArrays(1, &state.vao);
+    glGenBuffers(1, &state.vbo);
+    glBindVertexArray(state.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, state.vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(vec3), NULL, GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(vec3), (void *)0);
+    glBindVertexArray(0);
+    mesh_cpu_t bulb;
+    if (!mesh_sphere(&bulb, NULL) || !mesh_upload(&state.bulb, &bulb)) return false;
+    mesh_free(&bulb);
+    return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
+           app_shader(app, &state.volume_prog, "world.vert", "volume.frag", NULL);
+}
+
+static void frame(app_t *app) {
+    lab06_light(app, &state.light);
+    update_volumes(app);
+    if (app_benching(app)) bench_big_mesh(app);
+    app_bind_target(app);
+    int view = app_view(app);
+    if (app_baseline_begin(app)) { /* what the ratios of --bench refer to */
+        draw_scene(app, MODE_NO_SHADOWS);
+        app_baseline_end(app);
+    }
+    app_pass_begin(app, "z-pass: ambient, stencil, lit");
+    if (view != VIEW_MASK) dbg_draw_sky(app_dbg(app));
+    zpass(app, view == VIEW_MASK);
+    app_pass_end(app);
+    if (view != VIEW_MASK) draw_bulb(app);
+    if (view == VIEW_COUNTS) counts_view(app);
+    if (view == VIEW_SILHOUETTE) silhouette_view(app);
+    if (view == VIEW_VOLUMES || (view == VIEW_FINAL && par_b(app_params(app), "show_volumes"))) volumes_view(app);
+    if (view == VIEW_PROBE) probe_view(app);
+    if (app_show_extras(app) && view == VIEW_FINAL) {
+        char line[160];
+        snprintf(line, sizeof line, "silhouettes %.2f ms, extrusion %.2f ms (CPU)", state.ms_silhouette,
+                 state.ms_extrusion);
+        dbg_text(app_dbg(app), 16, 16, 1.5f, (vec3){1, 1, 1}, line);
+    }
+}
+
+static void ui(app_t *app) {
+    (void)app;
+    int edges = 0, tris = 0;
+    for (int i = 0; i < LAB06_CASTERS; i++) {
+        edges += state.casters[i].silhouette_count;
+        tris += state.casters[i].volume_vertex_count / 3;
+    }
+    ui_text("silhouettes: %.3f ms, extrusion: %.3f ms (CPU, this frame)", state.ms_silhouette, state.ms_extrusion);
+    ui_text("%d silhouette edges, %d volume triangles", edges, tris);
+}
+
+/* Median CPU milliseconds of silhouette + extrusion for caster c over `runs`. */
+static double time_steps(lab06_caster_t *c, vec3 *scratch, float distance, int runs) {
+    double ms[64];
+    runs = runs < 64 ? runs : 64;
+    for (int r = 0; r < runs; r++) {
+        double t0 = now_ms();
+        find_silhouettes(c);
+        extrude(c, scratch, distance);
+        ms[r] = now_ms() - t0;
+    }
+    for (int a = 1; a < runs; a++)
+        for (int b = a; b > 0 && ms[b] < ms[b - 1]; b--) {
+            double t = ms[b];
+            ms[b] = ms[b - 1];
+            ms[b - 1] = t;
+        }
+    return ms[runs / 2];
+}
+
+/* --report: the casters' sizes, their silhouettes for the default light and
+ * the CPU cost of recomputing them, the 100k-triangle knot, and the frame
+ * time of the two stencil variants (software rendering). */
+static void report(app_t *app, FILE *out) {
+    float distance = par_f(app_params(app), "extrude_distance");
+    lab06_light(app, &state.light);
+    fprintf(out, "| caster | triangles | edges | silhouette edges | volume triangles | CPU µs per frame |\n");
+    fprintf(out, "|---|---:|---:|---:|---:|---:|\n");
+    vec3 *scratch = malloc(sizeof(vec3) * (size_t)(state.volume_capacity > 0 ? state.volume_capacity : 1));
+    for (int i = 0; i < LAB06_CASTERS && scratch; i++) {
+        lab06_caster_t *c = &state.casters[i];
+        double ms = time_steps(c, scratch, distance, 31);
+        fprintf(out, "| %s | %d | %d | %d | %d | %.1f |\n", c->name, c->mesh.index_count / 3, c->adj.edge_count,
+                c->silhouette_count, c->volume_vertex_count / 3, 1e3 * ms);
+    }
+    free(scratch);
+    state.bench_knot_ready = false;
+    caster_free(&state.bench_knot);
+    mesh_cpu_t m;
+    mat4 id;
+    glm_mat4_identity(id);
+    if (mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
+                                                       .segments = BENCH_KNOT_SEGMENTS,
+                                                       .tube_segments = BENCH_KNOT_TUBE}) &&
+        caster_prepare(&state.bench_knot, "knot (100k)", &m, id)) {
+        lab06_caster_t *c = &state.bench_knot;
+        vec3 *big = malloc(sizeof(vec3) * (size_t)VOL_VERTICES_PER_EDGE * (size_t)c->adj.edge_count);
+        if (big) {
+            double ms = time_steps(c, big, distance, 31);
+            fprintf(out, "| torus knot, as `--bench` times it | %d | %d | %d | %d | %.1f |\n", c->mesh.index_count / 3,
+                    c->adj.edge_count, c->silhouette_count, c->volume_vertex_count / 3, 1e3 * ms);
+        }
+        free(big);
+    }
+    mesh_free(&m);
+    caster_free(&state.bench_knot);
+    int w, h;
+    app_size(app, &w, &h);
+    fprintf(out, "\n| stencil pass | ms per frame (%dx%d, llvmpipe) |\n|---|---:|\n", w, h);
+    for (int k = 0; k < 2; k++) {
+        par_set_string(app_params(app), k ? "stencil=single_pass" : "stencil=two_pass");
+        fprintf(out, "| %s | %.1f |\n", k ? "single pass, glStencilOpSeparate" : "two passes with culling",
+                app_time_view(app, VIEW_FINAL, 9));
+    }
+    par_set_string(app_params(app), "stencil=two_pass");
+}
+
+static void cleanup(app_t *app) {
+    (void)app;
+    for (int i = 0; i < LAB06_CASTERS; i++) caster_free(&state.casters[i]);
+    caster_free(&state.bench_knot);
+    scene_destroy(&state.scene);
+    shd_destroy(&state.scene_prog);
+    shd_destroy(&state.volume_prog);
+    mesh_gpu_free(&state.bulb);
+    if (state.vbo) glDeleteBuffers(1, &state.vbo);
+    if (state.vao) glDeleteVertexArrays(1, &state.vao);
+    free(state.volume_vertices);
+}
+
+LAB_MAIN(.name = "06_shadow_volumes", .title = "Lab 06 - Stencil shadow volumes (z-pass)",
+         .summary = "Shadows as volumes extruded from silhouette edges, counted per pixel in the stencil buffer.",
+         .params = params, .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views),
+         .presets = presets, .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup,
+         .ui = ui, .report = report, .uses_model = true);

@@ -1,0 +1,42 @@
+/* Lab 06 — what lab.c exposes to its graded tests (not student code). */
+#ifndef LAB06_LAB_H
+#define LAB06_LAB_H
+
+#include "shadelab/app.h"
+#include "student.h"
+
+#define LAB06_CASTERS 4 /* box, torus, knot, bunny */
+
+/* A caster: its scene object (what is drawn and ray-cast) and the welded
+ * world-space copy the volumes are built from, with this frame's
+ * silhouette and the range of its volume in the frame's vertex list. */
+typedef struct lab06_caster_t {
+    const char *name;
+    scene_object_t *object;
+    mesh_cpu_t mesh;
+    vol_adjacency_t adj;
+    vol_segment_t *silhouette;
+    int silhouette_count;
+    int first_vertex, volume_vertex_count;
+} lab06_caster_t;
+
+const lab06_caster_t *lab06_caster(int index);
+
+/* The light the parameters describe at the app's time. */
+void lab06_light(const app_t *app, vol_light_t *out);
+
+/* The volumes' vertices of the last frame (all casters, triangles). */
+const vec3 *lab06_volume_vertices(int *count);
+
+/* The pixel probe: the picked pixel (top-left origin), and the volume faces
+ * the eye ray through it crosses closer than surface_t, in order. */
+typedef struct lab06_crossing_t {
+    float t;    /* distance from the eye */
+    int sign;   /* +1 front face (entering), -1 back face (leaving) */
+    int caster; /* index of the caster whose volume it is */
+    int quad;   /* which extruded silhouette edge of that caster */
+} lab06_crossing_t;
+void lab06_probe_pixel(const app_t *app, int *x, int *y);
+int lab06_probe(const app_t *app, float surface_t, lab06_crossing_t *out, int max);
+
+#endif

@@ -1,0 +1,28 @@
+#version 330 core
+// Lab 06: the scene's passes. The ambient pass writes the ambient term; the
+// lit pass adds the light's share where the stencil says "outside every
+// volume". Both are in display form, so the lit pass adds the difference
+// display(ambient + direct) - display(ambient): the sum in the target is
+// exactly the shaded pixel, with no HDR buffer.
+#include "lighting.glsl"
+
+in vec3 v_world_pos;
+in vec3 v_normal;
+out vec4 frag_color;
+
+uniform vec3 u_color;
+uniform int u_mode;  // see MODE_* in lab.c
+uniform vec4 u_flat; // MODE_FLAT: colour and opacity
+
+void main() {
+    vec3 n = normalize(v_normal);
+    vec3 ambient = shade_ambient(n, u_color);
+    vec3 direct = shade_direct(v_world_pos, n, u_color);
+    if (u_mode == 0) frag_color = vec4(display(ambient), 1.0);                            // ambient pass
+    else if (u_mode == 1) frag_color = vec4(display(ambient + direct) - display(ambient), 1.0); // lit pass
+    else if (u_mode == 2) frag_color = vec4(0.0, 0.0, 0.0, 1.0);                          // mask: ambient
+    else if (u_mode == 3) frag_color = vec4(1.0);                                         // mask: lit
+    else if (u_mode == 4) frag_color = vec4(display(ambient + direct), 1.0);              // no shadows
+    else if (u_mode == 5) frag_color = u_flat;                                            // overlays
+    else frag_color = vec4(u_color, 1.0);                                                 // the bulb
+}

@@ -1,0 +1,323 @@
+/* Lab 06 — graded tests of the GL half: the state of the three z-pass
+ * passes (queried from GL while the lab's callback draws), and the rendered
+ * result — the stencil count at every pixel against the number of volumes
+ * around the visible point (ray-cast, tests/common/oracle.c), and the shadow
+ * mask against the ray-cast ground truth. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <criterion/criterion.h>
+
+#include "lab.h"
+#include "oracle.h"
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+#include "shadelab/rt.h"
+
+extern const lab_def_t lab_def;
+
+/* ---- pass state ---------------------------------------------------------------- */
+
+static GLint get_i(GLenum e) {
+    GLint v = 0;
+    glGetIntegerv(e, &v);
+    return v;
+}
+
+static bool colour_writes(void) {
+    GLboolean m[4];
+    glGetBooleanv(GL_COLOR_WRITEMASK, m);
+    return m[0] || m[1] || m[2] || m[3];
+}
+
+static const char *op_name(GLint op) {
+    switch (op) {
+    case GL_KEEP: return "GL_KEEP";
+    case GL_INCR: return "GL_INCR";
+    case GL_INCR_WRAP: return "GL_INCR_WRAP";
+    case GL_DECR: return "GL_DECR";
+    case GL_DECR_WRAP: return "GL_DECR_WRAP";
+    case GL_ZERO: return "GL_ZERO";
+    case GL_REPLACE: return "GL_REPLACE";
+    case GL_INVERT: return "GL_INVERT";
+    default: return "?";
+    }
+}
+
+/* What GL would do with the volumes at the moment draw_volumes is called. */
+typedef struct draw_state_t {
+    bool colour, depth_write, depth_test, stencil_test, cull;
+    GLint depth_func, cull_mode, stencil_func, stencil_back_func, write_mask, back_write_mask;
+    GLint front_pass, front_zfail, back_pass, back_zfail;
+} draw_state_t;
+
+typedef struct recorder_t {
+    draw_state_t calls[8];
+    int count;
+} recorder_t;
+
+static void record(void *user) {
+    recorder_t *r = user;
+    if (r->count >= 8) return;
+    draw_state_t *s = &r->calls[r->count++];
+    GLboolean dw;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
+    *s = (draw_state_t){.colour = colour_writes(),
+                        .depth_write = dw,
+                        .depth_test = glIsEnabled(GL_DEPTH_TEST),
+                        .stencil_test = glIsEnabled(GL_STENCIL_TEST),
+                        .cull = glIsEnabled(GL_CULL_FACE),
+                        .depth_func = get_i(GL_DEPTH_FUNC),
+                        .cull_mode = get_i(GL_CULL_FACE_MODE),
+                        .stencil_func = get_i(GL_STENCIL_FUNC),
+                        .stencil_back_func = get_i(GL_STENCIL_BACK_FUNC),
+                        .write_mask = get_i(GL_STENCIL_WRITEMASK) & 0xff,
+                        .back_write_mask = get_i(GL_STENCIL_BACK_WRITEMASK) & 0xff,
+                        .front_pass = get_i(GL_STENCIL_PASS_DEPTH_PASS),
+                        .front_zfail = get_i(GL_STENCIL_PASS_DEPTH_FAIL),
+                        .back_pass = get_i(GL_STENCIL_BACK_PASS_DEPTH_PASS),
+                        .back_zfail = get_i(GL_STENCIL_BACK_PASS_DEPTH_FAIL)};
+}
+
+static app_t *gl_context(void) { return test_open(&lab_def, 64, 64, NULL, NULL); }
+
+/* Neutral state before each student function, so none relies on another. */
+static void neutral(void) {
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glDepthMask(GL_FALSE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilFunc(GL_NEVER, 7, 0xff);
+}
+
+Test(passes, ambient_state) {
+    app_t *app = gl_context();
+    neutral();
+    ambient_pass_state();
+    GLboolean dw;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
+    cr_expect(colour_writes(), "the ambient pass writes colour (glColorMask)");
+    cr_expect(dw, "the ambient pass writes depth (glDepthMask): the later passes test against it");
+    cr_expect(glIsEnabled(GL_DEPTH_TEST), "the ambient pass needs the depth test");
+    GLint f = get_i(GL_DEPTH_FUNC);
+    cr_expect(f == GL_LESS || f == GL_LEQUAL, "the ambient pass keeps the nearest surface (GL_LESS)");
+    cr_expect(!glIsEnabled(GL_STENCIL_TEST), "the ambient pass does not use the stencil");
+    cr_expect(!glIsEnabled(GL_BLEND), "the ambient pass replaces the background: no blending");
+    app_close(app);
+}
+
+/* The checks every stencil-pass draw shares. */
+static void check_counting_draw(const draw_state_t *s, int i) {
+    cr_expect(!s->colour, "draw %d: colour writes must be off while counting", i);
+    cr_expect(!s->depth_write, "draw %d: depth writes must be off (the volumes would hide each other)", i);
+    cr_expect(s->depth_test, "draw %d: the depth test must be on: z-pass counts faces in front of the surface", i);
+    cr_expect(s->depth_func == GL_LESS || s->depth_func == GL_LEQUAL,
+              "draw %d: depth function GL_LESS: a face counts where it is in front of the surface", i);
+    cr_expect(s->stencil_test, "draw %d: the stencil test must be enabled, or the stencil is not written", i);
+    cr_expect(s->stencil_func == GL_ALWAYS && s->stencil_back_func == GL_ALWAYS,
+              "draw %d: every fragment counts: glStencilFunc(GL_ALWAYS, ...)", i);
+    cr_expect(s->write_mask == 0xff && s->back_write_mask == 0xff, "draw %d: glStencilMask(0xff)", i);
+    cr_expect(s->front_zfail == GL_KEEP && s->back_zfail == GL_KEEP,
+              "draw %d: z-pass changes nothing where the depth test fails (GL_KEEP), got %s / %s", i,
+              op_name(s->front_zfail), op_name(s->back_zfail));
+}
+
+/* Which faces a draw rasterises. */
+static bool draws_front(const draw_state_t *s) { return !s->cull || s->cull_mode == GL_BACK; }
+static bool draws_back(const draw_state_t *s) { return !s->cull || s->cull_mode == GL_FRONT; }
+
+Test(passes, stencil_two_pass) {
+    app_t *app = gl_context();
+    neutral();
+    recorder_t r = {0};
+    stencil_pass(false, record, &r);
+    cr_assert(r.count >= 1, "stencil_pass(false, ...) never called draw_volumes");
+    int front = 0, back = 0;
+    for (int i = 0; i < r.count; i++) {
+        const draw_state_t *s = &r.calls[i];
+        check_counting_draw(s, i);
+        cr_expect(s->cull, "two-pass: each draw culls one side (glEnable(GL_CULL_FACE))");
+        if (draws_front(s)) {
+            front++;
+            cr_expect(s->front_pass == GL_INCR || s->front_pass == GL_INCR_WRAP,
+                      "draw %d draws front faces: they add 1 (GL_INCR), got %s", i, op_name(s->front_pass));
+        }
+        if (draws_back(s)) {
+            back++;
+            cr_expect(s->back_pass == GL_DECR || s->back_pass == GL_DECR_WRAP,
+                      "draw %d draws back faces: they subtract 1 (GL_DECR), got %s", i, op_name(s->back_pass));
+        }
+    }
+    cr_expect(r.count == 2 && front == 1 && back == 1,
+              "two-pass: two draws, front faces in one and back faces in the other (got %d draws: %d with front, %d "
+              "with back faces)", r.count, front, back);
+    app_close(app);
+}
+
+Test(passes, stencil_single_pass) {
+    app_t *app = gl_context();
+    neutral();
+    recorder_t r = {0};
+    stencil_pass(true, record, &r);
+    cr_assert(r.count == 1, "stencil_pass(true, ...) should draw the volumes once, not %d times", r.count);
+    const draw_state_t *s = &r.calls[0];
+    check_counting_draw(s, 0);
+    cr_expect(!s->cull, "single pass: both sides in one draw, so no face culling");
+    cr_expect(s->front_pass == GL_INCR_WRAP, "single pass: front faces GL_INCR_WRAP (glStencilOpSeparate), got %s",
+              op_name(s->front_pass));
+    cr_expect(s->back_pass == GL_DECR_WRAP,
+              "single pass: back faces GL_DECR_WRAP, got %s — the order of +1 and -1 at a pixel is arbitrary, so "
+              "the count may go below 0 on the way: saturating would lose it", op_name(s->back_pass));
+    app_close(app);
+}
+
+Test(passes, lit_state) {
+    app_t *app = gl_context();
+    neutral();
+    lit_pass_state();
+    cr_expect(colour_writes(), "the lit pass writes colour");
+    cr_expect(glIsEnabled(GL_STENCIL_TEST), "the lit pass is limited by the stencil test");
+    GLint ref = get_i(GL_STENCIL_REF), mask = get_i(GL_STENCIL_VALUE_MASK) & 0xff;
+    cr_expect(get_i(GL_STENCIL_FUNC) == GL_EQUAL && ref == 0 && mask != 0,
+              "only where the count is 0: glStencilFunc(GL_EQUAL, 0, 0xff)");
+    cr_expect(glIsEnabled(GL_DEPTH_TEST), "the lit pass shades the visible surfaces only: depth test on");
+    GLint f = get_i(GL_DEPTH_FUNC);
+    cr_expect(f == GL_EQUAL || f == GL_LEQUAL, "the surfaces the ambient pass left: GL_EQUAL (or GL_LEQUAL)");
+    cr_expect(glIsEnabled(GL_BLEND) && get_i(GL_BLEND_SRC_RGB) == GL_ONE && get_i(GL_BLEND_DST_RGB) == GL_ONE,
+              "added to the ambient image: glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE)");
+    app_close(app);
+}
+
+/* ---- counts and masks -------------------------------------------------------------- */
+
+#define W 400
+#define H 225
+
+static oracle_light_t light_of(app_t *app) {
+    vol_light_t l;
+    lab06_light(app, &l);
+    oracle_light_t o = {l.directional};
+    glm_vec3_copy(l.vector, o.dir_or_pos);
+    return o;
+}
+
+/* Counts of 0, 1, 2, 3+ and wrapped, as the report images show them. */
+static void count_image(const img_t *counts, img_t *out) {
+    static const float colors[5][3] = {
+        {0.25f, 0.45f, 0.85f}, {0.98f, 0.80f, 0.20f}, {0.96f, 0.45f, 0.12f}, {0.82f, 0.08f, 0.32f}, {0.7f, 0.25f, 0.95f}};
+    img_alloc(out, counts->width, counts->height, 3);
+    for (int i = 0; i < counts->width * counts->height; i++) {
+        float v = counts->data[i];
+        float *o = out->data + 3 * i;
+        if (v < 0) {
+            o[0] = 0.16f, o[1] = 0.18f, o[2] = 0.26f;
+            continue;
+        }
+        int k = v >= 128 ? 4 : v >= 3 ? 3 : (int)v;
+        memcpy(o, colors[k], sizeof colors[k]);
+    }
+}
+
+/* Renders `preset` with the sets, compares the stencil with the counted
+ * volumes outside a 1-pixel band around changes of the count. Returns the
+ * number of compared pixels with a count of at least 2. */
+static int check_counts(const char *name, const char *preset, const char *const *sets) {
+    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    img_t color = {0}, stencil = {0}, truth = {0}, band = {0};
+    test_render(app, "final", &color);
+    cr_assert(app_read_stencil(app, &stencil));
+    int eye_count = -1;
+    cr_assert(oracle_volume_counts(app, light_of(app), W, H, &truth, &eye_count));
+    cr_assert_eq(eye_count, 0, "%s: the eye is inside a volume; z-pass cannot work there (the preset is wrong)", name);
+    oracle_edge_band(&truth, 1, &band);
+    int compared = 0, agree = 0, deep = 0, worst_x = -1, worst_y = -1;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            float t = *img_px(&truth, x, y);
+            if (t < 0 || *img_px(&band, x, y) > 0) continue;
+            compared++;
+            if (t >= 2) deep++;
+            if (*img_px(&stencil, x, y) == t)
+                agree++;
+            else if (worst_x < 0)
+                worst_x = x, worst_y = y;
+        }
+    double frac = compared ? (double)agree / compared : 0;
+    if (frac < 0.995) {
+        img_t e = {0}, a = {0};
+        count_image(&truth, &e);
+        count_image(&stencil, &a);
+        report_image(name, "expected", &e);
+        report_image(name, "actual", &a);
+        img_free(&e);
+        img_free(&a);
+    }
+    cr_expect(frac >= 0.995,
+              "%s: the stencil holds the number of volumes around the visible point on %.2f%% of %d pixels (needs "
+              "99.5%%); first wrong pixel (%d, %d): stencil %g, volumes %g",
+              name, 100 * frac, compared, worst_x, worst_y,
+              worst_x >= 0 ? *img_px(&stencil, worst_x, worst_y) : 0, worst_x >= 0 ? *img_px(&truth, worst_x, worst_y) : 0);
+    /* The probe view lists the faces the stencil counted: their signs add up
+     * to the stencil at the picked pixel. */
+    int px, py;
+    img_t depth = {0};
+    lab06_probe_pixel(app, &px, &py);
+    cr_assert(app_read_depth(app, &depth));
+    float d = *img_px(&depth, px, py);
+    if (d < 1.0f && *img_px(&band, px, py) == 0) {
+        const app_camera_t *cam = app_camera(app);
+        vec3 p;
+        rt_unproject(cam->inv_view_proj, px, py, d, W, H, p);
+        lab06_crossing_t hits[64];
+        int n = lab06_probe(app, glm_vec3_distance(p, (float *)cam->eye), hits, 64), sum = 0;
+        for (int i = 0; i < n; i++) sum += hits[i].sign;
+        float s = *img_px(&stencil, px, py);
+        cr_expect(sum == (s >= 128 ? s - 256 : s), "%s: the probe's crossings at (%d, %d) add up to %d, the stencil holds %g",
+                  name, px, py, sum, s);
+    }
+    img_free(&depth);
+    img_free(&color), img_free(&stencil), img_free(&truth), img_free(&band);
+    app_close(app);
+    return deep;
+}
+
+Test(counts, overview_point_light) {
+    int deep = check_counts("counts__overview_point_light", "overview", NULL);
+    cr_expect(deep > 200, "the overview must show overlapping volumes (counts of 2 or more): %d pixels", deep);
+}
+
+Test(counts, top_single_pass) {
+    check_counts("counts__top_single_pass", "top", (const char *const[]){"stencil=single_pass", NULL});
+}
+
+Test(counts, low_directional) {
+    check_counts("counts__low_directional", "low", (const char *const[]){"light_type=directional", NULL});
+}
+
+Test(counts, torus_point_light_twice) {
+    int deep = check_counts("counts__torus_point_light_twice", "torus",
+                            (const char *const[]){"light_position=-0.6,3.2,-1.5", NULL});
+    cr_expect(deep > 100, "the light above the torus shines through it twice: counts of 2 (%d pixels)", deep);
+}
+
+static void check_mask(const char *name, const char *preset, const char *const *sets) {
+    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    mask_stats_t s = oracle_check_mask(app, light_of(app), 1, 0.995, name);
+    cr_expect(s.agreement >= 0.995,
+              "%s: the shadow mask agrees with ray casting on %.2f%% of %d pixels (needs 99.5%%): %d wrongly in "
+              "shadow, %d wrongly lit (report: %s_*.png)",
+              name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit, name);
+    app_close(app);
+}
+
+Test(mask, matches_ray_casting) {
+    check_mask("mask__overview_point", "overview", NULL);
+    check_mask("mask__low_directional", "low", (const char *const[]){"light_type=directional", NULL});
+    check_mask("mask__top_point_two_pass", "top", (const char *const[]){"light_position=1.5,3.0,-0.5", NULL});
+}
