@@ -57,7 +57,7 @@ static const dbg_view_def_t views[] = {
     {"silhouette", "the silhouette edges for the light, drawn over the scene"},
     {"volumes", "the volumes' sides, translucent: front faces (+1) orange, back faces (-1) blue"},
     {"probe", "the faces the eye ray through the picked pixel crosses before the surface, with +1/-1"},
-    {"shadow_mask", "1 = lit (count 0), 0 = in a volume: what the grader checks"},
+    {"shadow_mask", "white = lit (ambient 0.25 + light 0.75), grey = in a volume (ambient only): what the grader checks"},
 };
 
 /* Every preset keeps the eye outside all volumes: z-pass needs it (lab 07). */
@@ -431,18 +431,30 @@ static void silhouette_view(app_t *app) {
 }
 
 static void volumes_view(app_t *app) {
+    /* The scene a little darker, so the translucent sides stand out. */
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(GL_EQUAL);
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    shd_use(&state.scene_prog);
+    shd_set_vec4(&state.scene_prog, "u_flat", (vec4){0.0f, 0.0f, 0.05f, 0.2f});
+    draw_scene(app, MODE_FLAT);
+    glDepthFunc(GL_LESS);
     const shd_t *s = &state.volume_prog;
     shd_use(s);
-    shd_set_vec4(s, "u_front_color", (vec4){1.0f, 0.50f, 0.10f, 0.35f});
-    shd_set_vec4(s, "u_back_color", (vec4){0.20f, 0.50f, 1.0f, 0.35f});
+    shd_set_vec4(s, "u_front_color", (vec4){1.0f, 0.45f, 0.05f, 0.38f});
+    shd_set_vec4(s, "u_back_color", (vec4){0.15f, 0.45f, 1.0f, 0.5f});
     volume_draw_t d = {app, 0, state.volume_vertex_count};
     draw_volumes(&d);
     default_state();
+    dbg_t *dbg = app_dbg(app);
+    int w, h;
+    app_size(app, &w, &h);
+    dbg_fill(dbg, (dbg_rect_t){16, h - 34, 16, 16}, (vec4){1.0f, 0.50f, 0.10f, 1.0f});
+    dbg_text(dbg, 38, h - 32, 1.5f, (vec3){1, 1, 1}, "front face: +1");
+    dbg_fill(dbg, (dbg_rect_t){200, h - 34, 16, 16}, (vec4){0.20f, 0.55f, 1.0f, 1.0f});
+    dbg_text(dbg, 222, h - 32, 1.5f, (vec3){1, 1, 1}, "back face: -1");
 }
 
 /* ---- the pixel probe ----------------------------------------------------------- */

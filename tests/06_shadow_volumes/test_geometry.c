@@ -137,6 +137,21 @@ Test(adjacency, torus_and_knot) {
 }
 Test(adjacency, bunny) { check_adjacency(MESH_BUNNY); }
 
+/* A 100k-triangle knot, as the lab's --bench uses: an O(n^2) search takes
+ * minutes here, sorting or hashing well under a second. */
+Test(adjacency, large_mesh_fast, .timeout = 10) {
+    mesh_cpu_t m;
+    cr_assert(mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.segments = 2500, .tube_segments = 20}));
+    cr_assert(mesh_weld(&m, 1e-5f));
+    vol_adjacency_t adj;
+    cr_assert(vol_adjacency_alloc(&adj, &m));
+    char why[256] = "";
+    cr_assert(build_adjacency(&m, &adj, why, (int)sizeof why), "the knot is closed: %s", why);
+    cr_expect_eq(adj.edge_count, 150000, "100000 triangles: 150000 edges, got %d", adj.edge_count);
+    vol_adjacency_free(&adj);
+    mesh_free(&m);
+}
+
 /* ---- refusal --------------------------------------------------------------------- */
 
 /* Every integer written in `text`. */
@@ -195,6 +210,20 @@ Test(refusal, open_and_non_manifold_meshes) {
     fin.indices[m.index_count + 2] = (uint32_t)m.vertex_count;
     expect_refused(&fin, "a box with a fin on one edge", 3, 2, 1);
     mesh_free(&fin);
+    mesh_free(&m);
+    /* Two closed tetrahedra sharing one edge: four triangles on it, which
+     * pair off if half-edges are matched greedily. */
+    cr_assert(mesh_alloc(&m, 6, 24));
+    const float p[6][3] = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0.3f}, {0.5f, 0.2f, 1}, {0.5f, -1, 0.3f}, {0.5f, 0.2f, -1}};
+    for (int i = 0; i < 6; i++) glm_vec3_copy((float *)p[i], m.positions[i]);
+    /* Each tetrahedron (0, 1, c, d) wound consistently: (0,2,1) (0,1,3) (0,3,2) (1,2,3). */
+    const uint32_t tets[2][2] = {{2, 3}, {4, 5}};
+    for (int k = 0; k < 2; k++) {
+        uint32_t c = tets[k][0], d = tets[k][1];
+        const uint32_t t[12] = {0, c, 1, 0, 1, d, 0, d, c, 1, c, d};
+        memcpy(m.indices + 12 * k, t, sizeof t);
+    }
+    expect_refused(&m, "two tetrahedra sharing an edge", 1, 0, 1);
     mesh_free(&m);
 }
 
@@ -388,25 +417,34 @@ static void check_extrusion(int which, bool check_winding) {
                 glm_vec3_muladds(away, distance, c[2 + k]);
             }
             const vec3 *q = out + VOL_VERTICES_PER_EDGE * i;
-            int use[4] = {0}, ids[6];
-            for (int k = 0; k < 6; k++) {
-                ids[k] = corner(q[k], c, tol);
-                cr_assert(ids[k] >= 0,
-                          "%s, %s light %d, edge %d: vertex %d (%.3f %.3f %.3f) is neither an end of the edge nor "
-                          "an end moved %g away from the light",
-                          mesh_names[which], kind, li, i, k, q[k][0], q[k][1], q[k][2], distance);
-                use[ids[k]]++;
+            if (check_winding) {
+                /* Orientation only (positions are the other test's): both ends
+                 * of the edge must be among the vertices. */
+                bool has_a = false, has_b = false;
+                for (int k = 0; k < 6; k++) has_a |= near3(q[k], c[0], tol), has_b |= near3(q[k], c[1], tol);
+                cr_assert(has_a && has_b, "%s, edge %d: the quad does not start at the silhouette edge",
+                          mesh_names[which], i);
+            } else {
+                int use[4] = {0}, ids[6];
+                for (int k = 0; k < 6; k++) {
+                    ids[k] = corner(q[k], c, tol);
+                    cr_assert(ids[k] >= 0,
+                              "%s, %s light %d, edge %d: vertex %d (%.3f %.3f %.3f) is neither an end of the edge "
+                              "nor an end moved %g away from the light",
+                              mesh_names[which], kind, li, i, k, q[k][0], q[k][1], q[k][2], distance);
+                    use[ids[k]]++;
+                }
+                for (int t = 0; t < 2; t++)
+                    cr_assert(ids[3 * t] != ids[3 * t + 1] && ids[3 * t + 1] != ids[3 * t + 2] &&
+                                  ids[3 * t] != ids[3 * t + 2],
+                              "%s, edge %d: triangle %d of the quad is degenerate", mesh_names[which], i, t);
+                cr_assert(use[0] && use[1] && use[2] && use[3],
+                          "%s, edge %d: the two triangles miss a corner of the quad", mesh_names[which], i);
+                /* The corners both triangles use must be a diagonal (a, b') or (b, a'). */
+                bool diag_ab2 = use[0] == 2 && use[3] == 2, diag_ba2 = use[1] == 2 && use[2] == 2;
+                cr_assert(diag_ab2 || diag_ba2, "%s, edge %d: the triangles overlap instead of tiling the quad",
+                          mesh_names[which], i);
             }
-            for (int t = 0; t < 2; t++)
-                cr_assert(ids[3 * t] != ids[3 * t + 1] && ids[3 * t + 1] != ids[3 * t + 2] &&
-                              ids[3 * t] != ids[3 * t + 2],
-                          "%s, edge %d: triangle %d of the quad is degenerate", mesh_names[which], i, t);
-            cr_assert(use[0] && use[1] && use[2] && use[3], "%s, edge %d: the two triangles miss a corner of the quad",
-                      mesh_names[which], i);
-            /* The corners both triangles use must be a diagonal (a, b') or (b, a'). */
-            bool diag_ab2 = use[0] == 2 && use[3] == 2, diag_ba2 = use[1] == 2 && use[2] == 2;
-            cr_assert(diag_ab2 || diag_ba2, "%s, edge %d: the triangles overlap instead of tiling the quad",
-                      mesh_names[which], i);
             vec3 n0, n1;
             tri_normal(q[0], q[1], q[2], n0);
             tri_normal(q[3], q[4], q[5], n1);

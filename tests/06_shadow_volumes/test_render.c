@@ -154,6 +154,10 @@ Test(passes, stencil_two_pass) {
                       "draw %d draws back faces: they subtract 1 (GL_DECR), got %s", i, op_name(s->back_pass));
         }
     }
+    if (r.count >= 1 && r.calls[0].cull && r.calls[0].cull_mode == GL_FRONT)
+        cr_expect(r.calls[0].back_pass == GL_DECR_WRAP,
+                  "two-pass: back faces first with %s: a saturating decrement stops at 0, so a pixel's -1 before its +1 "
+                  "is lost; draw the front faces first (or wrap)", op_name(r.calls[0].back_pass));
     cr_expect(r.count == 2 && front == 1 && back == 1,
               "two-pass: two draws, front faces in one and back faces in the other (got %d draws: %d with front, %d "
               "with back faces)", r.count, front, back);
@@ -177,19 +181,40 @@ Test(passes, stencil_single_pass) {
     app_close(app);
 }
 
+/* GL's stencil test: (ref & mask) FUNC (stencil & mask). */
+static bool stencil_passes(GLint func, GLint ref, GLint mask, int stencil) {
+    int r = ref & mask, s = stencil & mask;
+    switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return r < s;
+    case GL_LEQUAL: return r <= s;
+    case GL_GREATER: return r > s;
+    case GL_GEQUAL: return r >= s;
+    case GL_EQUAL: return r == s;
+    case GL_NOTEQUAL: return r != s;
+    default: return true; /* GL_ALWAYS */
+    }
+}
+
 Test(passes, lit_state) {
     app_t *app = gl_context();
     neutral();
     lit_pass_state();
     cr_expect(colour_writes(), "the lit pass writes colour");
     cr_expect(glIsEnabled(GL_STENCIL_TEST), "the lit pass is limited by the stencil test");
-    GLint ref = get_i(GL_STENCIL_REF), mask = get_i(GL_STENCIL_VALUE_MASK) & 0xff;
-    cr_expect(get_i(GL_STENCIL_FUNC) == GL_EQUAL && ref == 0 && mask != 0,
-              "only where the count is 0: glStencilFunc(GL_EQUAL, 0, 0xff)");
+    /* Whatever the function, it must pass exactly where the count is 0. */
+    GLint func = get_i(GL_STENCIL_FUNC), ref = get_i(GL_STENCIL_REF), mask = get_i(GL_STENCIL_VALUE_MASK) & 0xff;
+    static const int counts[] = {0, 1, 2, 3, 7, 128, 255};
+    for (int i = 0; i < (int)(sizeof counts / sizeof counts[0]); i++)
+        cr_expect(stencil_passes(func, ref, mask, counts[i]) == (counts[i] == 0),
+                  "the lit pass must draw only where the count is 0 (glStencilFunc(GL_EQUAL, 0, 0xff)); with this "
+                  "stencil function a count of %d %s", counts[i], counts[i] ? "is lit too" : "is not lit");
     cr_expect(glIsEnabled(GL_DEPTH_TEST), "the lit pass shades the visible surfaces only: depth test on");
     GLint f = get_i(GL_DEPTH_FUNC);
     cr_expect(f == GL_EQUAL || f == GL_LEQUAL, "the surfaces the ambient pass left: GL_EQUAL (or GL_LEQUAL)");
-    cr_expect(glIsEnabled(GL_BLEND) && get_i(GL_BLEND_SRC_RGB) == GL_ONE && get_i(GL_BLEND_DST_RGB) == GL_ONE,
+    /* The scene shader writes alpha 1, so GL_SRC_ALPHA is GL_ONE here. */
+    GLint src = get_i(GL_BLEND_SRC_RGB), dst = get_i(GL_BLEND_DST_RGB);
+    cr_expect(glIsEnabled(GL_BLEND) && (src == GL_ONE || src == GL_SRC_ALPHA) && dst == GL_ONE,
               "added to the ambient image: glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE)");
     app_close(app);
 }
@@ -309,10 +334,27 @@ Test(counts, torus_point_light_twice) {
 static void check_mask(const char *name, const char *preset, const char *const *sets) {
     app_t *app = test_open(&lab_def, W, H, preset, sets);
     mask_stats_t s = oracle_check_mask(app, light_of(app), 1, 0.995, name);
+    const char *dir = getenv("SHADELAB_REPORT_DIR");
     cr_expect(s.agreement >= 0.995,
               "%s: the shadow mask agrees with ray casting on %.2f%% of %d pixels (needs 99.5%%): %d wrongly in "
-              "shadow, %d wrongly lit (report: %s_*.png)",
-              name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit, name);
+              "shadow, %d wrongly lit (images: %s/%s_expected.png, _actual.png, _difference.png)",
+              name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit, dir ? dir : "$SHADELAB_REPORT_DIR",
+              name);
+    /* The mask's ambient pass writes 0.25 and its lit pass 0.75: lit pixels
+     * are 1 only if the lit pass adds. */
+    img_t mask = {0};
+    cr_assert(app_read_color(app, &mask));
+    int lit = 0, replaced = 0;
+    for (int i = 0; i < W * H; i++) {
+        float v = mask.data[4 * i];
+        if (v > 0.5f) lit++;
+        if (v > 0.5f && v < 0.9f) replaced++;
+    }
+    cr_expect(replaced <= lit / 100,
+              "%s: %d of %d lit pixels hold the lit pass's 0.75 instead of 0.25 + 0.75: the lit pass replaces the "
+              "ambient image instead of adding to it (glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE))",
+              name, replaced, lit);
+    img_free(&mask);
     app_close(app);
 }
 

@@ -20,8 +20,10 @@ void main() {
     vec3 direct = shade_direct(v_world_pos, n, u_color);
     if (u_mode == 0) frag_color = vec4(display(ambient), 1.0);                            // ambient pass
     else if (u_mode == 1) frag_color = vec4(display(ambient + direct) - display(ambient), 1.0); // lit pass
-    else if (u_mode == 2) frag_color = vec4(0.0, 0.0, 0.0, 1.0);                          // mask: ambient
-    else if (u_mode == 3) frag_color = vec4(1.0);                                         // mask: lit
+    // The mask: 0.25 from the ambient pass, 0.75 added by the lit pass, so a lit
+    // pass that replaces instead of adding shows (0.75, not 1).
+    else if (u_mode == 2) frag_color = vec4(vec3(0.25), 1.0);                             // mask: ambient
+    else if (u_mode == 3) frag_color = vec4(vec3(0.75), 1.0);                             // mask: lit
     else if (u_mode == 4) frag_color = vec4(display(ambient + direct), 1.0);              // no shadows
     else if (u_mode == 5) frag_color = u_flat;                                            // overlays
     else frag_color = vec4(u_color, 1.0);                                                 // the bulb
