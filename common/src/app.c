@@ -442,6 +442,14 @@ static void update_camera(app_t *app) {
     c->zfar = app->cam.zfar > 0 ? app->cam.zfar : 100.0f;
 }
 
+void app_set_projection(app_t *app, const mat4 proj, float zfar) {
+    app_camera_t *c = &app->camera;
+    glm_mat4_copy((vec4 *)proj, c->proj);
+    glm_mat4_mul(c->proj, c->view, c->view_proj);
+    glm_mat4_inv(c->view_proj, c->inv_view_proj);
+    c->zfar = zfar;
+}
+
 static void render_frame(app_t *app) {
     int w, h;
     ctx_size(app->ctx, &w, &h);

@@ -70,8 +70,6 @@ static const cam_preset_t presets[] = {
 };
 
 enum { VIEW_FINAL, VIEW_COUNTS, VIEW_SILHOUETTE, VIEW_VOLUMES, VIEW_PROBE, VIEW_MASK };
-/* scene.frag's u_mode */
-enum { MODE_AMBIENT, MODE_LIT, MODE_MASK_AMBIENT, MODE_MASK_LIT, MODE_NO_SHADOWS, MODE_FLAT, MODE_EMISSIVE };
 
 static const char *caster_names[LAB06_CASTERS] = {"box", "torus", "knot", "bunny"};
 
@@ -81,55 +79,21 @@ static const char *caster_names[LAB06_CASTERS] = {"box", "torus", "knot", "bunny
 
 static struct {
     scene_t scene;
-    lab06_caster_t casters[LAB06_CASTERS];
+    vol_caster_t casters[LAB06_CASTERS];
     shd_t scene_prog, volume_prog;
     /* The volumes of this frame, all casters in one vertex buffer. */
     vec3 *volume_vertices;
     int volume_vertex_count, volume_capacity;
-    unsigned vao, vbo;
+    vol_buffer_t buffer;
     mesh_gpu_t bulb;
     vol_light_t light;
     double ms_silhouette, ms_extrusion; /* CPU time of this frame's steps */
-    lab06_caster_t bench_knot;          /* built on the first --bench frame */
+    vol_caster_t bench_knot;          /* built on the first --bench frame */
     bool bench_knot_ready;
     bool warned_count; /* a bad count from student code was reported */
 } state;
 
 /* ---- casters --------------------------------------------------------------- */
-
-/* The caster as drawn (smooth normals, seams split for uvs) goes into the
- * scene; the copy the volumes are built from is the same triangles in world
- * space with the shared vertices merged, so silhouettes follow exactly what
- * is drawn and ray-cast. */
-static bool caster_prepare(lab06_caster_t *c, const char *name, const mesh_cpu_t *drawn, const mat4 model) {
-    c->name = name;
-    memset(&c->mesh, 0, sizeof c->mesh);
-    if (!mesh_append(&c->mesh, drawn)) return false;
-    mesh_transform(&c->mesh, model);
-    if (!mesh_weld(&c->mesh, 1e-5f) || !vol_adjacency_alloc(&c->adj, &c->mesh)) return false;
-    char why[512] = "";
-    if (!build_adjacency(&c->mesh, &c->adj, why, (int)sizeof why)) {
-        log_error("caster '%s': %s. Shadow volumes are built from silhouette edges, and an edge is a silhouette "
-                  "edge only between two triangles: the mesh must be closed (watertight, every edge shared by "
-                  "exactly two triangles). Close the model's holes, or give another model with --model",
-                  name, why[0] ? why : "build_adjacency() refused the mesh");
-        return false;
-    }
-    if (c->adj.edge_count < 0 || c->adj.edge_count > c->adj.capacity) {
-        log_error("caster '%s': build_adjacency() set edge_count to %d, outside 0..%d (the room in adj->edges)", name,
-                  c->adj.edge_count, c->adj.capacity);
-        return false;
-    }
-    c->silhouette = calloc((size_t)(c->adj.edge_count > 0 ? c->adj.edge_count : 1), sizeof *c->silhouette);
-    return c->silhouette != NULL;
-}
-
-static void caster_free(lab06_caster_t *c) {
-    mesh_free(&c->mesh);
-    vol_adjacency_free(&c->adj);
-    free(c->silhouette);
-    memset(c, 0, sizeof *c);
-}
 
 static bool load_model(app_t *app, mesh_cpu_t *m) {
     const char *path = app_model_path(app) ? app_model_path(app) : app_asset(app, "bunny.gltf");
@@ -149,7 +113,7 @@ static bool add_caster(int i, mesh_cpu_t *m, vec3 pos, float yaw, float tilt, ve
     glm_translate_make(t, pos);
     glm_rotate_y(t, glm_rad(yaw), t);
     glm_rotate_x(t, glm_rad(tilt), t);
-    bool ok = caster_prepare(&state.casters[i], caster_names[i], m, t);
+    bool ok = vol_caster_init(&state.casters[i], caster_names[i], m, t, build_adjacency);
     state.casters[i].object = scene_add(&state.scene, caster_names[i], m, t, color, true);
     return ok && state.casters[i].object;
 }
@@ -175,21 +139,12 @@ static bool build_scene(app_t *app) {
     return ok;
 }
 
-const lab06_caster_t *lab06_caster(int i) { return i >= 0 && i < LAB06_CASTERS ? &state.casters[i] : NULL; }
+const vol_caster_t *lab06_caster(int i) { return i >= 0 && i < LAB06_CASTERS ? &state.casters[i] : NULL; }
 
 /* ---- the light ---------------------------------------------------------------- */
 
 void lab06_light(const app_t *app, vol_light_t *out) {
-    const par_set_t *p = app_params((app_t *)app);
-    out->directional = par_i(p, "light_type") == 1;
-    float t = par_b(p, "animate") ? (float)app_time(app) * 0.5f : 0.0f;
-    if (out->directional) {
-        light_direction(par_f(p, "azimuth") + glm_deg(t), par_f(p, "elevation"), out->vector);
-    } else {
-        glm_vec3_copy((float *)par_v3(p, "light_position"), out->vector);
-        out->vector[0] += 1.5f * sinf(t);
-        out->vector[2] += 1.5f * (1.0f - cosf(t));
-    }
+    vol_light_from_params(app_params((app_t *)app), app_time(app), out);
 }
 
 static void set_light_uniforms(app_t *app, const shd_t *s) {
@@ -215,17 +170,17 @@ static int checked_count(int n, int max, const char *what) {
     return 0;
 }
 
-static void find_silhouettes(lab06_caster_t *c) {
+static void find_silhouettes(vol_caster_t *c) {
     c->silhouette_count = checked_count(find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette),
                                         c->adj.edge_count, "find_silhouette()");
 }
 
-static int extrude(lab06_caster_t *c, vec3 *out, float distance) {
+static int extrude(vol_caster_t *c, vec3 *out, float distance) {
     int max = VOL_VERTICES_PER_EDGE * c->silhouette_count;
-    c->volume_vertex_count = checked_count(
+    c->vertex_count = checked_count(
         extrude_silhouette(&c->mesh, c->silhouette, c->silhouette_count, &state.light, distance, out), max,
         "extrude_silhouette()");
-    return c->volume_vertex_count;
+    return c->vertex_count;
 }
 
 static bool caster_on(const app_t *app, int i) { return par_b(app_params((app_t *)app), caster_names[i]); }
@@ -242,19 +197,16 @@ static void update_volumes(app_t *app) {
     double t1 = now_ms();
     int n = 0;
     for (int i = 0; i < LAB06_CASTERS; i++) {
-        lab06_caster_t *c = &state.casters[i];
+        vol_caster_t *c = &state.casters[i];
         c->first_vertex = n;
-        c->volume_vertex_count = 0;
+        c->vertex_count = 0;
         if (caster_on(app, i)) n += extrude(c, state.volume_vertices + n, distance);
     }
     state.volume_vertex_count = n;
     state.ms_silhouette = t1 - t0;
     state.ms_extrusion = now_ms() - t1;
     app_pass_end(app);
-    glBindBuffer(GL_ARRAY_BUFFER, state.vbo);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(vec3) * (size_t)(n > 0 ? n : 1)), state.volume_vertices,
-                 GL_STREAM_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    vol_buffer_upload(&state.buffer, (const float *)state.volume_vertices, n);
 }
 
 const vec3 *lab06_volume_vertices(int *count) {
@@ -273,11 +225,11 @@ static void bench_big_mesh(app_t *app) {
                                                             .segments = BENCH_KNOT_SEGMENTS,
                                                             .tube_segments = BENCH_KNOT_TUBE}))
             return;
-        bool ok = caster_prepare(&state.bench_knot, "bench knot", &m, id);
+        bool ok = vol_caster_init(&state.bench_knot, "bench knot", &m, id, build_adjacency);
         mesh_free(&m);
         if (!ok) return;
     }
-    lab06_caster_t *c = &state.bench_knot;
+    vol_caster_t *c = &state.bench_knot;
     if (!c->silhouette) return;
     static vec3 *scratch;
     static int scratch_size;
@@ -313,45 +265,24 @@ typedef struct volume_draw_t {
 static void draw_volumes(void *user) {
     const volume_draw_t *d = user;
     const shd_t *s = &state.volume_prog;
-    mat4 id;
-    glm_mat4_identity(id);
     shd_use(s);
     shd_set_mat4(s, "u_view_proj", (const float *)app_camera(d->app)->view_proj);
-    shd_set_mat4(s, "u_model", (float *)id);
-    shd_set_mat4(s, "u_normal_matrix", (float *)id);
-    glBindVertexArray(state.vao);
-    glDrawArrays(GL_TRIANGLES, d->first, d->count);
-    glBindVertexArray(0);
-}
-
-/* What the framework expects between passes: student code may leave any state. */
-static void default_state(void) {
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_STENCIL_TEST);
-    glStencilMask(0xff);
-    glStencilFunc(GL_ALWAYS, 0, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
+    vol_buffer_draw(&state.buffer, d->first, d->count);
 }
 
 /* The three z-pass passes with the student's state. The stencil buffer
  * keeps the counts afterwards (the views and the grader read them). */
 static void zpass(app_t *app, bool mask) {
-    default_state();
+    vol_default_state();
     ambient_pass_state();
-    draw_scene(app, mask ? MODE_MASK_AMBIENT : MODE_AMBIENT);
-    default_state();
+    draw_scene(app, mask ? VOL_SCENE_MASK_AMBIENT : VOL_SCENE_AMBIENT);
+    vol_default_state();
     volume_draw_t d = {app, 0, state.volume_vertex_count};
     stencil_pass(par_i(app_params(app), "stencil") == 1, draw_volumes, &d);
-    default_state();
+    vol_default_state();
     lit_pass_state();
-    draw_scene(app, mask ? MODE_MASK_LIT : MODE_LIT);
-    default_state();
+    draw_scene(app, mask ? VOL_SCENE_MASK_LIT : VOL_SCENE_LIT);
+    vol_default_state();
 }
 
 static void draw_bulb(app_t *app) {
@@ -361,7 +292,7 @@ static void draw_bulb(app_t *app) {
     glm_scale_uni(m, 0.09f);
     const shd_t *s = &state.scene_prog;
     shd_use(s);
-    shd_set_int(s, "u_mode", MODE_EMISSIVE);
+    shd_set_int(s, "u_mode", VOL_SCENE_EMISSIVE);
     shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
     shd_set_mat4(s, "u_model", (float *)m);
     shd_set_mat4(s, "u_normal_matrix", (float *)m);
@@ -371,53 +302,24 @@ static void draw_bulb(app_t *app) {
 
 /* ---- views ------------------------------------------------------------------- */
 
-/* Classes of the counts view: a stencil test each (GL compares ref & mask
- * with stencil & mask), a colour and a label. Negative counts wrap to
- * 128..255 (bit 7 set); "3+" also passes them, so they are drawn after it. */
-static const struct {
-    unsigned func;
-    int ref, mask;
-    float rgba[4];
-    const char *label;
-} count_classes[] = {
-    {GL_EQUAL, 0, 0xff, {0.25f, 0.50f, 0.90f, 0.30f}, "0 (lit)"},
-    {GL_EQUAL, 1, 0xff, {0.98f, 0.80f, 0.20f, 0.75f}, "1"},
-    {GL_EQUAL, 2, 0xff, {0.96f, 0.45f, 0.12f, 0.75f}, "2"},
-    {GL_LESS, 2, 0xff, {0.82f, 0.08f, 0.32f, 0.75f}, "3+"},
-    {GL_EQUAL, 0x80, 0x80, {0.70f, 0.25f, 0.95f, 0.90f}, "<0 (wrapped)"},
-};
+static void draw_flat(void *app, const vec4 rgba) {
+    shd_use(&state.scene_prog);
+    shd_set_vec4(&state.scene_prog, "u_flat", rgba);
+    draw_scene(app, VOL_SCENE_FLAT);
+}
 
 static void counts_view(app_t *app) {
-    /* The scene is redrawn at its own depth once per class, tinted where the
-     * stencil holds a value of that class (the sky has no count). */
     int w, h;
     app_size(app, &w, &h);
-    for (int k = 0; k < LAB_COUNT(count_classes); k++) {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_EQUAL);
-        glDepthMask(GL_FALSE);
-        glEnable(GL_STENCIL_TEST);
-        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-        glStencilFunc(count_classes[k].func, count_classes[k].ref, (unsigned)count_classes[k].mask);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        shd_use(&state.scene_prog);
-        shd_set_vec4(&state.scene_prog, "u_flat", (float *)count_classes[k].rgba);
-        draw_scene(app, MODE_FLAT);
-        default_state();
-        dbg_rect_t r = {16 + k * 104, h - 34, 16, 16};
-        dbg_fill(app_dbg(app), r,
-                 (vec4){count_classes[k].rgba[0], count_classes[k].rgba[1], count_classes[k].rgba[2], 1.0f});
-        dbg_text(app_dbg(app), r.x + 22, r.y + 2, 1.5f, (vec3){1, 1, 1}, count_classes[k].label);
-    }
-    dbg_text(app_dbg(app), 16, h - 58, 1.5f, (vec3){1, 1, 1}, "stencil count = volumes around the visible point");
+    vol_draw_counts(app_dbg(app), (dbg_rect_t){0, 0, w, h}, draw_flat, app,
+                    "stencil count = volumes around the visible point");
 }
 
 static void silhouette_view(app_t *app) {
     dbg_t *dbg = app_dbg(app);
     int edges = 0;
     for (int i = 0; i < LAB06_CASTERS; i++) {
-        const lab06_caster_t *c = &state.casters[i];
+        const vol_caster_t *c = &state.casters[i];
         for (int e = 0; e < c->silhouette_count; e++) {
             const uint32_t *v = c->silhouette[e].v;
             dbg_line(dbg, c->mesh.positions[v[0]], c->mesh.positions[v[1]], (vec3){1.0f, 0.9f, 0.1f});
@@ -439,7 +341,7 @@ static void volumes_view(app_t *app) {
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     shd_use(&state.scene_prog);
     shd_set_vec4(&state.scene_prog, "u_flat", (vec4){0.0f, 0.0f, 0.05f, 0.2f});
-    draw_scene(app, MODE_FLAT);
+    draw_scene(app, VOL_SCENE_FLAT);
     glDepthFunc(GL_LESS);
     const shd_t *s = &state.volume_prog;
     shd_use(s);
@@ -447,7 +349,7 @@ static void volumes_view(app_t *app) {
     shd_set_vec4(s, "u_back_color", (vec4){0.15f, 0.45f, 1.0f, 0.5f});
     volume_draw_t d = {app, 0, state.volume_vertex_count};
     draw_volumes(&d);
-    default_state();
+    vol_default_state();
     dbg_t *dbg = app_dbg(app);
     int w, h;
     app_size(app, &w, &h);
@@ -495,8 +397,8 @@ int lab06_probe(const app_t *app, float surface_t, lab06_crossing_t *out, int ma
     glm_vec3_normalize(dir);
     int n = 0;
     for (int i = 0; i < LAB06_CASTERS; i++) {
-        const lab06_caster_t *c = &state.casters[i];
-        for (int k = 0; k + 2 < c->volume_vertex_count && n < max; k += 3) {
+        const vol_caster_t *c = &state.casters[i];
+        for (int k = 0; k + 2 < c->vertex_count && n < max; k += 3) {
             const vec3 *v = state.volume_vertices + c->first_vertex + k;
             float t = ray_triangle(cam->eye, dir, v[0], v[1], v[2]);
             if (t <= 0.0f || t >= surface_t) continue;
@@ -593,19 +495,12 @@ static bool init(app_t *app) {
     state.volume_capacity = capacity;
     state.volume_vertices = calloc((size_t)(capacity > 0 ? capacity : 1), sizeof(vec3));
     if (!state.volume_vertices) return false;
-    glGenVertexArrays(1, &state.vao);
-    glGenBuffers(1, &state.vbo);
-    glBindVertexArray(state.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, state.vbo);
-    glBufferData(GL_ARRAY_BUFFER, sizeof(vec3), NULL, GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(vec3), (void *)0);
-    glBindVertexArray(0);
+    if (!vol_buffer_create(&state.buffer, 3)) return false;
     mesh_cpu_t bulb;
     if (!mesh_sphere(&bulb, NULL) || !mesh_upload(&state.bulb, &bulb)) return false;
     mesh_free(&bulb);
-    return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
-           app_shader(app, &state.volume_prog, "world.vert", "volume.frag", NULL);
+    return app_shader(app, &state.scene_prog, "world.vert", "volume_scene.frag", NULL) &&
+           app_shader(app, &state.volume_prog, "volume.vert", "volume.frag", NULL);
 }
 
 static void frame(app_t *app) {
@@ -615,7 +510,7 @@ static void frame(app_t *app) {
     app_bind_target(app);
     int view = app_view(app);
     if (app_baseline_begin(app)) { /* what the ratios of --bench refer to */
-        draw_scene(app, MODE_NO_SHADOWS);
+        draw_scene(app, VOL_SCENE_NO_SHADOWS);
         app_baseline_end(app);
     }
     app_pass_begin(app, "z-pass: ambient, stencil, lit");
@@ -640,14 +535,14 @@ static void ui(app_t *app) {
     int edges = 0, tris = 0;
     for (int i = 0; i < LAB06_CASTERS; i++) {
         edges += state.casters[i].silhouette_count;
-        tris += state.casters[i].volume_vertex_count / 3;
+        tris += state.casters[i].vertex_count / 3;
     }
     ui_text("silhouettes: %.3f ms, extrusion: %.3f ms (CPU, this frame)", state.ms_silhouette, state.ms_extrusion);
     ui_text("%d silhouette edges, %d volume triangles", edges, tris);
 }
 
 /* Median CPU milliseconds of silhouette + extrusion for caster c over `runs`. */
-static double time_steps(lab06_caster_t *c, vec3 *scratch, float distance, int runs) {
+static double time_steps(vol_caster_t *c, vec3 *scratch, float distance, int runs) {
     double ms[64];
     runs = runs < 64 ? runs : 64;
     for (int r = 0; r < runs; r++) {
@@ -675,32 +570,32 @@ static void report(app_t *app, FILE *out) {
     fprintf(out, "|---|---:|---:|---:|---:|---:|\n");
     vec3 *scratch = malloc(sizeof(vec3) * (size_t)(state.volume_capacity > 0 ? state.volume_capacity : 1));
     for (int i = 0; i < LAB06_CASTERS && scratch; i++) {
-        lab06_caster_t *c = &state.casters[i];
+        vol_caster_t *c = &state.casters[i];
         double ms = time_steps(c, scratch, distance, 31);
         fprintf(out, "| %s | %d | %d | %d | %d | %.1f |\n", c->name, c->mesh.index_count / 3, c->adj.edge_count,
-                c->silhouette_count, c->volume_vertex_count / 3, 1e3 * ms);
+                c->silhouette_count, c->vertex_count / 3, 1e3 * ms);
     }
     free(scratch);
     state.bench_knot_ready = false;
-    caster_free(&state.bench_knot);
+    vol_caster_free(&state.bench_knot);
     mesh_cpu_t m;
     mat4 id;
     glm_mat4_identity(id);
     if (mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
                                                        .segments = BENCH_KNOT_SEGMENTS,
                                                        .tube_segments = BENCH_KNOT_TUBE}) &&
-        caster_prepare(&state.bench_knot, "knot (100k)", &m, id)) {
-        lab06_caster_t *c = &state.bench_knot;
+        vol_caster_init(&state.bench_knot, "knot (100k)", &m, id, build_adjacency)) {
+        vol_caster_t *c = &state.bench_knot;
         vec3 *big = malloc(sizeof(vec3) * (size_t)VOL_VERTICES_PER_EDGE * (size_t)c->adj.edge_count);
         if (big) {
             double ms = time_steps(c, big, distance, 31);
             fprintf(out, "| torus knot, as `--bench` times it | %d | %d | %d | %d | %.1f |\n", c->mesh.index_count / 3,
-                    c->adj.edge_count, c->silhouette_count, c->volume_vertex_count / 3, 1e3 * ms);
+                    c->adj.edge_count, c->silhouette_count, c->vertex_count / 3, 1e3 * ms);
         }
         free(big);
     }
     mesh_free(&m);
-    caster_free(&state.bench_knot);
+    vol_caster_free(&state.bench_knot);
     int w, h;
     app_size(app, &w, &h);
     fprintf(out, "\n| stencil pass | ms per frame (%dx%d, llvmpipe) |\n|---|---:|\n", w, h);
@@ -714,14 +609,13 @@ static void report(app_t *app, FILE *out) {
 
 static void cleanup(app_t *app) {
     (void)app;
-    for (int i = 0; i < LAB06_CASTERS; i++) caster_free(&state.casters[i]);
-    caster_free(&state.bench_knot);
+    for (int i = 0; i < LAB06_CASTERS; i++) vol_caster_free(&state.casters[i]);
+    vol_caster_free(&state.bench_knot);
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.volume_prog);
     mesh_gpu_free(&state.bulb);
-    if (state.vbo) glDeleteBuffers(1, &state.vbo);
-    if (state.vao) glDeleteVertexArrays(1, &state.vao);
+    vol_buffer_destroy(&state.buffer);
     free(state.volume_vertices);
 }
 

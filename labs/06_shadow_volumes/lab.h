@@ -7,20 +7,7 @@
 
 #define LAB06_CASTERS 4 /* box, torus, knot, bunny */
 
-/* A caster: its scene object (what is drawn and ray-cast) and the welded
- * world-space copy the volumes are built from, with this frame's
- * silhouette and the range of its volume in the frame's vertex list. */
-typedef struct lab06_caster_t {
-    const char *name;
-    scene_object_t *object;
-    mesh_cpu_t mesh;
-    vol_adjacency_t adj;
-    vol_segment_t *silhouette;
-    int silhouette_count;
-    int first_vertex, volume_vertex_count;
-} lab06_caster_t;
-
-const lab06_caster_t *lab06_caster(int index);
+const vol_caster_t *lab06_caster(int index);
 
 /* The light the parameters describe at the app's time. */
 void lab06_light(const app_t *app, vol_light_t *out);

@@ -163,6 +163,10 @@ typedef struct app_camera_t {
     float znear, zfar;
 } app_camera_t;
 const app_camera_t *app_camera(const app_t *app);
+/* Replaces this frame's projection (e.g. with an infinite far plane;
+ * zfar = INFINITY then): view_proj and inv_view_proj follow, and so do the
+ * oracles that unproject the depth buffer. Call at the start of frame(). */
+void app_set_projection(app_t *app, const mat4 proj, float zfar);
 cam_t *app_cam(app_t *app);
 
 /* Builds a program from the lab's shader search path (variant, lab, common)

@@ -17,7 +17,11 @@
 
 #include <cglm/cglm.h>
 
+#include "shadelab/dbg.h"
 #include "shadelab/mesh.h"
+#include "shadelab/par.h"
+#include "shadelab/scene.h"
+#include "shadelab/shd.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -58,6 +62,73 @@ typedef struct vol_segment_t {
 
 /* A callback that draws the shadow volumes once, with whatever state is set. */
 typedef void (*vol_draw_fn)(void *user);
+
+/* ---- casters, buffers and views of the shadow-volume labs ---------------- */
+
+/* u_mode of common/shaders/volume_scene.frag, the scene's passes. */
+enum {
+    VOL_SCENE_AMBIENT = 0,      /* the ambient pass: the ambient term, display-encoded */
+    VOL_SCENE_LIT = 1,          /* the lit pass: what the light adds to the display value */
+    VOL_SCENE_MASK_AMBIENT = 2, /* the mask's ambient pass: 0.25 */
+    VOL_SCENE_MASK_LIT = 3,     /* the mask's lit pass: + 0.75 */
+    VOL_SCENE_NO_SHADOWS = 4,   /* ambient + light everywhere */
+    VOL_SCENE_FLAT = 5,         /* u_flat (colour and opacity) */
+    VOL_SCENE_EMISSIVE = 6,     /* u_color as it is (the bulb) */
+};
+
+/* How a lab builds adjacency: the student's function or the kit's. */
+typedef bool (*vol_adjacency_fn)(const mesh_cpu_t *mesh, vol_adjacency_t *adj, char *why, int why_size);
+
+/* A caster: its scene object (drawn and ray-cast) and the same triangles
+ * in world space with shared vertices merged, which the volumes are built
+ * from, so silhouettes follow exactly what is drawn; this frame's
+ * silhouette and where its volume lies in the frame's vertex buffer. */
+typedef struct vol_caster_t {
+    const char *name;
+    scene_object_t *object;
+    mesh_cpu_t mesh;
+    vol_adjacency_t adj;
+    vol_segment_t *silhouette; /* room for adj.edge_count */
+    int silhouette_count;
+    int first_vertex, vertex_count;
+} vol_caster_t;
+
+/* Welds a world-space copy of `drawn` placed by `model` and builds its
+ * adjacency with `build`; a mesh that is not closed is refused with a
+ * message naming the caster and build's reason. */
+bool vol_caster_init(vol_caster_t *caster, const char *name, const mesh_cpu_t *drawn, const mat4 model,
+                     vol_adjacency_fn build);
+void vol_caster_free(vol_caster_t *caster);
+
+/* The frame's volume vertices on the GPU: `components` 3 (w = 1) or 4
+ * (homogeneous, w = 0 at infinity) floats per vertex at attribute 0, as
+ * common/shaders/volume.vert reads them. */
+typedef struct vol_buffer_t {
+    unsigned vao, vbo;
+    int components;
+} vol_buffer_t;
+bool vol_buffer_create(vol_buffer_t *buffer, int components);
+void vol_buffer_upload(vol_buffer_t *buffer, const float *vertices, int count);
+void vol_buffer_draw(const vol_buffer_t *buffer, int first, int count);
+void vol_buffer_destroy(vol_buffer_t *buffer);
+
+/* The GL state the labs return to between passes (student code may leave
+ * any): depth test GL_LESS with writes, colour writes, no stencil test,
+ * blending or culling. */
+void vol_default_state(void);
+
+/* The light of the parameters light_type (point / directional),
+ * light_position, azimuth, elevation and animate at time t (seconds). */
+void vol_light_from_params(const par_set_t *params, double t, vol_light_t *out);
+
+/* Draws the scene in one flat colour with blending, at its own depth (the
+ * counts view tints the visible surfaces through it). */
+typedef void (*vol_flat_fn)(void *user, const vec4 rgba);
+
+/* The stencil counts over the image: each visible pixel tinted by its
+ * count (0, 1, 2, 3+, or wrapped below 0), a legend along the bottom of
+ * `rect` and a title above it. */
+void vol_draw_counts(dbg_t *dbg, dbg_rect_t rect, vol_flat_fn draw_flat, void *user, const char *title);
 
 /* ---- the kit's implementation (library shadelab_volume) ----------------- */
 

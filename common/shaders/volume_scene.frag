@@ -1,5 +1,5 @@
 #version 330 core
-// Lab 06: the scene's passes. The ambient pass writes the ambient term; the
+// The shadow-volume labs' scene passes. The ambient pass writes the ambient term; the
 // lit pass adds the light's share where the stencil says "outside every
 // volume". Both are in display form, so the lit pass adds the difference
 // display(ambient + direct) - display(ambient): the sum in the target is
@@ -11,7 +11,7 @@ in vec3 v_normal;
 out vec4 frag_color;
 
 uniform vec3 u_color;
-uniform int u_mode;  // see MODE_* in lab.c
+uniform int u_mode;  // VOL_SCENE_* in shadelab/volume.h
 uniform vec4 u_flat; // MODE_FLAT: colour and opacity
 
 void main() {

@@ -1,5 +1,5 @@
 #version 330 core
-// Lab 06: the shadow volumes' sides. In the stencil pass the colour is
+// The shadow volumes. In the stencil passes the colour is
 // masked off; the volumes view shows front faces (entering: +1) and back
 // faces (leaving: -1) in two translucent colours.
 out vec4 frag_color;
