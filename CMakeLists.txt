@@ -10,7 +10,7 @@ option(SHADELAB_TESTS "Build the framework tests and the graded tests" ON)
 set(SHADELAB_STUDENT_ROOT "${CMAKE_SOURCE_DIR}/labs" CACHE PATH "Directory holding NN_topic/ student files")
 # The labs, in order. Each has labs/NN_topic, solutions/NN_topic, tests/NN_topic.
 set(SHADELAB_LABS 01_shadow_mapping 02_shadow_bias 03_cube_shadow_maps 04_perspective_aliasing 05_pcf
-    06_shadow_volumes CACHE STRING "Labs to build")
+    06_shadow_volumes 07_shadow_volumes_zfail CACHE STRING "Labs to build")
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -67,6 +67,13 @@ endif()
 
 include(cmake/shadelab_lab.cmake)
 foreach(lab IN LISTS SHADELAB_LABS)
+    # Lab 07 builds on the kit's shadow volumes (lab 06's answers), which a
+    # handout of lab 06 leaves out.
+    if(lab STREQUAL "07_shadow_volumes_zfail" AND NOT TARGET shadelab_volume)
+        message(STATUS "lab ${lab} skipped: common/src/volume_reference.c (lab 06's answers) is not in this tree; "
+                       "hand it out with ./lab handout DIR --with-lab06-answers")
+        continue()
+    endif()
     shadelab_add_lab(${lab})
 endforeach()
 
@@ -75,3 +82,8 @@ endforeach()
 if(TARGET 06_shadow_volumes_solution_student)
     target_link_libraries(06_shadow_volumes_solution_student PUBLIC shadelab_volume)
 endif()
+foreach(t 07_shadow_volumes_zfail_student 07_shadow_volumes_zfail_solution_student)
+    if(TARGET ${t})
+        target_link_libraries(${t} PUBLIC shadelab_volume)
+    endif()
+endforeach()

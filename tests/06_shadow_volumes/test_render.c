@@ -11,6 +11,7 @@
 #include <criterion/criterion.h>
 
 #include "lab.h"
+#include "glstate.h"
 #include "oracle.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
@@ -20,92 +21,18 @@ extern const lab_def_t lab_def;
 
 /* ---- pass state ---------------------------------------------------------------- */
 
-static GLint get_i(GLenum e) {
-    GLint v = 0;
-    glGetIntegerv(e, &v);
-    return v;
-}
-
-static bool colour_writes(void) {
-    GLboolean m[4];
-    glGetBooleanv(GL_COLOR_WRITEMASK, m);
-    return m[0] || m[1] || m[2] || m[3];
-}
-
-static const char *op_name(GLint op) {
-    switch (op) {
-    case GL_KEEP: return "GL_KEEP";
-    case GL_INCR: return "GL_INCR";
-    case GL_INCR_WRAP: return "GL_INCR_WRAP";
-    case GL_DECR: return "GL_DECR";
-    case GL_DECR_WRAP: return "GL_DECR_WRAP";
-    case GL_ZERO: return "GL_ZERO";
-    case GL_REPLACE: return "GL_REPLACE";
-    case GL_INVERT: return "GL_INVERT";
-    default: return "?";
-    }
-}
-
-/* What GL would do with the volumes at the moment draw_volumes is called. */
-typedef struct draw_state_t {
-    bool colour, depth_write, depth_test, stencil_test, cull;
-    GLint depth_func, cull_mode, stencil_func, stencil_back_func, write_mask, back_write_mask;
-    GLint front_pass, front_zfail, back_pass, back_zfail;
-} draw_state_t;
-
-typedef struct recorder_t {
-    draw_state_t calls[8];
-    int count;
-} recorder_t;
-
-static void record(void *user) {
-    recorder_t *r = user;
-    if (r->count >= 8) return;
-    draw_state_t *s = &r->calls[r->count++];
-    GLboolean dw;
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
-    *s = (draw_state_t){.colour = colour_writes(),
-                        .depth_write = dw,
-                        .depth_test = glIsEnabled(GL_DEPTH_TEST),
-                        .stencil_test = glIsEnabled(GL_STENCIL_TEST),
-                        .cull = glIsEnabled(GL_CULL_FACE),
-                        .depth_func = get_i(GL_DEPTH_FUNC),
-                        .cull_mode = get_i(GL_CULL_FACE_MODE),
-                        .stencil_func = get_i(GL_STENCIL_FUNC),
-                        .stencil_back_func = get_i(GL_STENCIL_BACK_FUNC),
-                        .write_mask = get_i(GL_STENCIL_WRITEMASK) & 0xff,
-                        .back_write_mask = get_i(GL_STENCIL_BACK_WRITEMASK) & 0xff,
-                        .front_pass = get_i(GL_STENCIL_PASS_DEPTH_PASS),
-                        .front_zfail = get_i(GL_STENCIL_PASS_DEPTH_FAIL),
-                        .back_pass = get_i(GL_STENCIL_BACK_PASS_DEPTH_PASS),
-                        .back_zfail = get_i(GL_STENCIL_BACK_PASS_DEPTH_FAIL)};
-}
-
 static app_t *gl_context(void) { return test_open(&lab_def, 64, 64, NULL, NULL); }
-
-/* Neutral state before each student function, so none relies on another. */
-static void neutral(void) {
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    glDepthMask(GL_FALSE);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glStencilFunc(GL_NEVER, 7, 0xff);
-}
 
 Test(passes, ambient_state) {
     app_t *app = gl_context();
-    neutral();
+    gl_neutral_state();
     ambient_pass_state();
     GLboolean dw;
     glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
-    cr_expect(colour_writes(), "the ambient pass writes colour (glColorMask)");
+    cr_expect(gl_colour_writes(), "the ambient pass writes colour (glColorMask)");
     cr_expect(dw, "the ambient pass writes depth (glDepthMask): the later passes test against it");
     cr_expect(glIsEnabled(GL_DEPTH_TEST), "the ambient pass needs the depth test");
-    GLint f = get_i(GL_DEPTH_FUNC);
+    GLint f = gl_get_int(GL_DEPTH_FUNC);
     cr_expect(f == GL_LESS || f == GL_LEQUAL, "the ambient pass keeps the nearest surface (GL_LESS)");
     cr_expect(!glIsEnabled(GL_STENCIL_TEST), "the ambient pass does not use the stencil");
     cr_expect(!glIsEnabled(GL_BLEND), "the ambient pass replaces the background: no blending");
@@ -125,7 +52,7 @@ static void check_counting_draw(const draw_state_t *s, int i) {
     cr_expect(s->write_mask == 0xff && s->back_write_mask == 0xff, "draw %d: glStencilMask(0xff)", i);
     cr_expect(s->front_zfail == GL_KEEP && s->back_zfail == GL_KEEP,
               "draw %d: z-pass changes nothing where the depth test fails (GL_KEEP), got %s / %s", i,
-              op_name(s->front_zfail), op_name(s->back_zfail));
+              gl_op_name(s->front_zfail), gl_op_name(s->back_zfail));
 }
 
 /* Which faces a draw rasterises. */
@@ -134,9 +61,9 @@ static bool draws_back(const draw_state_t *s) { return !s->cull || s->cull_mode 
 
 Test(passes, stencil_two_pass) {
     app_t *app = gl_context();
-    neutral();
-    recorder_t r = {0};
-    stencil_pass(false, record, &r);
+    gl_neutral_state();
+    gl_recorder_t r = {0};
+    stencil_pass(false, gl_record, &r);
     cr_assert(r.count >= 1, "stencil_pass(false, ...) never called draw_volumes");
     int front = 0, back = 0;
     for (int i = 0; i < r.count; i++) {
@@ -146,18 +73,18 @@ Test(passes, stencil_two_pass) {
         if (draws_front(s)) {
             front++;
             cr_expect(s->front_pass == GL_INCR || s->front_pass == GL_INCR_WRAP,
-                      "draw %d draws front faces: they add 1 (GL_INCR), got %s", i, op_name(s->front_pass));
+                      "draw %d draws front faces: they add 1 (GL_INCR), got %s", i, gl_op_name(s->front_pass));
         }
         if (draws_back(s)) {
             back++;
             cr_expect(s->back_pass == GL_DECR || s->back_pass == GL_DECR_WRAP,
-                      "draw %d draws back faces: they subtract 1 (GL_DECR), got %s", i, op_name(s->back_pass));
+                      "draw %d draws back faces: they subtract 1 (GL_DECR), got %s", i, gl_op_name(s->back_pass));
         }
     }
     if (r.count >= 1 && r.calls[0].cull && r.calls[0].cull_mode == GL_FRONT)
         cr_expect(r.calls[0].back_pass == GL_DECR_WRAP,
                   "two-pass: back faces first with %s: a saturating decrement stops at 0, so a pixel's -1 before its +1 "
-                  "is lost; draw the front faces first (or wrap)", op_name(r.calls[0].back_pass));
+                  "is lost; draw the front faces first (or wrap)", gl_op_name(r.calls[0].back_pass));
     cr_expect(r.count == 2 && front == 1 && back == 1,
               "two-pass: two draws, front faces in one and back faces in the other (got %d draws: %d with front, %d "
               "with back faces)", r.count, front, back);
@@ -166,18 +93,18 @@ Test(passes, stencil_two_pass) {
 
 Test(passes, stencil_single_pass) {
     app_t *app = gl_context();
-    neutral();
-    recorder_t r = {0};
-    stencil_pass(true, record, &r);
+    gl_neutral_state();
+    gl_recorder_t r = {0};
+    stencil_pass(true, gl_record, &r);
     cr_assert(r.count == 1, "stencil_pass(true, ...) should draw the volumes once, not %d times", r.count);
     const draw_state_t *s = &r.calls[0];
     check_counting_draw(s, 0);
     cr_expect(!s->cull, "single pass: both sides in one draw, so no face culling");
     cr_expect(s->front_pass == GL_INCR_WRAP, "single pass: front faces GL_INCR_WRAP (glStencilOpSeparate), got %s",
-              op_name(s->front_pass));
+              gl_op_name(s->front_pass));
     cr_expect(s->back_pass == GL_DECR_WRAP,
               "single pass: back faces GL_DECR_WRAP, got %s — the order of +1 and -1 at a pixel is arbitrary, so "
-              "the count may go below 0 on the way: saturating would lose it", op_name(s->back_pass));
+              "the count may go below 0 on the way: saturating would lose it", gl_op_name(s->back_pass));
     app_close(app);
 }
 
@@ -198,22 +125,22 @@ static bool stencil_passes(GLint func, GLint ref, GLint mask, int stencil) {
 
 Test(passes, lit_state) {
     app_t *app = gl_context();
-    neutral();
+    gl_neutral_state();
     lit_pass_state();
-    cr_expect(colour_writes(), "the lit pass writes colour");
+    cr_expect(gl_colour_writes(), "the lit pass writes colour");
     cr_expect(glIsEnabled(GL_STENCIL_TEST), "the lit pass is limited by the stencil test");
     /* Whatever the function, it must pass exactly where the count is 0. */
-    GLint func = get_i(GL_STENCIL_FUNC), ref = get_i(GL_STENCIL_REF), mask = get_i(GL_STENCIL_VALUE_MASK) & 0xff;
+    GLint func = gl_get_int(GL_STENCIL_FUNC), ref = gl_get_int(GL_STENCIL_REF), mask = gl_get_int(GL_STENCIL_VALUE_MASK) & 0xff;
     static const int counts[] = {0, 1, 2, 3, 7, 128, 255};
     for (int i = 0; i < (int)(sizeof counts / sizeof counts[0]); i++)
         cr_expect(stencil_passes(func, ref, mask, counts[i]) == (counts[i] == 0),
                   "the lit pass must draw only where the count is 0 (glStencilFunc(GL_EQUAL, 0, 0xff)); with this "
                   "stencil function a count of %d %s", counts[i], counts[i] ? "is lit too" : "is not lit");
     cr_expect(glIsEnabled(GL_DEPTH_TEST), "the lit pass shades the visible surfaces only: depth test on");
-    GLint f = get_i(GL_DEPTH_FUNC);
+    GLint f = gl_get_int(GL_DEPTH_FUNC);
     cr_expect(f == GL_EQUAL || f == GL_LEQUAL, "the surfaces the ambient pass left: GL_EQUAL (or GL_LEQUAL)");
     /* The scene shader writes alpha 1, so GL_SRC_ALPHA is GL_ONE here. */
-    GLint src = get_i(GL_BLEND_SRC_RGB), dst = get_i(GL_BLEND_DST_RGB);
+    GLint src = gl_get_int(GL_BLEND_SRC_RGB), dst = gl_get_int(GL_BLEND_DST_RGB);
     cr_expect(glIsEnabled(GL_BLEND) && (src == GL_ONE || src == GL_SRC_ALPHA) && dst == GL_ONE,
               "added to the ambient image: glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE)");
     app_close(app);

@@ -139,6 +139,30 @@ bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int
     return ok;
 }
 
+int oracle_volume_count_at(const app_t *app, oracle_light_t light, const vec3 p, int only) {
+    const scene_t *scene = app_scene(app);
+    mesh_cpu_t casters = {0};
+    int k = 0;
+    for (int i = 0; i < scene->count; i++) {
+        const scene_object_t *o = &scene->objects[i];
+        if (!o->caster || o->hidden) continue;
+        if (only < 0 || k == only) {
+            mesh_cpu_t m = {0};
+            mesh_append(&m, &o->mesh);
+            mesh_transform(&m, o->model);
+            mesh_append(&casters, &m);
+            mesh_free(&m);
+        }
+        k++;
+    }
+    int count = 0;
+    rt_scene_t *rt = casters.index_count ? rt_create(&casters) : NULL;
+    if (rt) count = count_entries(rt, &casters, p, light);
+    rt_destroy(rt);
+    mesh_free(&casters);
+    return count;
+}
+
 void oracle_edge_band(const img_t *truth, int r, img_t *band) {
     img_alloc(band, truth->width, truth->height, 1);
     for (int y = 0; y < truth->height; y++)
@@ -226,6 +250,20 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
         }
     s.agreement = s.compared ? (double)s.agree / s.compared : 0.0;
     if (s.agreement < required) write_mask_report(name, truth, band, actual);
+    return s;
+}
+
+mask_stats_t oracle_check_volume_mask(app_t *app, oracle_light_t light, int band, double required, const char *name) {
+    mask_stats_t none = {0};
+    img_t actual = {0}, counts = {0}, truth = {0}, edges = {0};
+    int w, h;
+    app_size(app, &w, &h);
+    test_render(app, "shadow_mask", &actual);
+    if (!oracle_volume_counts(app, light, w, h, &counts, NULL) || !img_alloc(&truth, w, h, 1)) return none;
+    for (int i = 0; i < w * h; i++) truth.data[i] = counts.data[i] < 0 ? -1.0f : counts.data[i] == 0 ? 1.0f : 0.0f;
+    oracle_edge_band(&truth, band, &edges);
+    mask_stats_t s = oracle_compare_mask(&truth, &edges, &actual, required, name);
+    img_free(&actual), img_free(&counts), img_free(&truth), img_free(&edges);
     return s;
 }
 

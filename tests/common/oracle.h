@@ -46,6 +46,10 @@ bool oracle_facing_mask(const app_t *app, const img_t *depth, oracle_light_t lig
  * assumes 0). */
 bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int height, img_t *out, int *eye_count);
 
+/* The same count at one point p (only the caster objects with index
+ * `only` >= 0 of the scene's casters, in scene order, or all with -1). */
+int oracle_volume_count_at(const app_t *app, oracle_light_t light, const vec3 p, int only);
+
 /* 1 where a pixel lies within `radius` pixels of a change in `truth` (a
  * true shadow edge or a silhouette against the background), else 0. */
 void oracle_edge_band(const img_t *truth, int radius, img_t *band);
@@ -66,6 +70,12 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
  * truth for `light`, leaves out a band of `band` pixels around true edges,
  * compares, and writes report images `name`_* when below `required`. */
 mask_stats_t oracle_check_mask(app_t *app, oracle_light_t light, int band, double required, const char *name);
+
+/* As oracle_check_mask, with the truth from oracle_volume_counts (lit
+ * where no volume holds the visible point): exact surface points from eye
+ * rays instead of the depth buffer, so thin casters in a large scene keep
+ * their shadows (the depth-based mask's ray offset grows with the scene). */
+mask_stats_t oracle_check_volume_mask(app_t *app, oracle_light_t light, int band, double required, const char *name);
 
 /* Compares a rendered image with tests/golden/<lab>/<golden_name>.png (the
  * window's R/D keys look for <preset>__<view>.png there too): passes when

@@ -1,0 +1,462 @@
+/* Lab 07 — Shadow volumes, z-fail: the eye in shadow and the near plane
+ *
+ * What it shows: z-pass counts the volume faces between the near plane and
+ * the visible surface. When the eye sits inside a volume, or the near plane
+ * cuts one, faces that should count are missing and whole regions of the
+ * image flip between lit and shadowed. Z-fail ("Carmack's reverse") counts
+ * the faces behind the surface instead — back faces +1, front faces -1
+ * where the depth test fails — which the near plane cannot clip. It needs
+ * closed volumes (caps at both ends) and ends that are never clipped either:
+ * extrusion to infinity (w = 0) with a projection whose far plane is at
+ * infinity. Mixed mode picks, per caster, the cheaper z-pass where it is safe.
+ *
+ * Student code: student.c — caps, extrusion to infinity, the infinite
+ * projection, the z-fail pass and the mixed-mode decision.
+ *
+ * Controls: 1-6 views, M method, L light type, F far plane, A animate,
+ * mouse orbits, H help. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lab.h"
+#include "shadelab/gl.h"
+#include "shadelab/light.h"
+#include "shadelab/log.h"
+#include "shadelab/ui.h"
+
+static const par_def_t params[] = {
+    {"method", PAR_ENUM, .def = 0, .key = 'M', .items = {"mixed", "zpass", "zfail"},
+     .help = "z-pass or z-fail for every volume, or per caster where z-pass is safe (mixed)"},
+    {"far_plane", PAR_ENUM, .def = 0, .key = 'F', .items = {"infinite", "finite", "depth_clamp"},
+     .help = "the eye's projection: far plane at infinity, at 100 units, or at 100 with GL_DEPTH_CLAMP"},
+    {"light_type", PAR_ENUM, .def = 0, .key = 'L', .items = {"point", "directional"},
+     .help = "a point light at light_position, or a directional light from azimuth/elevation"},
+    {"light_position", PAR_VEC3, .def3 = {0.4f, 1.45f, 5.5f}, .min = -8.0f, .max = 8.0f,
+     .help = "the point light, world units: low in front, so shadows reach the far wall"},
+    {"azimuth", PAR_FLOAT, .def = 20.0f, .min = 0.0f, .max = 360.0f,
+     .help = "directional light: compass angle in degrees (0 = from +z, 90 = from +x)"},
+    {"elevation", PAR_FLOAT, .def = 35.0f, .min = 2.0f, .max = 90.0f,
+     .help = "directional light: degrees above the horizon"},
+    {"animate", PAR_BOOL, .def = 0, .key = 'A', .help = "move the light around the scene"},
+    {"stencil", PAR_ENUM, .def = 0, .items = {"two_pass", "single_pass"},
+     .help = "two draws with culling, or one with separate front/back operations that wrap"},
+    {"box", PAR_BOOL, .def = 1, .help = "the box caster"},
+    {"torus", PAR_BOOL, .def = 1, .help = "the torus caster"},
+    {"knot", PAR_BOOL, .def = 1, .help = "the torus-knot caster"},
+    {"bunny", PAR_BOOL, .def = 1, .help = "the bunny caster"},
+    {"near", PAR_FLOAT, .def = 0.1f, .min = 0.01f, .max = 2.0f, .help = "the eye's near plane distance"},
+};
+
+static const dbg_view_def_t views[] = {
+    {"final", "the scene with the chosen method (mixed: per caster, listed top left)"},
+    {"split", "the same frame, z-pass on the left, z-fail on the right"},
+    {"counts_zpass", "stencil counts when every volume uses z-pass"},
+    {"counts_zfail", "stencil counts when every volume uses z-fail"},
+    {"caps", "the volumes' near caps (green), sides (orange) and far caps at infinity (magenta)"},
+    {"shadow_mask", "white = lit, grey = in a volume, with the chosen method: what the grader checks"},
+};
+
+/* Camera presets for the slide's cases (with the default light). */
+static const cam_preset_t presets[] = {
+    {"overview", "the casters, their long shadows and the far wall", {0.5f, 0.6f, -3.0f}, 20.0f, 22.0f, 11.0f,
+     55.0f},
+    {"eye_in_shadow", "the eye inside a shadow volume, looking back past the casters towards the light", {-0.6f, 0.7f, -3.0f},
+     170.0f, 2.0f, 3.2f, 70.0f},
+    {"near_plane", "the eye just outside the box's volume, looking into it: the near plane lies inside",
+     {-2.6f, 0.45f, -3.5f}, 50.0f, 3.0f, 0.9f, 70.0f},
+    {"far_receiver", "the far wall 60 units away, with the knot's shadow on it", {16.0f, 2.0f, -60.0f}, 18.0f,
+     4.0f, 62.0f, 30.0f},
+};
+
+enum { VIEW_FINAL, VIEW_SPLIT, VIEW_COUNTS_ZPASS, VIEW_COUNTS_ZFAIL, VIEW_CAPS, VIEW_MASK };
+enum { METHOD_MIXED, METHOD_ZPASS, METHOD_ZFAIL };
+
+static const char *caster_names[LAB07_CASTERS] = {"box", "torus", "knot", "bunny"};
+
+static struct {
+    scene_t scene;
+    vol_caster_t casters[LAB07_CASTERS];
+    bool zfail[LAB07_CASTERS]; /* this frame's choice per caster */
+    /* Per caster, in the frame's buffer: sides, then the near cap, then the far cap. */
+    int sides[LAB07_CASTERS], near_caps[LAB07_CASTERS], far_caps[LAB07_CASTERS];
+    vec4 *vertices;
+    int vertex_count, capacity;
+    vol_buffer_t buffer;
+    shd_t scene_prog, volume_prog;
+    vol_light_t light;
+    mesh_bounds_t bounds[LAB07_CASTERS];
+} state;
+
+/* ---- scene ----------------------------------------------------------------------- */
+
+static bool add_caster(int i, mesh_cpu_t *m, vec3 pos, float yaw, float tilt, vec3 color) {
+    mat4 t;
+    glm_translate_make(t, pos);
+    glm_rotate_y(t, glm_rad(yaw), t);
+    glm_rotate_x(t, glm_rad(tilt), t);
+    bool ok = vol_caster_init(&state.casters[i], caster_names[i], m, t, vol_build_adjacency);
+    state.casters[i].object = scene_add(&state.scene, caster_names[i], m, t, color, true);
+    state.bounds[i] = mesh_bounds(&state.casters[i].mesh);
+    return ok && state.casters[i].object;
+}
+
+static bool build_scene(app_t *app) {
+    mesh_cpu_t m;
+    mat4 t;
+    /* Receivers: a long ground and a wall far behind the casters. */
+    mesh_plane(&m, &(mesh_plane_desc_t){.size = {40.0f, 90.0f}, .segments = 8});
+    glm_translate_make(t, (vec3){0.0f, 0.0f, -30.0f});
+    scene_add(&state.scene, "ground", &m, t, (vec3){0.72f, 0.71f, 0.68f}, false);
+    mesh_plane(&m, &(mesh_plane_desc_t){.size = {120.0f, 40.0f}, .segments = 4});
+    glm_translate_make(t, (vec3){0.0f, 20.0f, -62.0f});
+    glm_rotate_x(t, glm_rad(90.0f), t);
+    scene_add(&state.scene, "far wall", &m, t, (vec3){0.62f, 0.66f, 0.72f}, false);
+    bool ok = true;
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+    ok = ok && add_caster(0, &m, (vec3){-1.6f, 0.5f, 0.4f}, 25.0f, 0.0f, (vec3){0.80f, 0.36f, 0.26f});
+    mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.62f, .tube_radius = 0.2f, .ring_segments = 48,
+                                         .tube_segments = 20});
+    ok = ok && add_caster(1, &m, (vec3){-0.3f, 0.82f, -1.6f}, 10.0f, 90.0f, (vec3){0.36f, 0.56f, 0.80f});
+    mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f, .segments = 200,
+                                                   .tube_segments = 14});
+    ok = ok && add_caster(2, &m, (vec3){1.6f, 1.3f, -0.4f}, 0.0f, 70.0f, (vec3){0.55f, 0.72f, 0.42f});
+    if (!mesh_load_gltf(&m, app_asset(app, "bunny.gltf"))) return false;
+    mat4 s;
+    glm_scale_make(s, (vec3){1.2f, 1.2f, 1.2f});
+    mesh_transform(&m, s);
+    ok = ok && add_caster(3, &m, (vec3){0.4f, 0.0f, 1.2f}, -30.0f, 0.0f, (vec3){0.85f, 0.78f, 0.62f});
+    return ok;
+}
+
+const vol_caster_t *lab07_caster(int i) { return i >= 0 && i < LAB07_CASTERS ? &state.casters[i] : NULL; }
+mesh_bounds_t lab07_caster_bounds(int i) { return state.bounds[i]; }
+
+void lab07_light(const app_t *app, vol_light_t *out) {
+    vol_light_from_params(app_params((app_t *)app), app_time(app), out);
+}
+
+static void set_light_uniforms(app_t *app, const shd_t *s) {
+    light_t l = {.type = state.light.directional ? LIGHT_DIRECTIONAL : LIGHT_POINT};
+    glm_vec3_copy(state.light.vector, state.light.directional ? l.direction : l.position);
+    light_set_uniforms(&l, 0.0f, app_camera(app)->eye, s);
+}
+
+/* ---- the camera ----------------------------------------------------------------- */
+
+/* The projection the parameter asks for, installed as the frame's camera
+ * (so the oracles unproject through it too). */
+static void set_projection(app_t *app) {
+    const par_set_t *p = app_params(app);
+    cam_t *cam = app_cam(app);
+    cam->znear = par_f(p, "near");
+    int w, h;
+    app_size(app, &w, &h);
+    float aspect = (float)w / (float)(h > 0 ? h : 1);
+    mat4 proj;
+    int far_plane = par_i(p, "far_plane");
+    if (far_plane == 0)
+        infinite_perspective(glm_rad(cam->fov_y > 0 ? cam->fov_y : 45.0f), aspect, cam->znear, proj);
+    else
+        glm_perspective(glm_rad(cam->fov_y > 0 ? cam->fov_y : 45.0f), aspect, cam->znear, LAB07_FINITE_FAR, proj);
+    app_set_projection(app, proj, far_plane == 0 ? INFINITY : LAB07_FINITE_FAR);
+}
+
+void lab07_near_rectangle(const app_t *app, vec3 out[4]) {
+    static const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    const app_camera_t *cam = app_camera(app);
+    for (int i = 0; i < 4; i++) {
+        vec4 p = {corners[i][0], corners[i][1], -1.0f, 1.0f}, w;
+        glm_mat4_mulv((vec4 *)cam->inv_view_proj, p, w);
+        glm_vec3_scale(w, 1.0f / w[3], out[i]);
+    }
+}
+
+/* ---- volumes (CPU, every frame) ------------------------------------------------------ */
+
+static int checked(int n, int max, const char *what) {
+    static bool warned;
+    if (n >= 0 && n <= max) return n;
+    if (!warned) log_error("%s returned %d, outside 0..%d; using 0", what, n, max);
+    warned = true;
+    return 0;
+}
+
+static void update_volumes(app_t *app) {
+    const par_set_t *p = app_params(app);
+    int method = par_i(p, "method");
+    vec3 near[4];
+    lab07_near_rectangle(app, near);
+    app_pass_begin(app, "silhouettes, sides, caps (CPU)");
+    int n = 0;
+    for (int i = 0; i < LAB07_CASTERS; i++) {
+        vol_caster_t *c = &state.casters[i];
+        int tris = c->mesh.index_count / 3;
+        c->object->hidden = !par_b(p, caster_names[i]);
+        if (c->object->hidden) {
+            c->first_vertex = n;
+            c->vertex_count = state.sides[i] = state.near_caps[i] = state.far_caps[i] = 0;
+            state.zfail[i] = false;
+            continue;
+        }
+        c->silhouette_count = vol_find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette);
+        c->first_vertex = n;
+        state.sides[i] = checked(extrude_to_infinity(&c->mesh, c->silhouette, c->silhouette_count, &state.light,
+                                                     state.vertices + n),
+                                 VOL_VERTICES_PER_EDGE * c->silhouette_count, "extrude_to_infinity()");
+        n += state.sides[i];
+        state.near_caps[i] = checked(near_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "near_cap()");
+        n += state.near_caps[i];
+        state.far_caps[i] = checked(far_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "far_cap()");
+        n += state.far_caps[i];
+        c->vertex_count = n - c->first_vertex;
+        state.zfail[i] = method == METHOD_ZFAIL ||
+                         (method == METHOD_MIXED &&
+                          needs_zfail(&state.bounds[i], &state.light, app_camera(app)->eye, near));
+    }
+    state.vertex_count = n;
+    app_pass_end(app);
+    vol_buffer_upload(&state.buffer, (const float *)state.vertices, n);
+}
+
+bool lab07_uses_zfail(int caster) { return state.zfail[caster]; }
+
+const vec4 *lab07_volume(int caster, int part, int *count) {
+    const vol_caster_t *c = &state.casters[caster];
+    int first = c->first_vertex;
+    if (part > 0) first += state.sides[caster];
+    if (part > 1) first += state.near_caps[caster];
+    *count = part == 0 ? state.sides[caster] : part == 1 ? state.near_caps[caster] : state.far_caps[caster];
+    return state.vertices + first;
+}
+
+/* ---- passes ----------------------------------------------------------------------- */
+
+static void draw_scene(app_t *app, int mode) {
+    const shd_t *s = &state.scene_prog;
+    shd_use(s);
+    shd_set_int(s, "u_mode", mode);
+    shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
+    set_light_uniforms(app, s);
+    scene_draw(&state.scene, s, false);
+}
+
+/* Which volumes a stencil draw covers: those of casters counted with z-fail
+ * (with their caps) or with z-pass (sides only: z-pass needs no caps). */
+typedef struct volume_draw_t {
+    app_t *app;
+    bool zfail;
+} volume_draw_t;
+
+static void draw_volumes(void *user) {
+    const volume_draw_t *d = user;
+    shd_use(&state.volume_prog);
+    shd_set_mat4(&state.volume_prog, "u_view_proj", (const float *)app_camera(d->app)->view_proj);
+    for (int i = 0; i < LAB07_CASTERS; i++) {
+        if (state.zfail[i] != d->zfail) continue;
+        int first = state.casters[i].first_vertex;
+        vol_buffer_draw(&state.buffer, first, state.sides[i]);
+        if (!d->zfail) continue;
+        /* The near cap lies on the caster's own lit triangles; pushed back a
+         * hair it fails the depth test there, as the counting needs. */
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 4.0f);
+        vol_buffer_draw(&state.buffer, first + state.sides[i], state.near_caps[i] + state.far_caps[i]);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+}
+
+/* Ambient, stencil (z-pass casters, then z-fail casters), lit. */
+static void passes(app_t *app, bool mask) {
+    bool single = par_i(app_params(app), "stencil") == 1;
+    bool clamp = par_i(app_params(app), "far_plane") == 2;
+    if (clamp) glEnable(GL_DEPTH_CLAMP);
+    vol_default_state();
+    vol_ambient_pass_state();
+    draw_scene(app, mask ? VOL_SCENE_MASK_AMBIENT : VOL_SCENE_AMBIENT);
+    vol_default_state();
+    volume_draw_t zpass = {app, false}, zfail = {app, true};
+    vol_zpass_stencil(single, draw_volumes, &zpass);
+    vol_default_state();
+    zfail_stencil(single, draw_volumes, &zfail);
+    vol_default_state();
+    vol_lit_pass_state();
+    draw_scene(app, mask ? VOL_SCENE_MASK_LIT : VOL_SCENE_LIT);
+    vol_default_state();
+    if (clamp) glDisable(GL_DEPTH_CLAMP);
+}
+
+static void force_method(app_t *app, int method) {
+    (void)app;
+    for (int i = 0; i < LAB07_CASTERS; i++) state.zfail[i] = method == METHOD_ZFAIL;
+}
+
+/* ---- views ------------------------------------------------------------------------- */
+
+static void draw_flat(void *app, const vec4 rgba) {
+    shd_use(&state.scene_prog);
+    shd_set_vec4(&state.scene_prog, "u_flat", rgba);
+    draw_scene(app, VOL_SCENE_FLAT);
+}
+
+static void method_list(app_t *app) {
+    char line[96];
+    for (int i = 0; i < LAB07_CASTERS; i++) {
+        snprintf(line, sizeof line, "%-6s %s", caster_names[i], state.zfail[i] ? "z-fail" : "z-pass");
+        dbg_text(app_dbg(app), 16, 16 + 18 * i, 1.5f, state.zfail[i] ? (vec3){1.0f, 0.7f, 0.4f} : (vec3){0.7f, 0.9f, 1.0f},
+                 line);
+    }
+}
+
+static void split_view(app_t *app) {
+    int w, h;
+    app_size(app, &w, &h);
+    glEnable(GL_SCISSOR_TEST);
+    for (int half = 0; half < 2; half++) {
+        glScissor(half ? w / 2 : 0, 0, half ? w - w / 2 : w / 2, h);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        force_method(app, half ? METHOD_ZFAIL : METHOD_ZPASS);
+        dbg_draw_sky(app_dbg(app));
+        glEnable(GL_SCISSOR_TEST); /* the sky may reset state */
+        passes(app, false);
+        glEnable(GL_SCISSOR_TEST);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    dbg_fill(app_dbg(app), (dbg_rect_t){w / 2 - 1, 0, 2, h}, (vec4){1, 1, 1, 1});
+    dbg_text(app_dbg(app), 16, 16, 2.0f, (vec3){1, 1, 1}, "z-pass");
+    dbg_text(app_dbg(app), w / 2 + 16, 16, 2.0f, (vec3){1, 1, 1}, "z-fail");
+}
+
+static void caps_view(app_t *app) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL); /* the far caps lie at depth 1, at infinity */
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const shd_t *s = &state.volume_prog;
+    static const float colors[3][4] = {{1.0f, 0.5f, 0.1f, 0.25f}, {0.2f, 0.95f, 0.35f, 0.55f}, {0.9f, 0.2f, 0.8f, 0.6f}};
+    shd_use(s);
+    shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
+    for (int part = 0; part < 3; part++) {
+        shd_set_vec4(s, "u_front_color", colors[part]);
+        shd_set_vec4(s, "u_back_color", colors[part]);
+        if (part == 1) { /* over the caster's own surface */
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(-1.0f, -4.0f);
+        }
+        for (int i = 0; i < LAB07_CASTERS; i++) {
+            int count;
+            const vec4 *v = lab07_volume(i, part, &count);
+            vol_buffer_draw(&state.buffer, (int)(v - state.vertices), count);
+        }
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    vol_default_state();
+    int w, h;
+    app_size(app, &w, &h);
+    static const char *labels[3] = {"sides", "near caps", "far caps (at infinity)"};
+    for (int part = 0; part < 3; part++) {
+        dbg_fill(app_dbg(app), (dbg_rect_t){16 + part * 150, h - 34, 16, 16},
+                 (vec4){colors[part][0], colors[part][1], colors[part][2], 1});
+        dbg_text(app_dbg(app), 38 + part * 150, h - 32, 1.5f, (vec3){1, 1, 1}, labels[part]);
+    }
+}
+
+/* ---- lab --------------------------------------------------------------------------- */
+
+static bool init(app_t *app) {
+    memset(&state, 0, sizeof state);
+    if (!build_scene(app)) return false;
+    app_set_scene(app, &state.scene);
+    int capacity = 0;
+    for (int i = 0; i < LAB07_CASTERS; i++)
+        capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count + state.casters[i].mesh.index_count * 2;
+    state.capacity = capacity;
+    state.vertices = calloc((size_t)capacity, sizeof(vec4));
+    return state.vertices && vol_buffer_create(&state.buffer, 4) &&
+           app_shader(app, &state.scene_prog, "world.vert", "volume_scene.frag", NULL) &&
+           app_shader(app, &state.volume_prog, "volume.vert", "volume.frag", NULL);
+}
+
+static void frame(app_t *app) {
+    set_projection(app);
+    lab07_light(app, &state.light);
+    update_volumes(app);
+    app_bind_target(app);
+    int view = app_view(app);
+    if (app_baseline_begin(app)) {
+        draw_scene(app, VOL_SCENE_NO_SHADOWS);
+        app_baseline_end(app);
+    }
+    if (view == VIEW_COUNTS_ZPASS) force_method(app, METHOD_ZPASS);
+    if (view == VIEW_COUNTS_ZFAIL) force_method(app, METHOD_ZFAIL);
+    app_pass_begin(app, "ambient, stencil, lit");
+    if (view == VIEW_SPLIT) {
+        split_view(app);
+    } else {
+        if (view != VIEW_MASK) dbg_draw_sky(app_dbg(app));
+        passes(app, view == VIEW_MASK);
+    }
+    app_pass_end(app);
+    int w, h;
+    app_size(app, &w, &h);
+    if (view == VIEW_COUNTS_ZPASS || view == VIEW_COUNTS_ZFAIL)
+        vol_draw_counts(app_dbg(app), (dbg_rect_t){0, 0, w, h}, draw_flat, app,
+                        view == VIEW_COUNTS_ZPASS ? "z-pass: faces in front of the surface, from the near plane"
+                                                  : "z-fail: faces behind the surface, out to infinity");
+    if (view == VIEW_CAPS) caps_view(app);
+    if (view == VIEW_FINAL) method_list(app);
+}
+
+static void ui(app_t *app) {
+    (void)app;
+    for (int i = 0; i < LAB07_CASTERS; i++)
+        ui_text("%-6s %s, %d sides + %d cap vertices", caster_names[i], state.zfail[i] ? "z-fail" : "z-pass",
+                state.sides[i], state.near_caps[i] + state.far_caps[i]);
+}
+
+/* --report: per preset, the method mixed mode picks for each caster and the
+ * frame time of each method (software rendering); and the split view of the
+ * eye-in-shadow preset, the README's picture of z-pass failing. */
+static void report(app_t *app, FILE *out) {
+    par_set_t *p = app_params(app);
+    int w, h;
+    app_size(app, &w, &h);
+    fprintf(out, "| preset | box | torus | knot | bunny | ms z-pass | ms z-fail | ms mixed (%dx%d, llvmpipe) |\n", w, h);
+    fprintf(out, "|---|---|---|---|---|---:|---:|---:|\n");
+    for (int k = 0; k < LAB_COUNT(presets); k++) {
+        app_set_camera(app, presets[k].name);
+        double ms[3];
+        for (int m = 2; m >= 0; m--) { /* mixed last: its choices are listed */
+            float v[3] = {(float)m, 0, 0};
+            par_set_value(p, par_find(p, "method"), v);
+            ms[m] = app_time_view(app, VIEW_FINAL, 7);
+        }
+        fprintf(out, "| `%s` |", presets[k].name);
+        for (int i = 0; i < LAB07_CASTERS; i++) fprintf(out, " %s |", state.zfail[i] ? "z-fail" : "z-pass");
+        fprintf(out, " %.1f | %.1f | %.1f |\n", ms[METHOD_ZPASS], ms[METHOD_ZFAIL], ms[METHOD_MIXED]);
+    }
+    app_set_camera(app, "eye_in_shadow");
+    img_t img = {0};
+    char path[600];
+    snprintf(path, sizeof path, "%s/split_eye_in_shadow.png", app_out_dir(app));
+    if (app_render(app, VIEW_SPLIT, &img)) img_write(&img, path);
+    img_free(&img);
+    app_set_camera(app, presets[0].name);
+}
+
+static void cleanup(app_t *app) {
+    (void)app;
+    for (int i = 0; i < LAB07_CASTERS; i++) vol_caster_free(&state.casters[i]);
+    scene_destroy(&state.scene);
+    shd_destroy(&state.scene_prog);
+    shd_destroy(&state.volume_prog);
+    vol_buffer_destroy(&state.buffer);
+    free(state.vertices);
+}
+
+LAB_MAIN(.name = "07_shadow_volumes_zfail", .title = "Lab 07 - Shadow volumes, z-fail",
+         .summary = "Robust stencil shadows: capped volumes to infinity counted behind the surface (Carmack's reverse).",
+         .params = params, .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views),
+         .presets = presets, .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup,
+         .ui = ui, .report = report);

@@ -1,0 +1,50 @@
+/* Lab 07 — shadow volumes, z-fail: your code (see student.h and the README's
+ * "What you implement"). Each stub runs: until you fill them in, the volumes
+ * have no caps and no ends at infinity, z-fail counts nothing, and the lab
+ * draws every volume with z-pass. */
+#include "student.h"
+
+#include <math.h>
+
+#include "shadelab/gl.h"
+
+void point_at_infinity(const vec3 v, const vol_light_t *light, vec4 out) {
+    (void)light;
+    /* TODO(lab): the direction away from the light, with w = 0. */
+    glm_vec4_copy((vec4){v[0], v[1], v[2], 1.0f}, out);
+}
+
+int extrude_to_infinity(const mesh_cpu_t *mesh, const vol_segment_t *edges, int count, const vol_light_t *light,
+                        vec4 *out) {
+    (void)mesh, (void)edges, (void)count, (void)light, (void)out;
+    /* TODO(lab): two triangles per edge, (b, a, a_inf) and (b, a_inf, b_inf), as in lab 06. */
+    return 0;
+}
+
+int near_cap(const mesh_cpu_t *mesh, const vol_light_t *light, vec4 *out) {
+    (void)mesh, (void)light, (void)out;
+    /* TODO(lab): the light-facing triangles (vol_faces_light), w = 1. */
+    return 0;
+}
+
+int far_cap(const mesh_cpu_t *mesh, const vol_light_t *light, vec4 *out) {
+    (void)mesh, (void)light, (void)out;
+    /* TODO(lab): the other triangles, each vertex at infinity. */
+    return 0;
+}
+
+void infinite_perspective(float fovy, float aspect, float znear, mat4 out) {
+    /* TODO(lab): the limit of the perspective matrix as the far plane goes to infinity. */
+    glm_perspective(fovy, aspect, znear, 100.0f, out);
+}
+
+void zfail_stencil(bool single_pass, vol_draw_fn draw_volumes, void *user) {
+    (void)single_pass, (void)draw_volumes, (void)user;
+    /* TODO(lab): count the faces behind the visible surface: back +1, front -1 where the depth test fails. */
+}
+
+bool needs_zfail(const mesh_bounds_t *bounds, const vol_light_t *light, const vec3 eye, const vec3 near[4]) {
+    (void)bounds, (void)light, (void)eye, (void)near;
+    /* TODO(lab): could the caster's volume reach the near-plane rectangle? */
+    return false;
+}
