@@ -67,7 +67,7 @@ struct app_t {
     char out_dir[SHD_PATH_MAX];
 };
 
-static double now_seconds(void) {
+double app_clock_seconds(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
@@ -334,7 +334,7 @@ app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     snprintf(app->dirs_storage[2], SHD_PATH_MAX, "%s/common/shaders", lab->root_dir);
     app->dbg = dbg_create(app->dirs_storage[2]);
     if (!app->dbg) goto fail;
-    app->start_time = now_seconds();
+    app->start_time = app_clock_seconds();
     if (lab->init && !lab->init(app)) {
         /* The cause has been reported where it was found; say more only if not. */
         if (!log_last_error()[0]) log_error("lab %s could not start: its init() failed", lab->name);
@@ -416,14 +416,14 @@ void app_pass_begin(app_t *app, const char *name) {
         app->pass_count++;
     }
     app->current_pass = i < APP_MAX_PASSES ? i : -1;
-    app->pass_start = now_seconds();
+    app->pass_start = app_clock_seconds();
 }
 
 void app_pass_end(app_t *app) {
     if (!app->benching || app->current_pass < 0) return;
     glFinish();
     if (app->sample_count < APP_MAX_BENCH && app->pass_samples[app->current_pass])
-        app->pass_samples[app->current_pass][app->sample_count] += (now_seconds() - app->pass_start) * 1000.0;
+        app->pass_samples[app->current_pass][app->sample_count] += (app_clock_seconds() - app->pass_start) * 1000.0;
     app->current_pass = -1;
 }
 
@@ -453,7 +453,7 @@ void app_set_projection(app_t *app, const mat4 proj, float zfar) {
 static void render_frame(app_t *app) {
     int w, h;
     ctx_size(app->ctx, &w, &h);
-    app->time = now_seconds() - app->start_time;
+    app->time = app_clock_seconds() - app->start_time;
     update_camera(app);
     ctx_bind_target(app->ctx);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -541,10 +541,10 @@ double app_time_view(app_t *app, int view, int frames) {
     app_render(app, view, NULL); /* warm-up */
     for (int i = 0; i < frames; i++) {
         glFinish();
-        double t0 = now_seconds();
+        double t0 = app_clock_seconds();
         app_render(app, view, NULL);
         glFinish();
-        samples[i] = (now_seconds() - t0) * 1000.0;
+        samples[i] = (app_clock_seconds() - t0) * 1000.0;
     }
     qsort(samples, (size_t)frames, sizeof(double), compare_double);
     return samples[frames / 2];
@@ -597,10 +597,10 @@ static int run_bench(app_t *app) {
     double *totals = calloc((size_t)frames, sizeof(double));
     for (int f = 0; f < frames; f++) {
         app->sample_count = f;
-        double t0 = now_seconds();
+        double t0 = app_clock_seconds();
         app_render(app, app->view, NULL);
         glFinish();
-        totals[f] = (now_seconds() - t0) * 1000.0;
+        totals[f] = (app_clock_seconds() - t0) * 1000.0;
     }
     app->benching = false;
     int w, h;

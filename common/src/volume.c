@@ -59,6 +59,41 @@ void vol_caster_free(vol_caster_t *c) {
     memset(c, 0, sizeof *c);
 }
 
+const char *const vol_caster_names[VOL_CASTERS] = {"box", "torus", "knot", "bunny"};
+
+bool vol_add_casters(scene_t *scene, vol_caster_t casters[VOL_CASTERS], const vol_placement_t place[VOL_CASTERS],
+                     mesh_cpu_t *model, vol_adjacency_fn build) {
+    static const float colors[VOL_CASTERS][3] = {
+        {0.80f, 0.36f, 0.26f}, {0.36f, 0.56f, 0.80f}, {0.55f, 0.72f, 0.42f}, {0.85f, 0.78f, 0.62f}};
+    mesh_cpu_t owned = *model;
+    memset(model, 0, sizeof *model);
+    bool ok = true;
+    for (int i = 0; i < VOL_CASTERS; i++) {
+        mesh_cpu_t m = {0};
+        if (i == 0) ok = ok && mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+        if (i == 1)
+            ok = ok && mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.62f, .tube_radius = 0.2f,
+                                                           .ring_segments = 48, .tube_segments = 20});
+        if (i == 2)
+            ok = ok && mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
+                                                                      .segments = 200, .tube_segments = 14});
+        if (i == 3) m = owned;
+        if (!ok) {
+            mesh_free(&m);
+            if (i < 3) mesh_free(&owned);
+            return false;
+        }
+        mat4 t;
+        glm_translate_make(t, (float *)place[i].position);
+        glm_rotate_y(t, glm_rad(place[i].yaw), t);
+        glm_rotate_x(t, glm_rad(place[i].tilt), t);
+        ok = vol_caster_init(&casters[i], vol_caster_names[i], &m, t, build);
+        casters[i].object = scene_add(scene, vol_caster_names[i], &m, t, colors[i], true);
+        ok = ok && casters[i].object;
+    }
+    return ok;
+}
+
 /* ---- the vertex buffer -------------------------------------------------------- */
 
 bool vol_buffer_create(vol_buffer_t *b, int components) {
@@ -98,6 +133,14 @@ void vol_buffer_destroy(vol_buffer_t *b) {
 
 /* ---- state, light, views -------------------------------------------------------- */
 
+int vol_checked_count(int n, int max, const char *what) {
+    static bool warned;
+    if (n >= 0 && n <= max) return n;
+    if (!warned) log_error("%s returned %d, outside 0..%d; using 0", what, n, max);
+    warned = true;
+    return 0;
+}
+
 void vol_default_state(void) {
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
@@ -110,6 +153,17 @@ void vol_default_state(void) {
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glCullFace(GL_BACK);
+}
+
+void vol_draw_scene(const scene_t *scene, const shd_t *s, int mode, const mat4 view_proj, const vol_light_t *light,
+                    const vec3 eye) {
+    shd_use(s);
+    shd_set_int(s, "u_mode", mode);
+    shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
+    light_t l = {.type = light->directional ? LIGHT_DIRECTIONAL : LIGHT_POINT};
+    glm_vec3_copy((float *)light->vector, light->directional ? l.direction : l.position);
+    light_set_uniforms(&l, 0.0f, eye, s);
+    scene_draw(scene, s, false);
 }
 
 void vol_light_from_params(const par_set_t *p, double time, vol_light_t *out) {

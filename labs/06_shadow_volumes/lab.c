@@ -17,12 +17,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 
 #include "lab.h"
 #include "shadelab/gl.h"
-#include "shadelab/light.h"
-#include "shadelab/log.h"
 #include "shadelab/rt.h"
 #include "shadelab/ui.h"
 
@@ -71,26 +68,24 @@ static const cam_preset_t presets[] = {
 
 enum { VIEW_FINAL, VIEW_COUNTS, VIEW_SILHOUETTE, VIEW_VOLUMES, VIEW_PROBE, VIEW_MASK };
 
-static const char *caster_names[LAB06_CASTERS] = {"box", "torus", "knot", "bunny"};
-
 /* Triangles of the knot --bench times silhouettes and extrusion on. */
 #define BENCH_KNOT_SEGMENTS 2500
 #define BENCH_KNOT_TUBE     20
 
 static struct {
     scene_t scene;
-    vol_caster_t casters[LAB06_CASTERS];
+    vol_caster_t casters[VOL_CASTERS];
     shd_t scene_prog, volume_prog;
     /* The volumes of this frame, all casters in one vertex buffer. */
     vec3 *volume_vertices;
-    int volume_vertex_count, volume_capacity;
+    int volume_vertex_count;
     vol_buffer_t buffer;
     mesh_gpu_t bulb;
     vol_light_t light;
     double ms_silhouette, ms_extrusion; /* CPU time of this frame's steps */
     vol_caster_t bench_knot;          /* built on the first --bench frame */
-    bool bench_knot_ready;
-    bool warned_count; /* a bad count from student code was reported */
+    vec3 *bench_vertices;             /* its volume */
+    bool bench_knot_tried;
 } state;
 
 /* ---- casters --------------------------------------------------------------- */
@@ -108,15 +103,13 @@ static bool load_model(app_t *app, mesh_cpu_t *m) {
     return true;
 }
 
-static bool add_caster(int i, mesh_cpu_t *m, vec3 pos, float yaw, float tilt, vec3 color) {
-    mat4 t;
-    glm_translate_make(t, pos);
-    glm_rotate_y(t, glm_rad(yaw), t);
-    glm_rotate_x(t, glm_rad(tilt), t);
-    bool ok = vol_caster_init(&state.casters[i], caster_names[i], m, t, build_adjacency);
-    state.casters[i].object = scene_add(&state.scene, caster_names[i], m, t, color, true);
-    return ok && state.casters[i].object;
-}
+/* Any --model stands where the bunny stands. */
+static const vol_placement_t placements[VOL_CASTERS] = {
+    {{-1.7f, 0.5f, 0.5f}, 25.0f, 0.0f},  /* box */
+    {{-0.6f, 0.86f, -1.5f}, 15.0f, 90.0f}, /* torus, upright */
+    {{1.7f, 1.25f, -0.2f}, 0.0f, 70.0f}, /* knot */
+    {{0.3f, 0.0f, 1.1f}, -30.0f, 0.0f},  /* bunny */
+};
 
 static bool build_scene(app_t *app) {
     mesh_cpu_t m;
@@ -125,21 +118,8 @@ static bool build_scene(app_t *app) {
     mesh_plane(&m, &(mesh_plane_desc_t){.size = {16.0f, 16.0f}, .segments = 8});
     glm_mat4_identity(t);
     scene_add(&state.scene, "ground", &m, t, (vec3){0.72f, 0.71f, 0.68f}, false);
-    bool ok = true;
-    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
-    ok = ok && add_caster(0, &m, (vec3){-1.7f, 0.5f, 0.5f}, 25.0f, 0.0f, (vec3){0.80f, 0.36f, 0.26f});
-    mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.62f, .tube_radius = 0.2f, .ring_segments = 48,
-                                         .tube_segments = 20});
-    ok = ok && add_caster(1, &m, (vec3){-0.6f, 0.86f, -1.5f}, 15.0f, 90.0f, (vec3){0.36f, 0.56f, 0.80f});
-    mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f, .segments = 200,
-                                                   .tube_segments = 14});
-    ok = ok && add_caster(2, &m, (vec3){1.7f, 1.25f, -0.2f}, 0.0f, 70.0f, (vec3){0.55f, 0.72f, 0.42f});
-    if (!load_model(app, &m)) return false;
-    ok = ok && add_caster(3, &m, (vec3){0.3f, 0.0f, 1.1f}, -30.0f, 0.0f, (vec3){0.85f, 0.78f, 0.62f});
-    return ok;
+    return load_model(app, &m) && vol_add_casters(&state.scene, state.casters, placements, &m, build_adjacency);
 }
-
-const vol_caster_t *lab06_caster(int i) { return i >= 0 && i < LAB06_CASTERS ? &state.casters[i] : NULL; }
 
 /* ---- the light ---------------------------------------------------------------- */
 
@@ -147,56 +127,37 @@ void lab06_light(const app_t *app, vol_light_t *out) {
     vol_light_from_params(app_params((app_t *)app), app_time(app), out);
 }
 
-static void set_light_uniforms(app_t *app, const shd_t *s) {
-    light_t l = {.type = state.light.directional ? LIGHT_DIRECTIONAL : LIGHT_POINT};
-    glm_vec3_copy(state.light.vector, state.light.directional ? l.direction : l.position);
-    light_set_uniforms(&l, 0.0f, app_camera(app)->eye, s);
-}
-
 /* ---- silhouettes and extrusion (CPU, every frame) ------------------------------ */
 
-static double now_ms(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-/* A count from student code outside what the buffers hold is clamped, and
- * reported once. */
-static int checked_count(int n, int max, const char *what) {
-    if (n >= 0 && n <= max) return n;
-    if (!state.warned_count) log_error("%s returned %d, outside 0..%d; using 0", what, n, max);
-    state.warned_count = true;
-    return 0;
-}
+static double now_ms(void) { return 1e3 * app_clock_seconds(); }
 
 static void find_silhouettes(vol_caster_t *c) {
-    c->silhouette_count = checked_count(find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette),
+    c->silhouette_count = vol_checked_count(find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette),
                                         c->adj.edge_count, "find_silhouette()");
 }
 
 static int extrude(vol_caster_t *c, vec3 *out, float distance) {
     int max = VOL_VERTICES_PER_EDGE * c->silhouette_count;
-    c->vertex_count = checked_count(
+    c->vertex_count = vol_checked_count(
         extrude_silhouette(&c->mesh, c->silhouette, c->silhouette_count, &state.light, distance, out), max,
         "extrude_silhouette()");
     return c->vertex_count;
 }
 
-static bool caster_on(const app_t *app, int i) { return par_b(app_params((app_t *)app), caster_names[i]); }
+static bool caster_on(const app_t *app, int i) { return par_b(app_params((app_t *)app), vol_caster_names[i]); }
 
 static void update_volumes(app_t *app) {
     float distance = par_f(app_params(app), "extrude_distance");
     app_pass_begin(app, "silhouette + extrusion (CPU)");
     double t0 = now_ms();
-    for (int i = 0; i < LAB06_CASTERS; i++) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
         state.casters[i].object->hidden = !caster_on(app, i);
         state.casters[i].silhouette_count = 0;
         if (caster_on(app, i)) find_silhouettes(&state.casters[i]);
     }
     double t1 = now_ms();
     int n = 0;
-    for (int i = 0; i < LAB06_CASTERS; i++) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
         vol_caster_t *c = &state.casters[i];
         c->first_vertex = n;
         c->vertex_count = 0;
@@ -209,51 +170,40 @@ static void update_volumes(app_t *app) {
     vol_buffer_upload(&state.buffer, (const float *)state.volume_vertices, n);
 }
 
-const vec3 *lab06_volume_vertices(int *count) {
-    *count = state.volume_vertex_count;
-    return state.volume_vertices;
-}
-
-/* --bench: the same steps on a 100k-triangle knot, which is not drawn. */
-static void bench_big_mesh(app_t *app) {
-    if (!state.bench_knot_ready) {
-        state.bench_knot_ready = true;
+/* The 100k-triangle knot that --bench and --report time (never drawn),
+ * made on first use. */
+static vol_caster_t *bench_knot(void) {
+    if (!state.bench_knot_tried) {
+        state.bench_knot_tried = true;
         mesh_cpu_t m;
         mat4 id;
         glm_mat4_identity(id);
-        if (!mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
-                                                            .segments = BENCH_KNOT_SEGMENTS,
-                                                            .tube_segments = BENCH_KNOT_TUBE}))
-            return;
-        bool ok = vol_caster_init(&state.bench_knot, "bench knot", &m, id, build_adjacency);
+        bool ok = mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
+                                                                 .segments = BENCH_KNOT_SEGMENTS,
+                                                                 .tube_segments = BENCH_KNOT_TUBE}) &&
+                  vol_caster_init(&state.bench_knot, "bench knot", &m, id, build_adjacency);
         mesh_free(&m);
-        if (!ok) return;
+        if (ok)
+            state.bench_vertices =
+                malloc(sizeof(vec3) * (size_t)VOL_VERTICES_PER_EDGE * (size_t)state.bench_knot.adj.edge_count);
     }
-    vol_caster_t *c = &state.bench_knot;
-    if (!c->silhouette) return;
-    static vec3 *scratch;
-    static int scratch_size;
-    if (scratch_size < VOL_VERTICES_PER_EDGE * c->adj.edge_count) {
-        free(scratch);
-        scratch_size = VOL_VERTICES_PER_EDGE * c->adj.edge_count;
-        scratch = malloc(sizeof(vec3) * (size_t)scratch_size);
-        if (!scratch) return;
-    }
+    return state.bench_vertices ? &state.bench_knot : NULL;
+}
+
+static void bench_big_mesh(app_t *app) {
+    vol_caster_t *c = bench_knot();
+    if (!c) return;
     app_pass_begin(app, "silhouette + extrusion, 100k-triangle knot (CPU)");
     find_silhouettes(c);
-    extrude(c, scratch, par_f(app_params(app), "extrude_distance"));
+    extrude(c, state.bench_vertices, par_f(app_params(app), "extrude_distance"));
     app_pass_end(app);
 }
 
 /* ---- passes ------------------------------------------------------------------- */
 
 static void draw_scene(app_t *app, int mode) {
-    const shd_t *s = &state.scene_prog;
-    shd_use(s);
-    shd_set_int(s, "u_mode", mode);
-    shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
-    set_light_uniforms(app, s);
-    scene_draw(&state.scene, s, false);
+    const app_camera_t *cam = app_camera(app);
+    vol_draw_scene(&state.scene, &state.scene_prog, mode, cam->view_proj, &state.light, cam->eye);
 }
 
 typedef struct volume_draw_t {
@@ -318,7 +268,7 @@ static void counts_view(app_t *app) {
 static void silhouette_view(app_t *app) {
     dbg_t *dbg = app_dbg(app);
     int edges = 0;
-    for (int i = 0; i < LAB06_CASTERS; i++) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
         const vol_caster_t *c = &state.casters[i];
         for (int e = 0; e < c->silhouette_count; e++) {
             const uint32_t *v = c->silhouette[e].v;
@@ -396,7 +346,7 @@ int lab06_probe(const app_t *app, float surface_t, lab06_crossing_t *out, int ma
     glm_vec3_sub(target, (float *)cam->eye, dir);
     glm_vec3_normalize(dir);
     int n = 0;
-    for (int i = 0; i < LAB06_CASTERS; i++) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
         const vol_caster_t *c = &state.casters[i];
         for (int k = 0; k + 2 < c->vertex_count && n < max; k += 3) {
             const vec3 *v = state.volume_vertices + c->first_vertex + k;
@@ -471,7 +421,7 @@ static void probe_view(app_t *app) {
     for (int i = 0; i < n && i < 14; i++) {
         count += hits[i].sign;
         snprintf(line, sizeof line, "%2d. t = %6.2f  %s of %-5s  quad %4d  %+d  -> %d", i + 1, hits[i].t,
-                 hits[i].sign > 0 ? "front" : "back ", caster_names[hits[i].caster], hits[i].quad, hits[i].sign,
+                 hits[i].sign > 0 ? "front" : "back ", vol_caster_names[hits[i].caster], hits[i].quad, hits[i].sign,
                  count);
         dbg_text(dbg, 24, ly + 18 * (i + 1), 1.5f, (vec3){0.9f, 0.9f, 0.9f}, line);
     }
@@ -490,9 +440,9 @@ static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
     if (!build_scene(app)) return false;
     app_set_scene(app, &state.scene);
+    /* Room for every edge of every caster on the silhouette at once. */
     int capacity = 0;
-    for (int i = 0; i < LAB06_CASTERS; i++) capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count;
-    state.volume_capacity = capacity;
+    for (int i = 0; i < VOL_CASTERS; i++) capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count;
     state.volume_vertices = calloc((size_t)(capacity > 0 ? capacity : 1), sizeof(vec3));
     if (!state.volume_vertices) return false;
     if (!vol_buffer_create(&state.buffer, 3)) return false;
@@ -533,7 +483,7 @@ static void frame(app_t *app) {
 static void ui(app_t *app) {
     (void)app;
     int edges = 0, tris = 0;
-    for (int i = 0; i < LAB06_CASTERS; i++) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
         edges += state.casters[i].silhouette_count;
         tris += state.casters[i].vertex_count / 3;
     }
@@ -568,34 +518,19 @@ static void report(app_t *app, FILE *out) {
     lab06_light(app, &state.light);
     fprintf(out, "| caster | triangles | edges | silhouette edges | volume triangles | CPU µs per frame |\n");
     fprintf(out, "|---|---:|---:|---:|---:|---:|\n");
-    vec3 *scratch = malloc(sizeof(vec3) * (size_t)(state.volume_capacity > 0 ? state.volume_capacity : 1));
-    for (int i = 0; i < LAB06_CASTERS && scratch; i++) {
+    /* The frame's vertex buffer has room for any one caster's volume. */
+    for (int i = 0; i < VOL_CASTERS; i++) {
         vol_caster_t *c = &state.casters[i];
-        double ms = time_steps(c, scratch, distance, 31);
+        double ms = time_steps(c, state.volume_vertices, distance, 31);
         fprintf(out, "| %s | %d | %d | %d | %d | %.1f |\n", c->name, c->mesh.index_count / 3, c->adj.edge_count,
                 c->silhouette_count, c->vertex_count / 3, 1e3 * ms);
     }
-    free(scratch);
-    state.bench_knot_ready = false;
-    vol_caster_free(&state.bench_knot);
-    mesh_cpu_t m;
-    mat4 id;
-    glm_mat4_identity(id);
-    if (mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
-                                                       .segments = BENCH_KNOT_SEGMENTS,
-                                                       .tube_segments = BENCH_KNOT_TUBE}) &&
-        vol_caster_init(&state.bench_knot, "knot (100k)", &m, id, build_adjacency)) {
-        vol_caster_t *c = &state.bench_knot;
-        vec3 *big = malloc(sizeof(vec3) * (size_t)VOL_VERTICES_PER_EDGE * (size_t)c->adj.edge_count);
-        if (big) {
-            double ms = time_steps(c, big, distance, 31);
-            fprintf(out, "| torus knot, as `--bench` times it | %d | %d | %d | %d | %.1f |\n", c->mesh.index_count / 3,
-                    c->adj.edge_count, c->silhouette_count, c->vertex_count / 3, 1e3 * ms);
-        }
-        free(big);
+    vol_caster_t *c = bench_knot();
+    if (c) {
+        double ms = time_steps(c, state.bench_vertices, distance, 31);
+        fprintf(out, "| torus knot, as `--bench` times it | %d | %d | %d | %d | %.1f |\n", c->mesh.index_count / 3,
+                c->adj.edge_count, c->silhouette_count, c->vertex_count / 3, 1e3 * ms);
     }
-    mesh_free(&m);
-    vol_caster_free(&state.bench_knot);
     int w, h;
     app_size(app, &w, &h);
     fprintf(out, "\n| stencil pass | ms per frame (%dx%d, llvmpipe) |\n|---|---:|\n", w, h);
@@ -609,8 +544,9 @@ static void report(app_t *app, FILE *out) {
 
 static void cleanup(app_t *app) {
     (void)app;
-    for (int i = 0; i < LAB06_CASTERS; i++) vol_caster_free(&state.casters[i]);
+    for (int i = 0; i < VOL_CASTERS; i++) vol_caster_free(&state.casters[i]);
     vol_caster_free(&state.bench_knot);
+    free(state.bench_vertices);
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.volume_prog);

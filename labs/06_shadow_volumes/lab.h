@@ -5,15 +5,9 @@
 #include "shadelab/app.h"
 #include "student.h"
 
-#define LAB06_CASTERS 4 /* box, torus, knot, bunny */
-
-const vol_caster_t *lab06_caster(int index);
 
 /* The light the parameters describe at the app's time. */
 void lab06_light(const app_t *app, vol_light_t *out);
-
-/* The volumes' vertices of the last frame (all casters, triangles). */
-const vec3 *lab06_volume_vertices(int *count);
 
 /* The pixel probe: the picked pixel (top-left origin), and the volume faces
  * the eye ray through it crosses closer than surface_t, in order. */

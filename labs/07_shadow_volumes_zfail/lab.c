@@ -21,8 +21,6 @@
 
 #include "lab.h"
 #include "shadelab/gl.h"
-#include "shadelab/light.h"
-#include "shadelab/log.h"
 #include "shadelab/ui.h"
 
 static const par_def_t params[] = {
@@ -72,34 +70,27 @@ static const cam_preset_t presets[] = {
 enum { VIEW_FINAL, VIEW_SPLIT, VIEW_COUNTS_ZPASS, VIEW_COUNTS_ZFAIL, VIEW_CAPS, VIEW_MASK };
 enum { METHOD_MIXED, METHOD_ZPASS, METHOD_ZFAIL };
 
-static const char *caster_names[LAB07_CASTERS] = {"box", "torus", "knot", "bunny"};
-
 static struct {
     scene_t scene;
-    vol_caster_t casters[LAB07_CASTERS];
-    bool zfail[LAB07_CASTERS]; /* this frame's choice per caster */
+    vol_caster_t casters[VOL_CASTERS];
+    bool zfail[VOL_CASTERS]; /* this frame's choice per caster */
     /* Per caster, in the frame's buffer: sides, then the near cap, then the far cap. */
-    int sides[LAB07_CASTERS], near_caps[LAB07_CASTERS], far_caps[LAB07_CASTERS];
+    int sides[VOL_CASTERS], near_caps[VOL_CASTERS], far_caps[VOL_CASTERS];
     vec4 *vertices;
-    int vertex_count, capacity;
+    int vertex_count;
     vol_buffer_t buffer;
     shd_t scene_prog, volume_prog;
     vol_light_t light;
-    mesh_bounds_t bounds[LAB07_CASTERS];
 } state;
 
 /* ---- scene ----------------------------------------------------------------------- */
 
-static bool add_caster(int i, mesh_cpu_t *m, vec3 pos, float yaw, float tilt, vec3 color) {
-    mat4 t;
-    glm_translate_make(t, pos);
-    glm_rotate_y(t, glm_rad(yaw), t);
-    glm_rotate_x(t, glm_rad(tilt), t);
-    bool ok = vol_caster_init(&state.casters[i], caster_names[i], m, t, vol_build_adjacency);
-    state.casters[i].object = scene_add(&state.scene, caster_names[i], m, t, color, true);
-    state.bounds[i] = mesh_bounds(&state.casters[i].mesh);
-    return ok && state.casters[i].object;
-}
+static const vol_placement_t placements[VOL_CASTERS] = {
+    {{-1.6f, 0.5f, 0.4f}, 25.0f, 0.0f},   /* box */
+    {{-0.3f, 0.82f, -1.6f}, 10.0f, 90.0f}, /* torus, upright */
+    {{1.6f, 1.3f, -0.4f}, 0.0f, 70.0f},   /* knot */
+    {{0.4f, 0.0f, 1.2f}, -30.0f, 0.0f},   /* bunny */
+};
 
 static bool build_scene(app_t *app) {
     mesh_cpu_t m;
@@ -112,34 +103,17 @@ static bool build_scene(app_t *app) {
     glm_translate_make(t, (vec3){0.0f, 20.0f, -62.0f});
     glm_rotate_x(t, glm_rad(90.0f), t);
     scene_add(&state.scene, "far wall", &m, t, (vec3){0.62f, 0.66f, 0.72f}, false);
-    bool ok = true;
-    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
-    ok = ok && add_caster(0, &m, (vec3){-1.6f, 0.5f, 0.4f}, 25.0f, 0.0f, (vec3){0.80f, 0.36f, 0.26f});
-    mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.62f, .tube_radius = 0.2f, .ring_segments = 48,
-                                         .tube_segments = 20});
-    ok = ok && add_caster(1, &m, (vec3){-0.3f, 0.82f, -1.6f}, 10.0f, 90.0f, (vec3){0.36f, 0.56f, 0.80f});
-    mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f, .segments = 200,
-                                                   .tube_segments = 14});
-    ok = ok && add_caster(2, &m, (vec3){1.6f, 1.3f, -0.4f}, 0.0f, 70.0f, (vec3){0.55f, 0.72f, 0.42f});
     if (!mesh_load_gltf(&m, app_asset(app, "bunny.gltf"))) return false;
-    mat4 s;
-    glm_scale_make(s, (vec3){1.2f, 1.2f, 1.2f});
-    mesh_transform(&m, s);
-    ok = ok && add_caster(3, &m, (vec3){0.4f, 0.0f, 1.2f}, -30.0f, 0.0f, (vec3){0.85f, 0.78f, 0.62f});
-    return ok;
+    glm_scale_make(t, (vec3){1.2f, 1.2f, 1.2f});
+    mesh_transform(&m, t);
+    return vol_add_casters(&state.scene, state.casters, placements, &m, vol_build_adjacency);
 }
 
-const vol_caster_t *lab07_caster(int i) { return i >= 0 && i < LAB07_CASTERS ? &state.casters[i] : NULL; }
-mesh_bounds_t lab07_caster_bounds(int i) { return state.bounds[i]; }
+const vol_caster_t *lab07_caster(int i) { return i >= 0 && i < VOL_CASTERS ? &state.casters[i] : NULL; }
+mesh_bounds_t lab07_caster_bounds(int i) { return mesh_bounds(&state.casters[i].mesh); }
 
 void lab07_light(const app_t *app, vol_light_t *out) {
     vol_light_from_params(app_params((app_t *)app), app_time(app), out);
-}
-
-static void set_light_uniforms(app_t *app, const shd_t *s) {
-    light_t l = {.type = state.light.directional ? LIGHT_DIRECTIONAL : LIGHT_POINT};
-    glm_vec3_copy(state.light.vector, state.light.directional ? l.direction : l.position);
-    light_set_uniforms(&l, 0.0f, app_camera(app)->eye, s);
 }
 
 /* ---- the camera ----------------------------------------------------------------- */
@@ -174,14 +148,6 @@ void lab07_near_rectangle(const app_t *app, vec3 out[4]) {
 
 /* ---- volumes (CPU, every frame) ------------------------------------------------------ */
 
-static int checked(int n, int max, const char *what) {
-    static bool warned;
-    if (n >= 0 && n <= max) return n;
-    if (!warned) log_error("%s returned %d, outside 0..%d; using 0", what, n, max);
-    warned = true;
-    return 0;
-}
-
 static void update_volumes(app_t *app) {
     const par_set_t *p = app_params(app);
     int method = par_i(p, "method");
@@ -189,10 +155,10 @@ static void update_volumes(app_t *app) {
     lab07_near_rectangle(app, near);
     app_pass_begin(app, "silhouettes, sides, caps (CPU)");
     int n = 0;
-    for (int i = 0; i < LAB07_CASTERS; i++) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
         vol_caster_t *c = &state.casters[i];
         int tris = c->mesh.index_count / 3;
-        c->object->hidden = !par_b(p, caster_names[i]);
+        c->object->hidden = !par_b(p, vol_caster_names[i]);
         if (c->object->hidden) {
             c->first_vertex = n;
             c->vertex_count = state.sides[i] = state.near_caps[i] = state.far_caps[i] = 0;
@@ -201,27 +167,27 @@ static void update_volumes(app_t *app) {
         }
         c->silhouette_count = vol_find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette);
         c->first_vertex = n;
-        state.sides[i] = checked(extrude_to_infinity(&c->mesh, c->silhouette, c->silhouette_count, &state.light,
+        state.sides[i] = vol_checked_count(extrude_to_infinity(&c->mesh, c->silhouette, c->silhouette_count, &state.light,
                                                      state.vertices + n),
                                  VOL_VERTICES_PER_EDGE * c->silhouette_count, "extrude_to_infinity()");
         n += state.sides[i];
-        state.near_caps[i] = checked(near_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "near_cap()");
+        state.near_caps[i] = vol_checked_count(near_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "near_cap()");
         n += state.near_caps[i];
-        state.far_caps[i] = checked(far_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "far_cap()");
+        state.far_caps[i] = vol_checked_count(far_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "far_cap()");
         n += state.far_caps[i];
         c->vertex_count = n - c->first_vertex;
+        mesh_bounds_t bounds = mesh_bounds(&c->mesh);
         state.zfail[i] = method == METHOD_ZFAIL ||
                          (method == METHOD_MIXED &&
-                          needs_zfail(&state.bounds[i], &state.light, app_camera(app)->eye, near));
+                          needs_zfail(&bounds, &state.light, app_camera(app)->eye, near));
     }
     state.vertex_count = n;
     app_pass_end(app);
     vol_buffer_upload(&state.buffer, (const float *)state.vertices, n);
 }
 
-bool lab07_uses_zfail(int caster) { return state.zfail[caster]; }
-
-const vec4 *lab07_volume(int caster, int part, int *count) {
+/* A caster's volume in the frame's buffer: part 0 sides, 1 near cap, 2 far cap. */
+static const vec4 *volume_part(int caster, int part, int *count) {
     const vol_caster_t *c = &state.casters[caster];
     int first = c->first_vertex;
     if (part > 0) first += state.sides[caster];
@@ -233,12 +199,8 @@ const vec4 *lab07_volume(int caster, int part, int *count) {
 /* ---- passes ----------------------------------------------------------------------- */
 
 static void draw_scene(app_t *app, int mode) {
-    const shd_t *s = &state.scene_prog;
-    shd_use(s);
-    shd_set_int(s, "u_mode", mode);
-    shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
-    set_light_uniforms(app, s);
-    scene_draw(&state.scene, s, false);
+    const app_camera_t *cam = app_camera(app);
+    vol_draw_scene(&state.scene, &state.scene_prog, mode, cam->view_proj, &state.light, cam->eye);
 }
 
 /* Which volumes a stencil draw covers: those of casters counted with z-fail
@@ -252,7 +214,7 @@ static void draw_volumes(void *user) {
     const volume_draw_t *d = user;
     shd_use(&state.volume_prog);
     shd_set_mat4(&state.volume_prog, "u_view_proj", (const float *)app_camera(d->app)->view_proj);
-    for (int i = 0; i < LAB07_CASTERS; i++) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
         if (state.zfail[i] != d->zfail) continue;
         int first = state.casters[i].first_vertex;
         vol_buffer_draw(&state.buffer, first, state.sides[i]);
@@ -286,9 +248,8 @@ static void passes(app_t *app, bool mask) {
     if (clamp) glDisable(GL_DEPTH_CLAMP);
 }
 
-static void force_method(app_t *app, int method) {
-    (void)app;
-    for (int i = 0; i < LAB07_CASTERS; i++) state.zfail[i] = method == METHOD_ZFAIL;
+static void force_method(int method) {
+    for (int i = 0; i < VOL_CASTERS; i++) state.zfail[i] = method == METHOD_ZFAIL;
 }
 
 /* ---- views ------------------------------------------------------------------------- */
@@ -301,8 +262,8 @@ static void draw_flat(void *app, const vec4 rgba) {
 
 static void method_list(app_t *app) {
     char line[96];
-    for (int i = 0; i < LAB07_CASTERS; i++) {
-        snprintf(line, sizeof line, "%-6s %s", caster_names[i], state.zfail[i] ? "z-fail" : "z-pass");
+    for (int i = 0; i < VOL_CASTERS; i++) {
+        snprintf(line, sizeof line, "%-6s %s", vol_caster_names[i], state.zfail[i] ? "z-fail" : "z-pass");
         dbg_text(app_dbg(app), 16, 16 + 18 * i, 1.5f, state.zfail[i] ? (vec3){1.0f, 0.7f, 0.4f} : (vec3){0.7f, 0.9f, 1.0f},
                  line);
     }
@@ -315,11 +276,9 @@ static void split_view(app_t *app) {
     for (int half = 0; half < 2; half++) {
         glScissor(half ? w / 2 : 0, 0, half ? w - w / 2 : w / 2, h);
         glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        force_method(app, half ? METHOD_ZFAIL : METHOD_ZPASS);
+        force_method(half ? METHOD_ZFAIL : METHOD_ZPASS);
         dbg_draw_sky(app_dbg(app));
-        glEnable(GL_SCISSOR_TEST); /* the sky may reset state */
         passes(app, false);
-        glEnable(GL_SCISSOR_TEST);
     }
     glDisable(GL_SCISSOR_TEST);
     dbg_fill(app_dbg(app), (dbg_rect_t){w / 2 - 1, 0, 2, h}, (vec4){1, 1, 1, 1});
@@ -344,9 +303,9 @@ static void caps_view(app_t *app) {
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(-1.0f, -4.0f);
         }
-        for (int i = 0; i < LAB07_CASTERS; i++) {
+        for (int i = 0; i < VOL_CASTERS; i++) {
             int count;
-            const vec4 *v = lab07_volume(i, part, &count);
+            const vec4 *v = volume_part(i, part, &count);
             vol_buffer_draw(&state.buffer, (int)(v - state.vertices), count);
         }
         glDisable(GL_POLYGON_OFFSET_FILL);
@@ -369,9 +328,9 @@ static bool init(app_t *app) {
     if (!build_scene(app)) return false;
     app_set_scene(app, &state.scene);
     int capacity = 0;
-    for (int i = 0; i < LAB07_CASTERS; i++)
+    for (int i = 0; i < VOL_CASTERS; i++)
+        /* sides for every edge, and each cap may claim every triangle */
         capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count + state.casters[i].mesh.index_count * 2;
-    state.capacity = capacity;
     state.vertices = calloc((size_t)capacity, sizeof(vec4));
     return state.vertices && vol_buffer_create(&state.buffer, 4) &&
            app_shader(app, &state.scene_prog, "world.vert", "volume_scene.frag", NULL) &&
@@ -388,8 +347,8 @@ static void frame(app_t *app) {
         draw_scene(app, VOL_SCENE_NO_SHADOWS);
         app_baseline_end(app);
     }
-    if (view == VIEW_COUNTS_ZPASS) force_method(app, METHOD_ZPASS);
-    if (view == VIEW_COUNTS_ZFAIL) force_method(app, METHOD_ZFAIL);
+    if (view == VIEW_COUNTS_ZPASS) force_method(METHOD_ZPASS);
+    if (view == VIEW_COUNTS_ZFAIL) force_method(METHOD_ZFAIL);
     app_pass_begin(app, "ambient, stencil, lit");
     if (view == VIEW_SPLIT) {
         split_view(app);
@@ -410,8 +369,8 @@ static void frame(app_t *app) {
 
 static void ui(app_t *app) {
     (void)app;
-    for (int i = 0; i < LAB07_CASTERS; i++)
-        ui_text("%-6s %s, %d sides + %d cap vertices", caster_names[i], state.zfail[i] ? "z-fail" : "z-pass",
+    for (int i = 0; i < VOL_CASTERS; i++)
+        ui_text("%-6s %s, %d sides + %d cap vertices", vol_caster_names[i], state.zfail[i] ? "z-fail" : "z-pass",
                 state.sides[i], state.near_caps[i] + state.far_caps[i]);
 }
 
@@ -433,7 +392,7 @@ static void report(app_t *app, FILE *out) {
             ms[m] = app_time_view(app, VIEW_FINAL, 7);
         }
         fprintf(out, "| `%s` |", presets[k].name);
-        for (int i = 0; i < LAB07_CASTERS; i++) fprintf(out, " %s |", state.zfail[i] ? "z-fail" : "z-pass");
+        for (int i = 0; i < VOL_CASTERS; i++) fprintf(out, " %s |", state.zfail[i] ? "z-fail" : "z-pass");
         fprintf(out, " %.1f | %.1f | %.1f |\n", ms[METHOD_ZPASS], ms[METHOD_ZFAIL], ms[METHOD_MIXED]);
     }
     app_set_camera(app, "eye_in_shadow");
@@ -447,7 +406,7 @@ static void report(app_t *app, FILE *out) {
 
 static void cleanup(app_t *app) {
     (void)app;
-    for (int i = 0; i < LAB07_CASTERS; i++) vol_caster_free(&state.casters[i]);
+    for (int i = 0; i < VOL_CASTERS; i++) vol_caster_free(&state.casters[i]);
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.volume_prog);

@@ -5,7 +5,6 @@
 #include "shadelab/app.h"
 #include "student.h"
 
-#define LAB07_CASTERS    4      /* box, torus, knot, bunny */
 #define LAB07_FINITE_FAR 100.0f /* far_plane = finite / depth_clamp */
 
 const vol_caster_t *lab07_caster(int index);
@@ -18,9 +17,5 @@ void lab07_light(const app_t *app, vol_light_t *out);
  * order needs_zfail() receives it. */
 void lab07_near_rectangle(const app_t *app, vec3 out[4]);
 
-/* This frame's method for a caster (true: z-fail), and a caster's volume:
- * part 0 sides, 1 near cap, 2 far cap. */
-bool lab07_uses_zfail(int caster);
-const vec4 *lab07_volume(int caster, int part, int *count);
 
 #endif

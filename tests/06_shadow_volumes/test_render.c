@@ -60,10 +60,8 @@ static bool draws_front(const draw_state_t *s) { return !s->cull || s->cull_mode
 static bool draws_back(const draw_state_t *s) { return !s->cull || s->cull_mode == GL_FRONT; }
 
 Test(passes, stencil_two_pass) {
-    app_t *app = gl_context();
-    gl_neutral_state();
-    gl_recorder_t r = {0};
-    stencil_pass(false, gl_record, &r);
+    gl_recorder_t r;
+    app_t *app = gl_record_pass(&lab_def, stencil_pass, false, &r);
     cr_assert(r.count >= 1, "stencil_pass(false, ...) never called draw_volumes");
     int front = 0, back = 0;
     for (int i = 0; i < r.count; i++) {
@@ -92,10 +90,8 @@ Test(passes, stencil_two_pass) {
 }
 
 Test(passes, stencil_single_pass) {
-    app_t *app = gl_context();
-    gl_neutral_state();
-    gl_recorder_t r = {0};
-    stencil_pass(true, gl_record, &r);
+    gl_recorder_t r;
+    app_t *app = gl_record_pass(&lab_def, stencil_pass, true, &r);
     cr_assert(r.count == 1, "stencil_pass(true, ...) should draw the volumes once, not %d times", r.count);
     const draw_state_t *s = &r.calls[0];
     check_counting_draw(s, 0);
@@ -154,9 +150,7 @@ Test(passes, lit_state) {
 static oracle_light_t light_of(app_t *app) {
     vol_light_t l;
     lab06_light(app, &l);
-    oracle_light_t o = {l.directional};
-    glm_vec3_copy(l.vector, o.dir_or_pos);
-    return o;
+    return oracle_light(l.directional, l.vector);
 }
 
 /* Counts of 0, 1, 2, 3+ and wrapped, as the report images show them. */

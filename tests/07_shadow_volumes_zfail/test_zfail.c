@@ -266,10 +266,8 @@ static void check_zfail_draw(const draw_state_t *s, int i) {
 }
 
 Test(passes, zfail_two_pass) {
-    app_t *app = test_open(&lab_def, 64, 64, NULL, NULL);
-    gl_neutral_state();
-    gl_recorder_t r = {0};
-    zfail_stencil(false, gl_record, &r);
+    gl_recorder_t r;
+    app_t *app = gl_record_pass(&lab_def, zfail_stencil, false, &r);
     cr_assert(r.count == 2, "two-pass: draw the volumes twice (got %d)", r.count);
     int back = 0, front = 0;
     for (int i = 0; i < r.count; i++) {
@@ -295,10 +293,8 @@ Test(passes, zfail_two_pass) {
 }
 
 Test(passes, zfail_single_pass) {
-    app_t *app = test_open(&lab_def, 64, 64, NULL, NULL);
-    gl_neutral_state();
-    gl_recorder_t r = {0};
-    zfail_stencil(true, gl_record, &r);
+    gl_recorder_t r;
+    app_t *app = gl_record_pass(&lab_def, zfail_stencil, true, &r);
     cr_assert(r.count == 1, "single pass: one draw (got %d)", r.count);
     check_zfail_draw(&r.calls[0], 0);
     cr_expect(!r.calls[0].cull, "single pass: no culling");
@@ -312,9 +308,7 @@ Test(passes, zfail_single_pass) {
 static oracle_light_t light_of(app_t *app) {
     vol_light_t l;
     lab07_light(app, &l);
-    oracle_light_t o = {l.directional};
-    glm_vec3_copy(l.vector, o.dir_or_pos);
-    return o;
+    return oracle_light(l.directional, l.vector);
 }
 
 static double mask_agreement(const char *preset, const char *method, const char *name, double required) {
@@ -331,7 +325,8 @@ static int near_points_in_shadow(app_t *app, int *eye_count, int only) {
     vec3 q[4];
     lab07_near_rectangle(app, q);
     oracle_light_t l = light_of(app);
-    *eye_count = oracle_volume_count_at(app, l, app_camera(app)->eye, only);
+    oracle_counter_t *counter = oracle_counter_create(app, only);
+    *eye_count = oracle_counter_at(counter, l, app_camera(app)->eye);
     int inside = 0;
     for (int j = 0; j <= 8; j++)
         for (int i = 0; i <= 8; i++) {
@@ -339,8 +334,9 @@ static int near_points_in_shadow(app_t *app, int *eye_count, int only) {
             glm_vec3_lerp(q[0], q[1], (float)i / 8, a);
             glm_vec3_lerp(q[3], q[2], (float)i / 8, b);
             glm_vec3_lerp(a, b, (float)j / 8, p);
-            inside += oracle_volume_count_at(app, l, p, only) > 0;
+            inside += oracle_counter_at(counter, l, p) > 0;
         }
+    oracle_counter_destroy(counter);
     return inside;
 }
 
@@ -424,7 +420,7 @@ Test(mixed, picks_the_method_per_caster) {
         lab07_near_rectangle(app, near);
         vol_light_t l;
         lab07_light(app, &l);
-        for (int c = 0; c < LAB07_CASTERS; c++) {
+        for (int c = 0; c < VOL_CASTERS; c++) {
             int eye, inside = near_points_in_shadow(app, &eye, c);
             mesh_bounds_t b = lab07_caster_bounds(c);
             bool answer = needs_zfail(&b, &l, app_camera(app)->eye, (const vec3 *)near);

@@ -139,28 +139,39 @@ bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int
     return ok;
 }
 
-int oracle_volume_count_at(const app_t *app, oracle_light_t light, const vec3 p, int only) {
+struct oracle_counter_t {
+    mesh_cpu_t casters;
+    rt_scene_t *rt;
+};
+
+oracle_counter_t *oracle_counter_create(const app_t *app, int only) {
+    oracle_counter_t *c = calloc(1, sizeof *c);
     const scene_t *scene = app_scene(app);
-    mesh_cpu_t casters = {0};
-    int k = 0;
-    for (int i = 0; i < scene->count; i++) {
+    for (int i = 0, k = 0; c && i < scene->count; i++) {
         const scene_object_t *o = &scene->objects[i];
         if (!o->caster || o->hidden) continue;
         if (only < 0 || k == only) {
             mesh_cpu_t m = {0};
             mesh_append(&m, &o->mesh);
             mesh_transform(&m, o->model);
-            mesh_append(&casters, &m);
+            mesh_append(&c->casters, &m);
             mesh_free(&m);
         }
         k++;
     }
-    int count = 0;
-    rt_scene_t *rt = casters.index_count ? rt_create(&casters) : NULL;
-    if (rt) count = count_entries(rt, &casters, p, light);
-    rt_destroy(rt);
-    mesh_free(&casters);
-    return count;
+    if (c && c->casters.index_count) c->rt = rt_create(&c->casters);
+    return c;
+}
+
+int oracle_counter_at(oracle_counter_t *c, oracle_light_t light, const vec3 p) {
+    return c && c->rt ? count_entries(c->rt, &c->casters, p, light) : 0;
+}
+
+void oracle_counter_destroy(oracle_counter_t *c) {
+    if (!c) return;
+    rt_destroy(c->rt);
+    mesh_free(&c->casters);
+    free(c);
 }
 
 void oracle_edge_band(const img_t *truth, int r, img_t *band) {

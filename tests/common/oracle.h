@@ -25,6 +25,11 @@ typedef struct oracle_light_t {
     vec3 dir_or_pos; /* towards the light (directional) or its position */
 } oracle_light_t;
 
+static inline oracle_light_t oracle_light(bool directional, const vec3 dir_or_pos) {
+    oracle_light_t l = {directional, {dir_or_pos[0], dir_or_pos[1], dir_or_pos[2]}};
+    return l;
+}
+
 /* Ray-cast shadow mask over the depth buffer of the last frame: 1 = lit,
  * 0 = shadowed, -1 = background (depth 1): rt_shadow_mask() over the
  * scene's visible triangles. */
@@ -46,9 +51,13 @@ bool oracle_facing_mask(const app_t *app, const img_t *depth, oracle_light_t lig
  * assumes 0). */
 bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int height, img_t *out, int *eye_count);
 
-/* The same count at one point p (only the caster objects with index
- * `only` >= 0 of the scene's casters, in scene order, or all with -1). */
-int oracle_volume_count_at(const app_t *app, oracle_light_t light, const vec3 p, int only);
+/* The same count at single points: a counter over the scene's visible
+ * casters (only the one with index `only` among them, in scene order, or
+ * all with -1), built once and asked many times. */
+typedef struct oracle_counter_t oracle_counter_t;
+oracle_counter_t *oracle_counter_create(const app_t *app, int only);
+int oracle_counter_at(oracle_counter_t *counter, oracle_light_t light, const vec3 p);
+void oracle_counter_destroy(oracle_counter_t *counter);
 
 /* 1 where a pixel lies within `radius` pixels of a change in `truth` (a
  * true shadow edge or a silhouette against the background), else 0. */

@@ -143,6 +143,8 @@ bool app_is_window(const app_t *app);
 bool app_show_extras(const app_t *app);
 void app_size(const app_t *app, int *width, int *height);
 double app_time(const app_t *app);
+/* A monotonic clock in seconds, for CPU timings a lab shows itself. */
+double app_clock_seconds(void);
 /* Optional files from --model / --env (NULL when not given). */
 const char *app_model_path(const app_t *app);
 const char *app_env_path(const app_t *app);

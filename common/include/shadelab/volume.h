@@ -100,6 +100,22 @@ bool vol_caster_init(vol_caster_t *caster, const char *name, const mesh_cpu_t *d
                      vol_adjacency_fn build);
 void vol_caster_free(vol_caster_t *caster);
 
+/* The casters of the shadow-volume labs, in this order: a unit box, a torus
+ * (ring 0.62, tube 0.2), a (2, 3) torus knot and a model (the bunny). */
+#define VOL_CASTERS 4
+extern const char *const vol_caster_names[VOL_CASTERS];
+
+typedef struct vol_placement_t {
+    vec3 position;
+    float yaw, tilt; /* degrees about y, then about x */
+} vol_placement_t;
+
+/* Makes the casters, places them, adds each to the scene as a caster and
+ * prepares it with `build` (refusing open meshes, see vol_caster_init).
+ * Takes ownership of `model`. */
+bool vol_add_casters(scene_t *scene, vol_caster_t casters[VOL_CASTERS], const vol_placement_t place[VOL_CASTERS],
+                     mesh_cpu_t *model, vol_adjacency_fn build);
+
 /* The frame's volume vertices on the GPU: `components` 3 (w = 1) or 4
  * (homogeneous, w = 0 at infinity) floats per vertex at attribute 0, as
  * common/shaders/volume.vert reads them. */
@@ -112,10 +128,19 @@ void vol_buffer_upload(vol_buffer_t *buffer, const float *vertices, int count);
 void vol_buffer_draw(const vol_buffer_t *buffer, int first, int count);
 void vol_buffer_destroy(vol_buffer_t *buffer);
 
+/* A count returned by student code, checked against the room it had: out
+ * of 0..max it is reported (once per run) and 0 is used instead. */
+int vol_checked_count(int n, int max, const char *what);
+
 /* The GL state the labs return to between passes (student code may leave
  * any): depth test GL_LESS with writes, colour writes, no stencil test,
  * blending or culling. */
 void vol_default_state(void);
+
+/* Draws the scene with volume_scene.frag in pass `mode` (VOL_SCENE_*): the
+ * camera's matrix, the light's uniforms for lighting.glsl, every visible object. */
+void vol_draw_scene(const scene_t *scene, const shd_t *shd, int mode, const mat4 view_proj, const vol_light_t *light,
+                    const vec3 eye);
 
 /* The light of the parameters light_type (point / directional),
  * light_position, azimuth, elevation and animate at time t (seconds). */
