@@ -500,8 +500,9 @@ bool app_read_stencil(app_t *app, img_t *out) {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, w, h, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, tmp);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) out->data[(size_t)y * (size_t)w + (size_t)x] = tmp[(size_t)(h - 1 - y) * (size_t)w + (size_t)x];
+    for (int y = 0; y < h; y++) /* GL's rows run bottom-up */
+        for (int x = 0; x < w; x++)
+            out->data[(size_t)y * (size_t)w + (size_t)x] = tmp[(size_t)(h - 1 - y) * (size_t)w + (size_t)x];
     free(tmp);
     return gl_check("reading the stencil buffer");
 }

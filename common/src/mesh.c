@@ -336,8 +336,9 @@ bool mesh_weld(mesh_cpu_t *m, float tolerance) {
     for (int i = 0; i < n; i++) keys[i] = (weld_key_t){m->positions[i][0], i};
     qsort(keys, (size_t)n, sizeof *keys, by_x);
     for (int i = 0; i < n; i++) remap[i] = -1;
-    /* The representative of a cluster is its lowest original index, so the
-     * result does not depend on the sort's tie order. */
+    /* A vertex not yet merged starts a cluster and takes in the unmerged
+     * vertices within tolerance of it (ties in x sort by index, so the
+     * result is deterministic). */
     for (int s = 0; s < n; s++) {
         int i = keys[s].index;
         if (remap[i] >= 0) continue;

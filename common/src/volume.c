@@ -72,11 +72,14 @@ bool vol_add_casters(scene_t *scene, vol_caster_t casters[VOL_CASTERS], const vo
         mesh_cpu_t m = {0};
         if (i == 0) ok = ok && mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
         if (i == 1)
-            ok = ok && mesh_torus(&m, &(mesh_torus_desc_t){.ring_radius = 0.62f, .tube_radius = 0.2f,
-                                                           .ring_segments = 48, .tube_segments = 20});
+            ok = ok &&
+                 mesh_torus(&m,
+                            &(mesh_torus_desc_t){
+                                .ring_radius = 0.62f, .tube_radius = 0.2f, .ring_segments = 48, .tube_segments = 20});
         if (i == 2)
-            ok = ok && mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
-                                                                      .segments = 200, .tube_segments = 14});
+            ok = ok &&
+                 mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){
+                                         .radius = 0.75f, .tube_radius = 0.14f, .segments = 200, .tube_segments = 14});
         if (i == 3) m = owned;
         if (!ok) {
             mesh_free(&m);

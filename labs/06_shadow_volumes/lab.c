@@ -54,7 +54,8 @@ static const dbg_view_def_t views[] = {
     {"silhouette", "the silhouette edges for the light, drawn over the scene"},
     {"volumes", "the volumes' sides, translucent: front faces (+1) orange, back faces (-1) blue"},
     {"probe", "the faces the eye ray through the picked pixel crosses before the surface, with +1/-1"},
-    {"shadow_mask", "white = lit (ambient 0.25 + light 0.75), grey = in a volume (ambient only): what the grader checks"},
+    {"shadow_mask",
+     "white = lit (ambient 0.25 + light 0.75), grey = in a volume (ambient only): what the grader checks"},
 };
 
 /* Every preset keeps the eye outside all volumes: z-pass needs it (lab 07). */
@@ -62,8 +63,7 @@ static const cam_preset_t presets[] = {
     {"overview", "the casters and their shadows", {0.0f, 0.3f, -0.4f}, 20.0f, 36.0f, 6.6f, 50.0f},
     {"low", "low over the ground, across the shadows", {0.2f, 0.5f, -0.6f}, -35.0f, 16.0f, 7.5f, 55.0f},
     {"top", "straight down: overlapping shadows", {0.0f, 0.0f, -0.5f}, 0.0f, 80.0f, 8.0f, 55.0f},
-    {"torus", "close to the torus: the light goes through it twice", {-0.8f, 0.8f, -1.0f}, 160.0f, 28.0f, 4.5f,
-     50.0f},
+    {"torus", "close to the torus: the light goes through it twice", {-0.8f, 0.8f, -1.0f}, 160.0f, 28.0f, 4.5f, 50.0f},
 };
 
 enum { VIEW_FINAL, VIEW_COUNTS, VIEW_SILHOUETTE, VIEW_VOLUMES, VIEW_PROBE, VIEW_MASK };
@@ -83,8 +83,8 @@ static struct {
     mesh_gpu_t bulb;
     vol_light_t light;
     double ms_silhouette, ms_extrusion; /* CPU time of this frame's steps */
-    vol_caster_t bench_knot;          /* built on the first --bench frame */
-    vec3 *bench_vertices;             /* its volume */
+    vol_caster_t bench_knot;            /* built on the first --bench frame */
+    vec3 *bench_vertices;               /* its volume */
     bool bench_knot_tried;
 } state;
 
@@ -105,10 +105,10 @@ static bool load_model(app_t *app, mesh_cpu_t *m) {
 
 /* Any --model stands where the bunny stands. */
 static const vol_placement_t placements[VOL_CASTERS] = {
-    {{-1.7f, 0.5f, 0.5f}, 25.0f, 0.0f},  /* box */
+    {{-1.7f, 0.5f, 0.5f}, 25.0f, 0.0f},    /* box */
     {{-0.6f, 0.86f, -1.5f}, 15.0f, 90.0f}, /* torus, upright */
-    {{1.7f, 1.25f, -0.2f}, 0.0f, 70.0f}, /* knot */
-    {{0.3f, 0.0f, 1.1f}, -30.0f, 0.0f},  /* bunny */
+    {{1.7f, 1.25f, -0.2f}, 0.0f, 70.0f},   /* knot */
+    {{0.3f, 0.0f, 1.1f}, -30.0f, 0.0f},    /* bunny */
 };
 
 static bool build_scene(app_t *app) {
@@ -133,14 +133,14 @@ static double now_ms(void) { return 1e3 * app_clock_seconds(); }
 
 static void find_silhouettes(vol_caster_t *c) {
     c->silhouette_count = vol_checked_count(find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette),
-                                        c->adj.edge_count, "find_silhouette()");
+                                            c->adj.edge_count, "find_silhouette()");
 }
 
 static int extrude(vol_caster_t *c, vec3 *out, float distance) {
     int max = VOL_VERTICES_PER_EDGE * c->silhouette_count;
-    c->vertex_count = vol_checked_count(
-        extrude_silhouette(&c->mesh, c->silhouette, c->silhouette_count, &state.light, distance, out), max,
-        "extrude_silhouette()");
+    c->vertex_count =
+        vol_checked_count(extrude_silhouette(&c->mesh, c->silhouette, c->silhouette_count, &state.light, distance, out),
+                          max, "extrude_silhouette()");
     return c->vertex_count;
 }
 
@@ -178,9 +178,10 @@ static vol_caster_t *bench_knot(void) {
         mesh_cpu_t m;
         mat4 id;
         glm_mat4_identity(id);
-        bool ok = mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f, .tube_radius = 0.14f,
-                                                                 .segments = BENCH_KNOT_SEGMENTS,
-                                                                 .tube_segments = BENCH_KNOT_TUBE}) &&
+        bool ok = mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.radius = 0.75f,
+                                                                .tube_radius = 0.14f,
+                                                                .segments = BENCH_KNOT_SEGMENTS,
+                                                                .tube_segments = BENCH_KNOT_TUBE}) &&
                   vol_caster_init(&state.bench_knot, "bench knot", &m, id, build_adjacency);
         mesh_free(&m);
         if (ok)

@@ -23,8 +23,7 @@ bool faces_light(const mesh_cpu_t *mesh, int triangle, const vol_light_t *light)
     return true;
 }
 
-int find_silhouette(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light,
-                    vol_segment_t *out) {
+int find_silhouette(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light, vol_segment_t *out) {
     (void)mesh, (void)adj, (void)light, (void)out;
     /* TODO(lab): the edges between a triangle that faces the light and one that does not. */
     return 0;
@@ -37,15 +36,11 @@ int extrude_silhouette(const mesh_cpu_t *mesh, const vol_segment_t *edges, int c
     return 0;
 }
 
-void ambient_pass_state(void) {
-    /* TODO(lab): the state of the ambient pass. */
-}
+void ambient_pass_state(void) { /* TODO(lab): the state of the ambient pass. */ }
 
 void stencil_pass(bool single_pass, vol_draw_fn draw_volumes, void *user) {
     (void)single_pass, (void)draw_volumes, (void)user;
     /* TODO(lab): colour and depth writes off, stencil +1 / -1, then draw_volumes(user). */
 }
 
-void lit_pass_state(void) {
-    /* TODO(lab): where the stencil is 0, at equal depth, added to the ambient image. */
-}
+void lit_pass_state(void) { /* TODO(lab): where the stencil is 0, at equal depth, added to the ambient image. */ }

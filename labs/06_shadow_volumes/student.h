@@ -28,8 +28,7 @@ bool faces_light(const mesh_cpu_t *mesh, int triangle, const vol_light_t *light)
 /* (2b) The silhouette for this light: the edges whose two triangles disagree
  * about facing it, each written as the triangle that faces the light runs
  * through it. `out` has room for adj->edge_count segments. Returns how many. */
-int find_silhouette(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light,
-                    vol_segment_t *out);
+int find_silhouette(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light, vol_segment_t *out);
 
 /* (3) The sides of the shadow volume: each silhouette edge a -> b becomes a
  * quad of two triangles (VOL_VERTICES_PER_EDGE vertices per edge, written to

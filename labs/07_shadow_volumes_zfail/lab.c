@@ -57,14 +57,28 @@ static const dbg_view_def_t views[] = {
 
 /* Camera presets for the slide's cases (with the default light). */
 static const cam_preset_t presets[] = {
-    {"overview", "the casters, their long shadows and the far wall", {0.5f, 0.6f, -3.0f}, 20.0f, 22.0f, 11.0f,
-     55.0f},
-    {"eye_in_shadow", "the eye inside a shadow volume, looking back past the casters towards the light", {-0.6f, 0.7f, -3.0f},
-     170.0f, 2.0f, 3.2f, 70.0f},
-    {"near_plane", "the eye just outside the box's volume, looking into it: the near plane lies inside",
-     {-2.6f, 0.45f, -3.5f}, 50.0f, 3.0f, 0.9f, 70.0f},
-    {"far_receiver", "the far wall 60 units away, with the knot's shadow on it", {16.0f, 2.0f, -60.0f}, 18.0f,
-     4.0f, 62.0f, 30.0f},
+    {"overview", "the casters, their long shadows and the far wall", {0.5f, 0.6f, -3.0f}, 20.0f, 22.0f, 11.0f, 55.0f},
+    {"eye_in_shadow",
+     "the eye inside a shadow volume, looking back past the casters towards the light",
+     {-0.6f, 0.7f, -3.0f},
+     170.0f,
+     2.0f,
+     3.2f,
+     70.0f},
+    {"near_plane",
+     "the eye just outside the box's volume, looking into it: the near plane lies inside",
+     {-2.6f, 0.45f, -3.5f},
+     50.0f,
+     3.0f,
+     0.9f,
+     70.0f},
+    {"far_receiver",
+     "the far wall 60 units away, with the knot's shadow on it",
+     {16.0f, 2.0f, -60.0f},
+     18.0f,
+     4.0f,
+     62.0f,
+     30.0f},
 };
 
 enum { VIEW_FINAL, VIEW_SPLIT, VIEW_COUNTS_ZPASS, VIEW_COUNTS_ZFAIL, VIEW_CAPS, VIEW_MASK };
@@ -86,10 +100,10 @@ static struct {
 /* ---- scene ----------------------------------------------------------------------- */
 
 static const vol_placement_t placements[VOL_CASTERS] = {
-    {{-1.6f, 0.5f, 0.4f}, 25.0f, 0.0f},   /* box */
+    {{-1.6f, 0.5f, 0.4f}, 25.0f, 0.0f},    /* box */
     {{-0.3f, 0.82f, -1.6f}, 10.0f, 90.0f}, /* torus, upright */
-    {{1.6f, 1.3f, -0.4f}, 0.0f, 70.0f},   /* knot */
-    {{0.4f, 0.0f, 1.2f}, -30.0f, 0.0f},   /* bunny */
+    {{1.6f, 1.3f, -0.4f}, 0.0f, 70.0f},    /* knot */
+    {{0.4f, 0.0f, 1.2f}, -30.0f, 0.0f},    /* bunny */
 };
 
 static bool build_scene(app_t *app) {
@@ -167,19 +181,20 @@ static void update_volumes(app_t *app) {
         }
         c->silhouette_count = vol_find_silhouette(&c->mesh, &c->adj, &state.light, c->silhouette);
         c->first_vertex = n;
-        state.sides[i] = vol_checked_count(extrude_to_infinity(&c->mesh, c->silhouette, c->silhouette_count, &state.light,
-                                                     state.vertices + n),
-                                 VOL_VERTICES_PER_EDGE * c->silhouette_count, "extrude_to_infinity()");
+        state.sides[i] = vol_checked_count(
+            extrude_to_infinity(&c->mesh, c->silhouette, c->silhouette_count, &state.light, state.vertices + n),
+            VOL_VERTICES_PER_EDGE * c->silhouette_count, "extrude_to_infinity()");
         n += state.sides[i];
-        state.near_caps[i] = vol_checked_count(near_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "near_cap()");
+        state.near_caps[i] =
+            vol_checked_count(near_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "near_cap()");
         n += state.near_caps[i];
-        state.far_caps[i] = vol_checked_count(far_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "far_cap()");
+        state.far_caps[i] =
+            vol_checked_count(far_cap(&c->mesh, &state.light, state.vertices + n), 3 * tris, "far_cap()");
         n += state.far_caps[i];
         c->vertex_count = n - c->first_vertex;
         mesh_bounds_t bounds = mesh_bounds(&c->mesh);
         state.zfail[i] = method == METHOD_ZFAIL ||
-                         (method == METHOD_MIXED &&
-                          needs_zfail(&bounds, &state.light, app_camera(app)->eye, near));
+                         (method == METHOD_MIXED && needs_zfail(&bounds, &state.light, app_camera(app)->eye, near));
     }
     state.vertex_count = n;
     app_pass_end(app);
@@ -264,8 +279,8 @@ static void method_list(app_t *app) {
     char line[96];
     for (int i = 0; i < VOL_CASTERS; i++) {
         snprintf(line, sizeof line, "%-6s %s", vol_caster_names[i], state.zfail[i] ? "z-fail" : "z-pass");
-        dbg_text(app_dbg(app), 16, 16 + 18 * i, 1.5f, state.zfail[i] ? (vec3){1.0f, 0.7f, 0.4f} : (vec3){0.7f, 0.9f, 1.0f},
-                 line);
+        dbg_text(app_dbg(app), 16, 16 + 18 * i, 1.5f,
+                 state.zfail[i] ? (vec3){1.0f, 0.7f, 0.4f} : (vec3){0.7f, 0.9f, 1.0f}, line);
     }
 }
 
@@ -293,7 +308,8 @@ static void caps_view(app_t *app) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     const shd_t *s = &state.volume_prog;
-    static const float colors[3][4] = {{1.0f, 0.5f, 0.1f, 0.25f}, {0.2f, 0.95f, 0.35f, 0.55f}, {0.9f, 0.2f, 0.8f, 0.6f}};
+    static const float colors[3][4] = {
+        {1.0f, 0.5f, 0.1f, 0.25f}, {0.2f, 0.95f, 0.35f, 0.55f}, {0.9f, 0.2f, 0.8f, 0.6f}};
     shd_use(s);
     shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
     for (int part = 0; part < 3; part++) {
@@ -328,8 +344,7 @@ static bool init(app_t *app) {
     if (!build_scene(app)) return false;
     app_set_scene(app, &state.scene);
     int capacity = 0;
-    for (int i = 0; i < VOL_CASTERS; i++)
-        /* sides for every edge, and each cap may claim every triangle */
+    for (int i = 0; i < VOL_CASTERS; i++) /* sides for every edge, and each cap may claim every triangle */
         capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count + state.casters[i].mesh.index_count * 2;
     state.vertices = calloc((size_t)capacity, sizeof(vec4));
     return state.vertices && vol_buffer_create(&state.buffer, 4) &&
@@ -381,7 +396,8 @@ static void report(app_t *app, FILE *out) {
     par_set_t *p = app_params(app);
     int w, h;
     app_size(app, &w, &h);
-    fprintf(out, "| preset | box | torus | knot | bunny | ms z-pass | ms z-fail | ms mixed (%dx%d, llvmpipe) |\n", w, h);
+    fprintf(out, "| preset | box | torus | knot | bunny | ms z-pass | ms z-fail | ms mixed (%dx%d, llvmpipe) |\n", w,
+            h);
     fprintf(out, "|---|---|---|---|---|---:|---:|---:|\n");
     for (int k = 0; k < LAB_COUNT(presets); k++) {
         app_set_camera(app, presets[k].name);
@@ -415,7 +431,8 @@ static void cleanup(app_t *app) {
 }
 
 LAB_MAIN(.name = "07_shadow_volumes_zfail", .title = "Lab 07 - Shadow volumes, z-fail",
-         .summary = "Robust stencil shadows: capped volumes to infinity counted behind the surface (Carmack's reverse).",
+         .summary =
+             "Robust stencil shadows: capped volumes to infinity counted behind the surface (Carmack's reverse).",
          .params = params, .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views),
          .presets = presets, .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup,
          .ui = ui, .report = report);

@@ -11,8 +11,7 @@ bool faces_light(const mesh_cpu_t *mesh, int triangle, const vol_light_t *light)
     return vol_faces_light(mesh, triangle, light);
 }
 
-int find_silhouette(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light,
-                    vol_segment_t *out) {
+int find_silhouette(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light, vol_segment_t *out) {
     return vol_find_silhouette(mesh, adj, light, out);
 }
 

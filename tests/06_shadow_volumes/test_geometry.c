@@ -23,8 +23,11 @@ static void make_mesh(int which, mesh_cpu_t *m) {
     switch (which) {
     case MESH_BOX: cr_assert(mesh_box(m, &(mesh_box_desc_t){.size = {1.0f, 0.6f, 1.4f}})); break;
     case MESH_TORUS: cr_assert(mesh_torus(m, &(mesh_torus_desc_t){.ring_segments = 32, .tube_segments = 12})); break;
-    case MESH_KNOT: cr_assert(mesh_torus_knot(m, &(mesh_torus_knot_desc_t){.segments = 120, .tube_segments = 10})); break;
-    default: cr_assert(mesh_load_gltf(m, SHADELAB_ROOT_DIR "/assets/bunny.gltf"), "assets/bunny.gltf: %s", log_last_error());
+    case MESH_KNOT:
+        cr_assert(mesh_torus_knot(m, &(mesh_torus_knot_desc_t){.segments = 120, .tube_segments = 10}));
+        break;
+    default:
+        cr_assert(mesh_load_gltf(m, SHADELAB_ROOT_DIR "/assets/bunny.gltf"), "assets/bunny.gltf: %s", log_last_error());
     }
     /* Off the axes, so no triangle is edge-on to the lights below by accident. */
     mat4 t;
@@ -98,11 +101,11 @@ static void check_adjacency(int which) {
     vol_adjacency_t adj;
     cr_assert(vol_adjacency_alloc(&adj, &m));
     char why[512] = "";
-    cr_assert(build_adjacency(&m, &adj, why, (int)sizeof why), "%s is closed, but build_adjacency refused it: %s",
-              name, why);
+    cr_assert(build_adjacency(&m, &adj, why, (int)sizeof why), "%s is closed, but build_adjacency refused it: %s", name,
+              why);
     int tris = m.index_count / 3;
-    cr_assert_eq(adj.edge_count, 3 * tris / 2, "%s: %d triangles, so %d edges (each shared by two); got %d", name,
-                 tris, 3 * tris / 2, adj.edge_count);
+    cr_assert_eq(adj.edge_count, 3 * tris / 2, "%s: %d triangles, so %d edges (each shared by two); got %d", name, tris,
+                 3 * tris / 2, adj.edge_count);
     /* Each edge once, with the two triangles that share it, tri[0] running v[0] -> v[1]. */
     ref_half_t *seen = malloc(sizeof *seen * (size_t)adj.edge_count);
     for (int e = 0; e < adj.edge_count; e++) {
@@ -111,14 +114,13 @@ static void check_adjacency(int which) {
         cr_assert(a != b && a < (uint32_t)m.vertex_count && b < (uint32_t)m.vertex_count,
                   "%s: edge %d has vertices %u, %u", name, e, a, b);
         cr_assert(edge->tri[0] < (uint32_t)tris && edge->tri[1] < (uint32_t)tris && edge->tri[0] != edge->tri[1],
-                  "%s: edge %d names triangles %u and %u (the mesh has %d)", name, e, edge->tri[0], edge->tri[1],
-                  tris);
+                  "%s: edge %d names triangles %u and %u (the mesh has %d)", name, e, edge->tri[0], edge->tri[1], tris);
         cr_assert(tri_runs(&m, (int)edge->tri[0], a, b),
-                  "%s: edge %d (%u -> %u): triangle tri[0] = %u does not run through it from v[0] to v[1]", name, e,
-                  a, b, edge->tri[0]);
+                  "%s: edge %d (%u -> %u): triangle tri[0] = %u does not run through it from v[0] to v[1]", name, e, a,
+                  b, edge->tri[0]);
         cr_assert(tri_runs(&m, (int)edge->tri[1], b, a),
-                  "%s: edge %d (%u -> %u): triangle tri[1] = %u is not the other triangle of the edge", name, e, a,
-                  b, edge->tri[1]);
+                  "%s: edge %d (%u -> %u): triangle tri[1] = %u is not the other triangle of the edge", name, e, a, b,
+                  edge->tri[1]);
         seen[e] = (ref_half_t){a < b ? a : b, a < b ? b : a, e};
     }
     qsort(seen, (size_t)adj.edge_count, sizeof *seen, cmp_half);
@@ -182,12 +184,15 @@ static void expect_refused(mesh_cpu_t *m, const char *what, long total, long ope
     cr_assert(vol_adjacency_alloc(&adj, m));
     char why[512] = "";
     bool ok = build_adjacency(m, &adj, why, (int)sizeof why);
-    cr_expect(!ok, "%s is not closed (%ld edges with one triangle, %ld with more than two): build_adjacency must "
-                   "return false", what, open, crowded);
+    cr_expect(!ok,
+              "%s is not closed (%ld edges with one triangle, %ld with more than two): build_adjacency must "
+              "return false",
+              what, open, crowded);
     cr_expect(why[0] != '\0', "%s: refused without a message in `why`", what);
     cr_expect(names_count(why, total, open, crowded),
               "%s: the message should say how many edges are bad (%ld: %ld open, %ld shared by more than two); it "
-              "says \"%s\"", what, total, open, crowded, why);
+              "says \"%s\"",
+              what, total, open, crowded, why);
     vol_adjacency_free(&adj);
 }
 
@@ -229,7 +234,10 @@ Test(refusal, open_and_non_manifold_meshes) {
 
 /* The lab itself refuses a --model that is not closed, naming the caster. */
 Test(refusal, lab_refuses_open_model) {
-    app_opts_t o = {.backend = CTX_HEADLESS, .width = 64, .height = 64, .quiet = true,
+    app_opts_t o = {.backend = CTX_HEADLESS,
+                    .width = 64,
+                    .height = 64,
+                    .quiet = true,
                     .model = SHADELAB_ROOT_DIR "/tests/06_shadow_volumes/data/open_box.gltf"};
     app_t *app = app_open(&lab_def, &o);
     cr_assert(app == NULL, "the lab started with an open mesh (a box without its top) as a caster");
@@ -277,7 +285,7 @@ Test(silhouette, faces_light) {
 
 #define LIGHT_CASES 5
 static const vol_light_t lights[LIGHT_CASES] = {
-    {false, {2.3f, 3.1f, 1.7f}}, {false, {-1.9f, 0.4f, -2.6f}}, {false, {0.2f, -3.0f, 0.9f}},
+    {false, {2.3f, 3.1f, 1.7f}},   {false, {-1.9f, 0.4f, -2.6f}},  {false, {0.2f, -3.0f, 0.9f}},
     {true, {0.36f, 0.80f, 0.48f}}, {true, {-0.62f, 0.20f, 0.76f}},
 };
 

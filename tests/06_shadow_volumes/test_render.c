@@ -80,12 +80,15 @@ Test(passes, stencil_two_pass) {
         }
     }
     if (r.count >= 1 && r.calls[0].cull && r.calls[0].cull_mode == GL_FRONT)
-        cr_expect(r.calls[0].back_pass == GL_DECR_WRAP,
-                  "two-pass: back faces first with %s: a saturating decrement stops at 0, so a pixel's -1 before its +1 "
-                  "is lost; draw the front faces first (or wrap)", gl_op_name(r.calls[0].back_pass));
+        cr_expect(
+            r.calls[0].back_pass == GL_DECR_WRAP,
+            "two-pass: back faces first with %s: a saturating decrement stops at 0, so a pixel's -1 before its +1 "
+            "is lost; draw the front faces first (or wrap)",
+            gl_op_name(r.calls[0].back_pass));
     cr_expect(r.count == 2 && front == 1 && back == 1,
               "two-pass: two draws, front faces in one and back faces in the other (got %d draws: %d with front, %d "
-              "with back faces)", r.count, front, back);
+              "with back faces)",
+              r.count, front, back);
     app_close(app);
 }
 
@@ -100,7 +103,8 @@ Test(passes, stencil_single_pass) {
               gl_op_name(s->front_pass));
     cr_expect(s->back_pass == GL_DECR_WRAP,
               "single pass: back faces GL_DECR_WRAP, got %s — the order of +1 and -1 at a pixel is arbitrary, so "
-              "the count may go below 0 on the way: saturating would lose it", gl_op_name(s->back_pass));
+              "the count may go below 0 on the way: saturating would lose it",
+              gl_op_name(s->back_pass));
     app_close(app);
 }
 
@@ -126,12 +130,14 @@ Test(passes, lit_state) {
     cr_expect(gl_colour_writes(), "the lit pass writes colour");
     cr_expect(glIsEnabled(GL_STENCIL_TEST), "the lit pass is limited by the stencil test");
     /* Whatever the function, it must pass exactly where the count is 0. */
-    GLint func = gl_get_int(GL_STENCIL_FUNC), ref = gl_get_int(GL_STENCIL_REF), mask = gl_get_int(GL_STENCIL_VALUE_MASK) & 0xff;
+    GLint func = gl_get_int(GL_STENCIL_FUNC), ref = gl_get_int(GL_STENCIL_REF),
+          mask = gl_get_int(GL_STENCIL_VALUE_MASK) & 0xff;
     static const int counts[] = {0, 1, 2, 3, 7, 128, 255};
     for (int i = 0; i < (int)(sizeof counts / sizeof counts[0]); i++)
         cr_expect(stencil_passes(func, ref, mask, counts[i]) == (counts[i] == 0),
                   "the lit pass must draw only where the count is 0 (glStencilFunc(GL_EQUAL, 0, 0xff)); with this "
-                  "stencil function a count of %d %s", counts[i], counts[i] ? "is lit too" : "is not lit");
+                  "stencil function a count of %d %s",
+                  counts[i], counts[i] ? "is lit too" : "is not lit");
     cr_expect(glIsEnabled(GL_DEPTH_TEST), "the lit pass shades the visible surfaces only: depth test on");
     GLint f = gl_get_int(GL_DEPTH_FUNC);
     cr_expect(f == GL_EQUAL || f == GL_LEQUAL, "the surfaces the ambient pass left: GL_EQUAL (or GL_LEQUAL)");
@@ -155,8 +161,11 @@ static oracle_light_t light_of(app_t *app) {
 
 /* Counts of 0, 1, 2, 3+ and wrapped, as the report images show them. */
 static void count_image(const img_t *counts, img_t *out) {
-    static const float colors[5][3] = {
-        {0.25f, 0.45f, 0.85f}, {0.98f, 0.80f, 0.20f}, {0.96f, 0.45f, 0.12f}, {0.82f, 0.08f, 0.32f}, {0.7f, 0.25f, 0.95f}};
+    static const float colors[5][3] = {{0.25f, 0.45f, 0.85f},
+                                       {0.98f, 0.80f, 0.20f},
+                                       {0.96f, 0.45f, 0.12f},
+                                       {0.82f, 0.08f, 0.32f},
+                                       {0.7f, 0.25f, 0.95f}};
     img_alloc(out, counts->width, counts->height, 3);
     for (int i = 0; i < counts->width * counts->height; i++) {
         float v = counts->data[i];
@@ -207,8 +216,8 @@ static int check_counts(const char *name, const char *preset, const char *const 
     cr_expect(frac >= 0.995,
               "%s: the stencil holds the number of volumes around the visible point on %.2f%% of %d pixels (needs "
               "99.5%%); first wrong pixel (%d, %d): stencil %g, volumes %g",
-              name, 100 * frac, compared, worst_x, worst_y,
-              worst_x >= 0 ? *img_px(&stencil, worst_x, worst_y) : 0, worst_x >= 0 ? *img_px(&truth, worst_x, worst_y) : 0);
+              name, 100 * frac, compared, worst_x, worst_y, worst_x >= 0 ? *img_px(&stencil, worst_x, worst_y) : 0,
+              worst_x >= 0 ? *img_px(&truth, worst_x, worst_y) : 0);
     /* The probe view lists the faces the stencil counted: their signs add up
      * to the stencil at the picked pixel. */
     int px, py;
@@ -224,8 +233,8 @@ static int check_counts(const char *name, const char *preset, const char *const 
         int n = lab06_probe(app, glm_vec3_distance(p, (float *)cam->eye), hits, 64), sum = 0;
         for (int i = 0; i < n; i++) sum += hits[i].sign;
         float s = *img_px(&stencil, px, py);
-        cr_expect(sum == (s >= 128 ? s - 256 : s), "%s: the probe's crossings at (%d, %d) add up to %d, the stencil holds %g",
-                  name, px, py, sum, s);
+        cr_expect(sum == (s >= 128 ? s - 256 : s),
+                  "%s: the probe's crossings at (%d, %d) add up to %d, the stencil holds %g", name, px, py, sum, s);
     }
     img_free(&depth);
     img_free(&color), img_free(&stencil), img_free(&truth), img_free(&band);
@@ -259,8 +268,8 @@ static void check_mask(const char *name, const char *preset, const char *const *
     cr_expect(s.agreement >= 0.995,
               "%s: the shadow mask agrees with ray casting on %.2f%% of %d pixels (needs 99.5%%): %d wrongly in "
               "shadow, %d wrongly lit (images: %s/%s_expected.png, _actual.png, _difference.png)",
-              name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit, dir ? dir : "$SHADELAB_REPORT_DIR",
-              name);
+              name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit,
+              dir ? dir : "$SHADELAB_REPORT_DIR", name);
     /* The mask's ambient pass writes 0.25 and its lit pass 0.75: lit pixels
      * are 1 only if the lit pass adds. */
     img_t mask = {0};

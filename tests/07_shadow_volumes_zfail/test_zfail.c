@@ -22,7 +22,9 @@ extern const lab_def_t lab_def;
 #define H 225
 
 static const vol_light_t lights[] = {
-    {false, {2.3f, 3.1f, 1.7f}}, {false, {-1.9f, 0.4f, -2.6f}}, {true, {0.36f, 0.80f, 0.48f}},
+    {false, {2.3f, 3.1f, 1.7f}},
+    {false, {-1.9f, 0.4f, -2.6f}},
+    {true, {0.36f, 0.80f, 0.48f}},
 };
 #define LIGHTS ((int)(sizeof lights / sizeof lights[0]))
 
@@ -84,21 +86,23 @@ static void key_of(const vec4 v, float out[4]) {
  * cap — have no edges). */
 static void check_closed(const volume_t *vol, const char *what) {
     int n = vol->sides + vol->near + vol->far;
-    float (*keys)[4] = malloc(sizeof *keys * (size_t)n);
+    float(*keys)[4] = malloc(sizeof *keys * (size_t)n);
     int *id = malloc(sizeof(int) * (size_t)n), ids = 0;
     for (int i = 0; i < n; i++) {
         key_of(vol->v[i], keys[i]);
         id[i] = -1;
         for (int j = 0; j < i && id[i] < 0; j++)
             if (fabsf(keys[i][0] - keys[j][0]) + fabsf(keys[i][1] - keys[j][1]) + fabsf(keys[i][2] - keys[j][2]) <
-                    1e-6f && keys[i][3] == keys[j][3])
+                    1e-6f &&
+                keys[i][3] == keys[j][3])
                 id[i] = id[j];
         if (id[i] < 0) id[i] = ids++;
     }
     int bad = 0, first_a = -1, first_b = -1, fw = 0, bw = 0;
     /* Triangles with a repeated vertex (a directional light's sides and far
      * cap meet in one point at infinity) cover nothing and have no edges. */
-#define DEGENERATE(t) (id[3 * (t)] == id[3 * (t) + 1] || id[3 * (t) + 1] == id[3 * (t) + 2] || id[3 * (t)] == id[3 * (t) + 2])
+#define DEGENERATE(t)                                                                                                  \
+    (id[3 * (t)] == id[3 * (t) + 1] || id[3 * (t) + 1] == id[3 * (t) + 2] || id[3 * (t)] == id[3 * (t) + 2])
     for (int t = 0; t < n / 3 && !bad; t++)
         for (int k = 0; k < 3 && !bad; k++) {
             if (DEGENERATE(t)) break;
@@ -118,7 +122,9 @@ static void check_closed(const volume_t *vol, const char *what) {
                             int c = id[3 * u + q], d = id[3 * u + (q + 1) % 3];
                             if ((c == a && d == b) || (c == b && d == a))
                                 fprintf(stderr, "tri %d (%s) %d %d %d: (%g %g %g %g) (%g %g %g %g) (%g %g %g %g)\n", u,
-                                        3 * u < vol->sides ? "side" : 3 * u < vol->sides + vol->near ? "near" : "far",
+                                        3 * u < vol->sides               ? "side"
+                                        : 3 * u < vol->sides + vol->near ? "near"
+                                                                         : "far",
                                         id[3 * u], id[3 * u + 1], id[3 * u + 2], vol->v[3 * u][0], vol->v[3 * u][1],
                                         vol->v[3 * u][2], vol->v[3 * u][3], vol->v[3 * u + 1][0], vol->v[3 * u + 1][1],
                                         vol->v[3 * u + 1][2], vol->v[3 * u + 1][3], vol->v[3 * u + 2][0],
@@ -129,7 +135,8 @@ static void check_closed(const volume_t *vol, const char *what) {
     cr_expect(!bad,
               "%s: the volume (sides + near cap + far cap) is not closed: an edge is used %d times one way and %d "
               "the other (a closed volume uses every edge as often one way as the other: once each, or twice where "
-              "the silhouette passes a vertex twice); vertices %d-%d", what, fw, bw, first_a, first_b);
+              "the silhouette passes a vertex twice); vertices %d-%d",
+              what, fw, bw, first_a, first_b);
     free(keys);
     free(id);
 }
@@ -169,8 +176,9 @@ Test(caps, near_and_far_caps) {
             cr_assert(vol.v[vol.sides + i][3] == 1.0f, "near cap vertex %d has w = %g: the near cap lies on the caster",
                       i, vol.v[vol.sides + i][3]);
         for (int i = 0; i < vol.far; i++)
-            cr_assert(vol.v[vol.sides + vol.near + i][3] == 0.0f, "far cap vertex %d has w = %g: the far cap is at infinity",
-                      i, vol.v[vol.sides + vol.near + i][3]);
+            cr_assert(vol.v[vol.sides + vol.near + i][3] == 0.0f,
+                      "far cap vertex %d has w = %g: the far cap is at infinity", i,
+                      vol.v[vol.sides + vol.near + i][3]);
         free(vol.v);
     }
     mesh_free(&m);
@@ -206,9 +214,10 @@ Test(extrusion, homogeneous_w_zero) {
                 else
                     infinite++;
             }
-            cr_assert(finite == 3 && infinite == 3,
-                      "side %d: each of its two triangles has edge ends (w = 1) and ends at infinity (w = 0): %d and %d",
-                      q, finite, infinite);
+            cr_assert(
+                finite == 3 && infinite == 3,
+                "side %d: each of its two triangles has edge ends (w = 1) and ends at infinity (w = 0): %d and %d", q,
+                finite, infinite);
             /* Each point at infinity lies along the light's ray through an end of the edge. */
             for (int k = 0; k < 6; k++) {
                 if (s[k][3] != 0.0f) continue;
@@ -223,7 +232,8 @@ Test(extrusion, homogeneous_w_zero) {
                     float c = glm_vec3_dot((float *)s[k], ray) / (glm_vec3_norm((float *)s[k]) * glm_vec3_norm(ray));
                     along = c > 1.0f - 1e-5f;
                 }
-                cr_assert(along, "side %d, vertex %d: a point at infinity not in the light's direction from the edge", q, k);
+                cr_assert(along, "side %d, vertex %d: a point at infinity not in the light's direction from the edge",
+                          q, k);
             }
         }
         free(vol.v);
@@ -242,12 +252,14 @@ Test(projection, infinite_far_plane) {
         for (int r = 0; r < 4; r++)
             cr_expect(fabsf(p[c][r] - ref[c][r]) < 1e-4f * (1.0f + fabsf(ref[c][r])),
                       "element [column %d][row %d] is %g; the limit of the perspective matrix as far -> infinity has "
-                      "%g (REFERENCE: third row (0, 0, -1, -2n), fourth (0, 0, -1, 0))", c, r, p[c][r], ref[c][r]);
+                      "%g (REFERENCE: third row (0, 0, -1, -2n), fourth (0, 0, -1, 0))",
+                      c, r, p[c][r], ref[c][r]);
     /* The near plane maps to depth -1, points at infinity to +1 (never beyond). */
     vec4 near = {0.0f, 0.0f, -n, 1.0f}, inf = {0.3f, -0.2f, -1.0f, 0.0f}, cn, ci;
     glm_mat4_mulv(p, near, cn);
     glm_mat4_mulv(p, inf, ci);
-    cr_expect(fabsf(cn[2] / cn[3] + 1.0f) < 1e-4f, "a point on the near plane must map to ndc z = -1, got %g", cn[2] / cn[3]);
+    cr_expect(fabsf(cn[2] / cn[3] + 1.0f) < 1e-4f, "a point on the near plane must map to ndc z = -1, got %g",
+              cn[2] / cn[3]);
     cr_expect(ci[3] > 0.0f && fabsf(ci[2] / ci[3] - 1.0f) < 1e-5f,
               "a point at infinity in front of the eye must map to ndc z = 1 (on the far plane, not beyond), got %g",
               ci[3] != 0 ? ci[2] / ci[3] : INFINITY);
@@ -278,14 +290,16 @@ Test(passes, zfail_two_pass) {
             back++;
             cr_expect(s->back_zfail == GL_INCR || s->back_zfail == GL_INCR_WRAP,
                       "draw %d: back faces behind the surface add 1 (depth-fail GL_INCR)", i);
-            if (i == 1) cr_expect(s->back_zfail == GL_INCR_WRAP, "back faces second with a saturating op: do them first");
+            if (i == 1)
+                cr_expect(s->back_zfail == GL_INCR_WRAP, "back faces second with a saturating op: do them first");
         } else {
             front++;
             cr_expect(s->front_zfail == GL_DECR || s->front_zfail == GL_DECR_WRAP,
                       "draw %d: front faces behind the surface subtract 1 (depth-fail GL_DECR)", i);
             if (i == 0)
-                cr_expect(s->front_zfail == GL_DECR_WRAP,
-                          "front faces first with saturating GL_DECR: the count would stop at 0; draw back faces first");
+                cr_expect(
+                    s->front_zfail == GL_DECR_WRAP,
+                    "front faces first with saturating GL_DECR: the count would stop at 0; draw back faces first");
         }
     }
     cr_expect(back == 1 && front == 1, "one draw of back faces and one of front faces");
@@ -348,8 +362,10 @@ static void zfail_beats_zpass(const char *preset, bool eye_inside) {
     if (eye_inside)
         cr_assert(eye > 0, "preset %s: the eye should be inside a volume", preset);
     else
-        cr_assert(eye == 0 && near > 0, "preset %s: the eye outside every volume, the near plane cutting one (eye %d, %d "
-                                        "near points in shadow)", preset, eye, near);
+        cr_assert(eye == 0 && near > 0,
+                  "preset %s: the eye outside every volume, the near plane cutting one (eye %d, %d "
+                  "near points in shadow)",
+                  preset, eye, near);
     img_free(&img);
     app_close(app);
     char name[96];
@@ -388,11 +404,13 @@ Test(render, far_receiver_is_shadowed) {
             far_shadow += t == 0.0f;
             far_agree += (img_px(&mask, x, y)[0] > 0.5f) == (t > 0.5f);
         }
-    cr_assert(far_total > 1000, "the far wall is not in view (%d pixels): with a finite far plane it is clipped", far_total);
+    cr_assert(far_total > 1000, "the far wall is not in view (%d pixels): with a finite far plane it is clipped",
+              far_total);
     cr_assert(far_shadow > 200, "the preset should show a shadow on the far wall (%d pixels)", far_shadow);
     cr_expect(far_agree >= 0.99 * far_total,
               "the far wall's shadows agree with ray casting on %d of %d pixels: volumes must reach infinity (w = 0) "
-              "and the projection's far plane be at infinity", far_agree, far_total);
+              "and the projection's far plane be at infinity",
+              far_agree, far_total);
     img_free(&mask), img_free(&depth), img_free(&truth);
     app_close(app);
 }
@@ -426,9 +444,10 @@ Test(mixed, picks_the_method_per_caster) {
             bool answer = needs_zfail(&b, &l, app_camera(app)->eye, (const vec3 *)near);
             if (inside > 0) {
                 needed++;
-                cr_expect(answer, "preset %s: the near plane lies in the %s's volume (%d of 81 points), so z-pass is "
-                                  "wrong there: needs_zfail must be true", presets_checked[pi], lab07_caster(c)->name,
-                          inside);
+                cr_expect(answer,
+                          "preset %s: the near plane lies in the %s's volume (%d of 81 points), so z-pass is "
+                          "wrong there: needs_zfail must be true",
+                          presets_checked[pi], lab07_caster(c)->name, inside);
             }
             /* Clearly clear: far from the near plane's region. */
             vec3 centre;
@@ -436,8 +455,10 @@ Test(mixed, picks_the_method_per_caster) {
             float dist = glm_vec3_distance(centre, (float *)app_camera(app)->eye);
             if (inside == 0 && dist > 6.0f && presets_checked[pi][0] == 'o') {
                 spared++;
-                cr_expect(!answer, "preset %s: the %s is far from the near plane and its volume misses it: z-pass is "
-                                   "safe, needs_zfail should be false", presets_checked[pi], lab07_caster(c)->name);
+                cr_expect(!answer,
+                          "preset %s: the %s is far from the near plane and its volume misses it: z-pass is "
+                          "safe, needs_zfail should be false",
+                          presets_checked[pi], lab07_caster(c)->name);
             }
         }
         app_close(app);

@@ -107,38 +107,6 @@ static int count_entries(rt_scene_t *casters, const mesh_cpu_t *m, const vec3 p,
     return count;
 }
 
-bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int height, img_t *out, int *eye_count) {
-    mesh_cpu_t all, casters;
-    if (!scene_world_mesh(app_scene(app), false, &all)) return false;
-    if (!scene_world_mesh(app_scene(app), true, &casters)) {
-        mesh_free(&all);
-        return false;
-    }
-    rt_scene_t *rt_all = rt_create(&all), *rt_casters = rt_create(&casters);
-    bool ok = rt_all && rt_casters && img_alloc(out, width, height, 1);
-    const app_camera_t *cam = app_camera(app);
-    for (int y = 0; ok && y < height; y++)
-        for (int x = 0; x < width; x++) {
-            vec3 near, dir, p;
-            rt_unproject(cam->inv_view_proj, x, y, 0.0f, width, height, near);
-            glm_vec3_sub(near, (float *)cam->eye, dir);
-            glm_vec3_normalize(dir);
-            float t = rt_intersect(rt_all, cam->eye, dir, 0.0f, INFINITY, NULL);
-            float *o = img_px(out, x, y);
-            *o = -1.0f;
-            if (!isfinite(t)) continue;
-            glm_vec3_scale(dir, t, p);
-            glm_vec3_add(p, (float *)cam->eye, p);
-            *o = (float)count_entries(rt_casters, &casters, p, light);
-        }
-    if (ok && eye_count) *eye_count = count_entries(rt_casters, &casters, cam->eye, light);
-    rt_destroy(rt_all);
-    rt_destroy(rt_casters);
-    mesh_free(&all);
-    mesh_free(&casters);
-    return ok;
-}
-
 struct oracle_counter_t {
     mesh_cpu_t casters;
     rt_scene_t *rt;
@@ -147,10 +115,11 @@ struct oracle_counter_t {
 oracle_counter_t *oracle_counter_create(const app_t *app, int only) {
     oracle_counter_t *c = calloc(1, sizeof *c);
     const scene_t *scene = app_scene(app);
-    for (int i = 0, k = 0; c && i < scene->count; i++) {
+    if (c && only < 0 && !scene_world_mesh(scene, true, &c->casters)) memset(&c->casters, 0, sizeof c->casters);
+    for (int i = 0, k = 0; c && only >= 0 && i < scene->count; i++) {
         const scene_object_t *o = &scene->objects[i];
         if (!o->caster || o->hidden) continue;
-        if (only < 0 || k == only) {
+        if (k == only) {
             mesh_cpu_t m = {0};
             mesh_append(&m, &o->mesh);
             mesh_transform(&m, o->model);
@@ -172,6 +141,34 @@ void oracle_counter_destroy(oracle_counter_t *c) {
     rt_destroy(c->rt);
     mesh_free(&c->casters);
     free(c);
+}
+
+bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int height, img_t *out, int *eye_count) {
+    mesh_cpu_t all;
+    if (!scene_world_mesh(app_scene(app), false, &all)) return false;
+    rt_scene_t *rt_all = rt_create(&all);
+    oracle_counter_t *counter = oracle_counter_create(app, -1);
+    bool ok = rt_all && counter && counter->rt && img_alloc(out, width, height, 1);
+    const app_camera_t *cam = app_camera(app);
+    for (int y = 0; ok && y < height; y++)
+        for (int x = 0; x < width; x++) {
+            vec3 near, dir, p;
+            rt_unproject(cam->inv_view_proj, x, y, 0.0f, width, height, near);
+            glm_vec3_sub(near, (float *)cam->eye, dir);
+            glm_vec3_normalize(dir);
+            float t = rt_intersect(rt_all, cam->eye, dir, 0.0f, INFINITY, NULL);
+            float *o = img_px(out, x, y);
+            *o = -1.0f;
+            if (!isfinite(t)) continue;
+            glm_vec3_scale(dir, t, p);
+            glm_vec3_add(p, (float *)cam->eye, p);
+            *o = (float)oracle_counter_at(counter, light, p);
+        }
+    if (ok && eye_count) *eye_count = oracle_counter_at(counter, light, cam->eye);
+    oracle_counter_destroy(counter);
+    rt_destroy(rt_all);
+    mesh_free(&all);
+    return ok;
 }
 
 void oracle_edge_band(const img_t *truth, int r, img_t *band) {
