@@ -1,12 +1,22 @@
+# The image module: OpenImageIO and its ~250 libraries, loaded by img.c on the
+# first image read, write or comparison instead of at every program start.
+add_library(shadelab_image MODULE src/image.cpp)
+target_include_directories(shadelab_image PRIVATE include src)
+target_link_libraries(shadelab_image PRIVATE PkgConfig::OIIO)
+set_target_properties(shadelab_image PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
 add_library(shadelab_common STATIC
-    src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/gl.c src/light.c src/log.c src/mesh.c src/par.c
-    src/rt.c src/scene.c src/shadow.c src/shd.c src/tex.c src/volume.c
-    src/image.cpp src/gltf.cpp src/ui.cpp
+    src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/gl.c src/img.c src/light.c src/log.c src/mesh.c
+    src/par.c src/rt.c src/scene.c src/shadow.c src/shd.c src/tex.c src/volume.c
+    src/gltf.cpp src/ui.cpp
     ${CMAKE_BINARY_DIR}/generated/gl_loader.c)
 target_include_directories(shadelab_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(shadelab_common PUBLIC PkgConfig::CGLM m
-    PRIVATE glfw PkgConfig::OIIO TinyGLTF::TinyGLTF embree PkgConfig::IMGUI)
-target_compile_definitions(shadelab_common PUBLIC GLFW_INCLUDE_NONE)
+target_link_libraries(shadelab_common PUBLIC PkgConfig::CGLM m ${CMAKE_DL_LIBS}
+    PRIVATE glfw TinyGLTF::TinyGLTF embree PkgConfig::IMGUI)
+target_compile_definitions(shadelab_common PUBLIC GLFW_INCLUDE_NONE
+    PRIVATE SHADELAB_IMAGE_PLUGIN_PATH="$<TARGET_FILE:shadelab_image>")
+add_dependencies(shadelab_common shadelab_image)
 if(OSMESA_FOUND)
     target_link_libraries(shadelab_common PRIVATE PkgConfig::OSMESA)
     target_compile_definitions(shadelab_common PRIVATE SHADELAB_HAVE_OSMESA)

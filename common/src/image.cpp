@@ -1,10 +1,18 @@
-// image.cpp — img.h on top of OpenImageIO.
+// image.cpp — the image module: reading, writing and comparing images with
+// OpenImageIO, loaded by img.c on first use (see img_plugin.h).
+//
+// OpenImageIO pulls in some 250 shared libraries; linked into every program
+// it cost each start a third of a second and a gigabyte of address space,
+// though most runs never touch an image file. As a module, only the
+// processes that read or write images pay for it.
 //
 // Everything here is reached from C, so no exception may leave an extern "C"
 // function: each entry point catches everything and turns it into a logged
-// error and a false/zeroed result.
+// error and a false/zeroed result. Logging and allocation go through the
+// host program (the functions below forward to it), so that messages reach
+// log_last_error() and images are freed by the host's img_free().
 
-#include "shadelab/img.h"
+#include "img_plugin.h"
 #include "shadelab/log.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -12,6 +20,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstdarg>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -70,40 +79,25 @@ ImageSpec spec_of(const img_t *img) { return ImageSpec(img->width, img->height, 
 
 } // namespace
 
+namespace {
+const img_host_t *host;
+} // namespace
+
+// The module is built with hidden visibility: these bind to themselves, not
+// to the host's functions of the same name.
 extern "C" {
 
-bool img_alloc(img_t *img, int width, int height, int channels) {
-    if (!img) {
-        log_error("img_alloc: img is NULL (pass the address of an img_t)");
-        return false;
-    }
-    std::memset(img, 0, sizeof *img);
-    // The size limit keeps width*height*channels*sizeof(float) far from overflow.
-    if (width <= 0 || height <= 0 || channels < 1 || channels > 4 || width > 65536 || height > 65536) {
-        log_error("img_alloc: bad image size %dx%d with %d channels (need 1..65536 pixels "
-                  "per side and 1..4 channels)",
-                  width, height, channels);
-        return false;
-    }
-    float *data = (float *)std::calloc((size_t)width * (size_t)height * (size_t)channels, sizeof(float));
-    if (!data) {
-        log_error("img_alloc: out of memory for a %dx%dx%d float image", width, height, channels);
-        return false;
-    }
-    img->width = width;
-    img->height = height;
-    img->channels = channels;
-    img->data = data;
-    return true;
+void log_msg(log_level_t level, const char *file, int line, const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    host->vlog(level, file, line, fmt, ap);
+    va_end(ap);
 }
 
-void img_free(img_t *img) {
-    if (!img) return;
-    std::free(img->data);
-    std::memset(img, 0, sizeof *img);
-}
+bool img_alloc(img_t *img, int width, int height, int channels) { return host->alloc(img, width, height, channels); }
+void img_free(img_t *img) { host->free(img); }
 
-bool img_read(img_t *img, const char *path) {
+static bool image_read(img_t *img, const char *path) {
     if (!img || !path) {
         log_error("img_read: img and path must not be NULL");
         return false;
@@ -157,7 +151,7 @@ bool img_read(img_t *img, const char *path) {
     return false;
 }
 
-bool img_write(const img_t *img, const char *path) {
+static bool image_write(const img_t *img, const char *path) {
     if (!path || !valid(img)) {
         log_error("%s: cannot write image: the image is empty or invalid (fill it with "
                   "img_alloc/img_read first)",
@@ -223,7 +217,7 @@ bool img_write(const img_t *img, const char *path) {
     return false;
 }
 
-img_compare_t img_compare(const img_t *a, const img_t *b, double threshold, double percentile) {
+static img_compare_t image_compare(const img_t *a, const img_t *b, double threshold, double percentile) {
     img_compare_t r;
     std::memset(&r, 0, sizeof r);
     if (!valid(a) || !valid(b) || a->width != b->width || a->height != b->height || a->channels != b->channels) {
@@ -275,39 +269,10 @@ img_compare_t img_compare(const img_t *a, const img_t *b, double threshold, doub
     return r;
 }
 
-bool img_diff(const img_t *a, const img_t *b, float gain, img_t *out) {
-    if (!out) {
-        log_error("img_diff: out is NULL (pass the address of an img_t)");
-        return false;
-    }
-    std::memset(out, 0, sizeof *out);
-    if (!valid(a) || !valid(b) || a->width != b->width || a->height != b->height || a->channels != b->channels) {
-        log_error("img_diff: images differ in size or channels (%dx%dx%d vs %dx%dx%d)", a ? a->width : 0,
-                  a ? a->height : 0, a ? a->channels : 0, b ? b->width : 0, b ? b->height : 0, b ? b->channels : 0);
-        return false;
-    }
-    try {
-        std::vector<double> err;
-        pixel_errors(a, b, err);
-        if (!img_alloc(out, a->width, a->height, 3)) return false;
-        for (size_t i = 0; i < err.size(); ++i) {
-            // Heat ramp over t in [0,1]: black -> red -> yellow -> white, so
-            // small errors stay dark and saturated ones stand out.
-            double t = err[i] * (double)gain;
-            t = std::isnan(t) ? 1.0 : std::min(1.0, std::max(0.0, t));
-            float *px = out->data + i * 3;
-            px[0] = (float)std::min(1.0, 3.0 * t);
-            px[1] = (float)std::min(1.0, std::max(0.0, 3.0 * t - 1.0));
-            px[2] = (float)std::max(0.0, 3.0 * t - 2.0);
-        }
-        return true;
-    } catch (const std::exception &e) {
-        log_error("img_diff: %s", e.what());
-    } catch (...) {
-        log_error("img_diff: unexpected exception");
-    }
-    img_free(out);
-    return false;
+__attribute__((visibility("default"))) const img_plugin_t *shadelab_image_plugin(const img_host_t *h) {
+    static const img_plugin_t plugin = {IMG_PLUGIN_VERSION, image_read, image_write, image_compare};
+    host = h;
+    return &plugin;
 }
 
 } // extern "C"

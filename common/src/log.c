@@ -8,11 +8,15 @@ static char last_error[2048];
 static bool quiet;
 
 void log_msg(log_level_t level, const char *file, int line, const char *fmt, ...) {
-    char msg[sizeof last_error];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    log_vmsg(level, file, line, fmt, ap);
     va_end(ap);
+}
+
+void log_vmsg(log_level_t level, const char *file, int line, const char *fmt, va_list ap) {
+    char msg[sizeof last_error];
+    vsnprintf(msg, sizeof msg, fmt, ap);
     if (level == LOG_ERROR) {
         snprintf(last_error, sizeof last_error, "%s", msg);
         /* The message names the file and line of the problem (a shader, an

@@ -3,8 +3,10 @@
  * An img_t is always float, row 0 at the top, channels interleaved. PNG is
  * written as 8-bit sRGB-encoded values as they are (no conversion: the values
  * are already display values), EXR/HDR as linear float. Alpha is kept as
- * stored (straight): nothing is premultiplied on read or write. Implemented in
- * image.cpp; link -lOpenImageIO -lOpenImageIO_Util -lstdc++. */
+ * stored (straight): nothing is premultiplied on read or write. Reading,
+ * writing and comparing use the image module (image.cpp, a shared module
+ * next to the build's libraries), loaded on the first call that needs it:
+ * programs that never touch an image file do not load OpenImageIO. */
 #ifndef SHADELAB_IMG_H
 #define SHADELAB_IMG_H
 
@@ -58,6 +60,10 @@ img_compare_t img_compare(const img_t *a, const img_t *b, double threshold, doub
  * heat map in RGB: 0 black, 1/3 red, 2/3 yellow, >= 1 white. Returns false on
  * mismatched sizes. out is allocated (its old contents are not freed). */
 bool img_diff(const img_t *a, const img_t *b, float gain, img_t *out);
+
+/* Where the image module is loaded from: $SHADELAB_IMAGE_PLUGIN, or the
+ * build's own libshadelab_image.so. */
+const char *img_module_path(void);
 
 #ifdef __cplusplus
 }

@@ -18,6 +18,7 @@ typedef enum log_level_t { LOG_INFO, LOG_WARN, LOG_ERROR } log_level_t;
 /* Prints "shadelab: error: <msg>" (with the source position for errors) to
  * stderr and keeps a copy as the last error (see log_last_error). */
 void log_msg(log_level_t level, const char *file, int line, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+void log_vmsg(log_level_t level, const char *file, int line, const char *fmt, va_list ap);
 
 /* The text of the most recent LOG_ERROR message ("" when none). Tests use it to
  * check that a failure said the right thing; the UI shows it on screen. */
