@@ -666,8 +666,11 @@ static void write_junit(int passed, int failed) {
 
 /* ------------------------------------------------------------ main */
 
+int sandbox_main(int argc, char **argv);
+
 int main(int argc, char **argv) {
     signal(SIGCHLD, SIG_DFL); /* an inherited SIG_IGN would reap the binaries before we see them */
+    if (argc > 1 && !strcmp(argv[1], "sandbox")) return sandbox_main(argc, argv);
     parse_args(argc, argv);
     for (size_t l = 0; l < cfg.nlabs; l++) load_rubric(&cfg.labs[l]); /* all, before anything runs */
     mkdir_p(cfg.out);
