@@ -42,14 +42,14 @@ function(shadelab_lab_variant lab variant variant_dir)
     endif()
     target_link_libraries(${lab}${suffix}_student PUBLIC shadelab_common)
 
-    add_executable(${lab}${suffix} "${lab_dir}/lab.c")
+    add_executable(${lab}${suffix} "${lab_dir}/lab.c" "${lab_dir}/world.c")
     target_compile_definitions(${lab}${suffix} PRIVATE ${defs})
     target_link_libraries(${lab}${suffix} PRIVATE ${lab}${suffix}_student)
     set_target_properties(${lab}${suffix} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
     if(SHADELAB_TESTS)
         file(GLOB test_sources "${CMAKE_SOURCE_DIR}/tests/${lab}/*.c")
-        add_executable(test_${lab}${suffix} ${test_sources} "${lab_dir}/lab.c")
+        add_executable(test_${lab}${suffix} ${test_sources} "${lab_dir}/lab.c" "${lab_dir}/world.c")
         target_compile_definitions(test_${lab}${suffix} PRIVATE ${defs} LAB_NO_MAIN
             SHADELAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden/${lab}"
             SHADELAB_TESTS_SHADER_DIR="${CMAKE_SOURCE_DIR}/tests/${lab}/shaders")

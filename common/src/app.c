@@ -32,7 +32,8 @@ typedef struct input_t {
 } input_t;
 
 struct app_t {
-    const lab_def_t *lab;
+    const lab_def_t *lab;     /* NULL in a world-only app */
+    const lab_world_t *world; /* lab->world, or the world alone */
     app_opts_t opts;
     ctx_t *ctx;
     dbg_t *dbg;
@@ -45,6 +46,7 @@ struct app_t {
     shd_t *shaders[APP_MAX_SHADERS];
     int shader_count;
     scene_t *scene;
+    scene_t own_scene; /* a world-only app's */
     double start_time, time;
     bool lab_ready;
     /* --bench */
@@ -188,7 +190,7 @@ bool app_parse_args(app_opts_t *o, int argc, char **argv) {
     return true;
 }
 
-void app_print_help(const lab_def_t *lab) {
+void app_print_help(const lab_world_t *lab) {
     printf("%s — %s\n%s%s\n", lab->name, lab->title, lab->summary ? lab->summary : "", lab->summary ? "\n" : "");
     printf("usage: %s [options]\n"
            "  --headless          render offscreen (the default when there is no display)\n"
@@ -210,7 +212,7 @@ void app_print_help(const lab_def_t *lab) {
            lab->name, lab->name);
 }
 
-void app_print_list(const lab_def_t *lab) {
+void app_print_list(const lab_world_t *lab) {
     par_set_t set;
     if (par_init(&set, lab->params, lab->param_count)) {
         char text[8192];
@@ -237,30 +239,33 @@ static bool check_readable(const char *what, const char *path) {
     return true;
 }
 
-static int find_view(const lab_def_t *lab, const char *name) {
+static int find_view(const lab_world_t *lab, const char *name) {
     for (int i = 0; i < lab->view_count; i++)
         if (!strcmp(lab->views[i].name, name)) return i;
     return -1;
 }
 
-static void list_names(char *out, size_t size, int count, const char *(*get)(const lab_def_t *, int),
-                       const lab_def_t *lab) {
+static void list_names(char *out, size_t size, int count, const char *(*get)(const lab_world_t *, int),
+                       const lab_world_t *lab) {
     out[0] = '\0';
     for (int i = 0; i < count; i++) {
         size_t len = strlen(out);
         snprintf(out + len, size - len, "%s%s", i ? ", " : "", get(lab, i));
     }
 }
-static const char *view_name_at(const lab_def_t *l, int i) { return l->views[i].name; }
-static const char *preset_name_at(const lab_def_t *l, int i) { return l->presets[i].name; }
+static const char *view_name_at(const lab_world_t *l, int i) { return l->views[i].name; }
+static const char *preset_name_at(const lab_world_t *l, int i) { return l->presets[i].name; }
+
+static void update_camera(app_t *app);
 
 bool app_set_camera(app_t *app, const char *name) {
-    const lab_def_t *lab = app->lab;
+    const lab_world_t *lab = app->world;
     for (int i = 0; i < lab->preset_count; i++)
         if (!strcmp(lab->presets[i].name, name)) {
             app->preset = i;
             app->camera_moved = false;
             cam_from_preset(&app->cam, &lab->presets[i]);
+            if (app->ctx) update_camera(app);
             return true;
         }
     char names[1024];
@@ -271,10 +276,10 @@ bool app_set_camera(app_t *app, const char *name) {
 
 bool app_set(app_t *app, const char *assignment) { return par_set_string(&app->params, assignment); }
 
-int app_find_view(const app_t *app, const char *name) { return find_view(app->lab, name); }
+int app_find_view(const app_t *app, const char *name) { return find_view(app->world, name); }
 
 void app_reference_name(const app_t *app, int view, char *out, int size) {
-    const lab_def_t *lab = app->lab;
+    const lab_world_t *lab = app->world;
     int used = snprintf(out, (size_t)size, "%s__%s", lab->preset_count ? lab->presets[app->preset].name : "default",
                         lab->views[view].name);
     par_set_t defaults;
@@ -287,14 +292,17 @@ void app_reference_name(const app_t *app, int view, char *out, int size) {
     }
 }
 
-app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
+/* What app_open and app_open_world share: the options checked against the
+ * world, the parameters, the camera and the context. */
+static app_t *open_common(const lab_def_t *def, const lab_world_t *lab, const app_opts_t *opts) {
     app_t *app = calloc(1, sizeof *app);
     if (!app) return NULL;
     log_clear_error();
-    app->lab = lab;
+    app->lab = def;
+    app->world = lab;
     app->opts = *opts;
     log_set_quiet(opts->quiet);
-    if (lab->view_count < 1 || !lab->frame) {
+    if (lab->view_count < 1 || (def && !def->frame)) {
         log_error("lab %s declares no views or no frame function", lab->name);
         goto fail;
     }
@@ -323,21 +331,31 @@ app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
     }
     if (!check_readable("--model", opts->model) || !check_readable("--env", opts->env)) goto fail;
 
-    app->ctx = ctx_create(&(ctx_desc_t){.backend = opts->backend,
+    app->ctx = ctx_create(&(ctx_desc_t){.backend = def ? opts->backend : CTX_HEADLESS,
                                         .width = opts->width,
                                         .height = opts->height,
                                         .title = lab->title,
                                         .hidden = opts->hidden});
     if (!app->ctx) goto fail;
-    snprintf(app->dirs_storage[0], SHD_PATH_MAX, "%s/shaders", lab->variant_dir);
+    update_camera(app);
+    snprintf(app->dirs_storage[0], SHD_PATH_MAX, "%s/shaders", def ? def->variant_dir : lab->lab_dir);
     snprintf(app->dirs_storage[1], SHD_PATH_MAX, "%s/shaders", lab->lab_dir);
     snprintf(app->dirs_storage[2], SHD_PATH_MAX, "%s/common/shaders", lab->root_dir);
+    app->start_time = app_clock_seconds();
+    return app;
+fail:
+    app_close(app);
+    return NULL;
+}
+
+app_t *app_open(const lab_def_t *lab, const app_opts_t *opts) {
+    app_t *app = open_common(lab, lab->world, opts);
+    if (!app) return NULL;
     app->dbg = dbg_create(app->dirs_storage[2]);
     if (!app->dbg) goto fail;
-    app->start_time = app_clock_seconds();
     if (lab->init && !lab->init(app)) {
         /* The cause has been reported where it was found; say more only if not. */
-        if (!log_last_error()[0]) log_error("lab %s could not start: its init() failed", lab->name);
+        if (!log_last_error()[0]) log_error("lab %s could not start: its init() failed", lab->world->name);
         goto fail;
     }
     app->lab_ready = true;
@@ -347,9 +365,32 @@ fail:
     return NULL;
 }
 
+app_t *app_open_world(const lab_world_t *world, const app_opts_t *opts) {
+    app_t *app = open_common(NULL, world, opts);
+    if (!app) return NULL;
+    if (world->build_scene && !app_build_scene(app, &app->own_scene)) {
+        if (!log_last_error()[0]) log_error("lab %s: its scene could not be built", world->name);
+        app_close(app);
+        return NULL;
+    }
+    if (world->update_world && app->scene) world->update_world(app, app->scene);
+    update_camera(app); /* build_scene may have set the camera's range */
+    return app;
+}
+
+bool app_build_scene(app_t *app, scene_t *scene) {
+    if (!app->world->build_scene) {
+        log_error("lab %s has no build_scene in its world", app->world->name);
+        return false;
+    }
+    app_set_scene(app, scene);
+    return app->world->build_scene(app, scene);
+}
+
 void app_close(app_t *app) {
     if (!app) return;
     if (app->lab_ready && app->lab->cleanup) app->lab->cleanup(app);
+    scene_destroy(&app->own_scene);
     tex_destroy(&app->reference);
     tex_destroy(&app->frame_copy);
     dbg_destroy(app->dbg);
@@ -361,10 +402,14 @@ void app_close(app_t *app) {
 /* ---- lab-facing --------------------------------------------------------- */
 
 const lab_def_t *app_lab(const app_t *app) { return app->lab; }
+const lab_world_t *app_world(const app_t *app) { return app->world; }
+const char *app_preset_name(const app_t *app) {
+    return app->world->preset_count ? app->world->presets[app->preset].name : NULL;
+}
 par_set_t *app_params(app_t *app) { return &app->params; }
 dbg_t *app_dbg(app_t *app) { return app->dbg; }
 int app_view(const app_t *app) { return app->view; }
-const char *app_view_name(const app_t *app) { return app->lab->views[app->view].name; }
+const char *app_view_name(const app_t *app) { return app->world->views[app->view].name; }
 bool app_is_window(const app_t *app) { return ctx_is_window(app->ctx); }
 bool app_show_extras(const app_t *app) { return ctx_is_window(app->ctx) && app->reference_mode == 0; }
 void app_size(const app_t *app, int *w, int *h) { ctx_size(app->ctx, w, h); }
@@ -377,7 +422,7 @@ void app_set_scene(app_t *app, scene_t *scene) { app->scene = scene; }
 scene_t *app_scene(const app_t *app) { return app->scene; }
 
 const char *app_asset(const app_t *app, const char *name) {
-    snprintf(((app_t *)app)->asset_path, SHD_PATH_MAX, "%s/assets/%s", app->lab->root_dir, name);
+    snprintf(((app_t *)app)->asset_path, SHD_PATH_MAX, "%s/assets/%s", app->world->root_dir, name);
     return app->asset_path;
 }
 
@@ -454,6 +499,7 @@ static void render_frame(app_t *app) {
     int w, h;
     ctx_size(app->ctx, &w, &h);
     app->time = app_clock_seconds() - app->start_time;
+    if (app->world->update_world && app->scene) app->world->update_world(app, app->scene);
     update_camera(app);
     ctx_bind_target(app->ctx);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -464,8 +510,12 @@ static void render_frame(app_t *app) {
 }
 
 bool app_render(app_t *app, int view, img_t *out) {
-    if (view < 0 || view >= app->lab->view_count) {
-        log_error("app_render: view %d does not exist (the lab has %d)", view, app->lab->view_count);
+    if (!app->lab) {
+        log_error("app_render: a world-only app draws nothing (open the lab with app_open)");
+        return false;
+    }
+    if (view < 0 || view >= app->world->view_count) {
+        log_error("app_render: view %d does not exist (the lab has %d)", view, app->world->view_count);
         return false;
     }
     app->view = view;
@@ -530,7 +580,7 @@ static int compare_double(const void *a, const void *b);
 const char *app_out_dir(app_t *app) {
     if (!app->out_dir[0]) {
         snprintf(app->out_dir, sizeof app->out_dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
-        if (!app->out_dir[0]) snprintf(app->out_dir, sizeof app->out_dir, "out/%s", app->lab->name);
+        if (!app->out_dir[0]) snprintf(app->out_dir, sizeof app->out_dir, "out/%s", app->world->name);
         make_dirs(app->out_dir);
     }
     return app->out_dir;
@@ -552,7 +602,7 @@ double app_time_view(app_t *app, int view, int frames) {
 }
 
 static int run_headless(app_t *app) {
-    const lab_def_t *lab = app->lab;
+    const lab_world_t *lab = app->world;
     char out_dir[SHD_PATH_MAX];
     snprintf(out_dir, sizeof out_dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
     if (!out_dir[0]) snprintf(out_dir, sizeof out_dir, "out/%s", lab->name);
@@ -606,7 +656,7 @@ static int run_bench(app_t *app) {
     app->benching = false;
     int w, h;
     ctx_size(app->ctx, &w, &h);
-    printf("bench %s: view %s, %dx%d, %d frames, %s\n", app->lab->name, app_view_name(app), w, h, frames,
+    printf("bench %s: view %s, %dx%d, %d frames, %s\n", app->world->name, app_view_name(app), w, h, frames,
            (const char *)glGetString(GL_RENDERER));
     qsort(totals, (size_t)frames, sizeof(double), compare_double);
     double frame_ms = totals[frames / 2], baseline = 0.0;
@@ -658,7 +708,7 @@ static bool pressed(app_t *app, int key) {
 static void screenshot(app_t *app) {
     char dir[SHD_PATH_MAX], path[SHD_PATH_MAX + 96];
     snprintf(dir, sizeof dir, "%s", app->opts.out_dir ? app->opts.out_dir : "");
-    if (!dir[0]) snprintf(dir, sizeof dir, "out/%s", app->lab->name);
+    if (!dir[0]) snprintf(dir, sizeof dir, "out/%s", app->world->name);
     img_t img = {0};
     if (make_dirs(dir) && ctx_read_rgba(app->ctx, &img)) {
         /* The next free number: earlier screenshots are never overwritten. */
@@ -682,7 +732,7 @@ static bool load_reference(app_t *app) {
     snprintf(app->reference_key, sizeof app->reference_key, "%s", key);
     tex_destroy(&app->reference);
     app->reference_found = false;
-    snprintf(path, sizeof path, "%s/tests/golden/%s/%s.png", app->lab->root_dir, app->lab->name, key);
+    snprintf(path, sizeof path, "%s/tests/golden/%s/%s.png", app->world->root_dir, app->world->name, key);
     FILE *f = fopen(path, "rb");
     if (!f) return false;
     fclose(f);
@@ -728,7 +778,7 @@ static void draw_reference(app_t *app) {
 }
 
 static void draw_help(app_t *app) {
-    const lab_def_t *lab = app->lab;
+    const lab_world_t *lab = app->world;
     char text[8192];
     int used = snprintf(text, sizeof text, "%s\n\nviews (keys):\n", lab->title);
     for (int i = 0; i < lab->view_count && used < (int)sizeof text; i++)
@@ -747,7 +797,7 @@ static void draw_help(app_t *app) {
 }
 
 static void handle_keys(app_t *app, GLFWwindow *w) {
-    const lab_def_t *lab = app->lab;
+    const lab_world_t *lab = app->world;
     for (int i = 0; i < lab->view_count && i < 9; i++)
         if (pressed(app, GLFW_KEY_1 + i)) app->view = i;
     if (pressed(app, GLFW_KEY_H)) app->show_help = !app->show_help;
@@ -783,7 +833,7 @@ static void handle_keys(app_t *app, GLFWwindow *w) {
 }
 
 static void draw_panel(app_t *app) {
-    const lab_def_t *lab = app->lab;
+    const lab_world_t *lab = app->world;
     ui_panel_begin(lab->title);
     const char *views[32], *presets[32];
     for (int i = 0; i < lab->view_count && i < 32; i++) views[i] = lab->views[i].name;
@@ -798,7 +848,7 @@ static void draw_panel(app_t *app) {
     ui_separator();
     ui_params(&app->params);
     ui_separator();
-    if (lab->ui) lab->ui(app);
+    if (app->lab->ui) app->lab->ui(app);
     for (int i = 0; i < app->shader_count; i++)
         if (app->shaders[i]->error[0]) ui_error_text(app->shaders[i]->error);
     if (app->status[0]) ui_text("%s", app->status);
@@ -822,7 +872,7 @@ static int run_window(app_t *app) {
             if (shd_reload(app->shaders[i]))
                 log_info("reloaded %s + %s", app->shaders[i]->desc.vs, app->shaders[i]->desc.fs);
         handle_keys(app, w);
-        app->view = app->view < app->lab->view_count ? app->view : 0;
+        app->view = app->view < app->world->view_count ? app->view : 0;
         render_frame(app);
         if (app->reference_mode) draw_reference(app);
         if (app->show_help) draw_help(app);
@@ -838,7 +888,7 @@ static int run_window(app_t *app) {
 
 static int run_report(app_t *app) {
     if (!app->lab->report) {
-        log_error("--report: lab %s has no measurements to report", app->lab->name);
+        log_error("--report: lab %s has no measurements to report", app->world->name);
         return 2;
     }
     FILE *f = fopen(app->opts.report, "w");
@@ -856,16 +906,16 @@ int app_main(const lab_def_t *lab, int argc, char **argv) {
     app_opts_t opts;
     if (!app_parse_args(&opts, argc, argv)) return 2;
     if (opts.help) {
-        app_print_help(lab);
+        app_print_help(lab->world);
         return 0;
     }
     if (opts.list) {
-        app_print_list(lab);
+        app_print_list(lab->world);
         return 0;
     }
     if (opts.solution && !lab->is_solution) {
         log_error("--solution: this is the student build of %s; run `./lab run %.2s --solution` for the reference",
-                  lab->name, lab->name);
+                  lab->world->name, lab->world->name);
         return 2;
     }
     app_t *app = app_open(lab, &opts);

@@ -61,8 +61,7 @@ void vol_caster_free(vol_caster_t *c) {
 
 const char *const vol_caster_names[VOL_CASTERS] = {"box", "torus", "knot", "bunny"};
 
-bool vol_add_casters(scene_t *scene, vol_caster_t casters[VOL_CASTERS], const vol_placement_t place[VOL_CASTERS],
-                     mesh_cpu_t *model, vol_adjacency_fn build) {
+bool vol_add_caster_objects(scene_t *scene, const vol_placement_t place[VOL_CASTERS], mesh_cpu_t *model) {
     static const float colors[VOL_CASTERS][3] = {
         {0.80f, 0.36f, 0.26f}, {0.36f, 0.56f, 0.80f}, {0.55f, 0.72f, 0.42f}, {0.85f, 0.78f, 0.62f}};
     mesh_cpu_t owned = *model;
@@ -90,11 +89,35 @@ bool vol_add_casters(scene_t *scene, vol_caster_t casters[VOL_CASTERS], const vo
         glm_translate_make(t, (float *)place[i].position);
         glm_rotate_y(t, glm_rad(place[i].yaw), t);
         glm_rotate_x(t, glm_rad(place[i].tilt), t);
-        ok = vol_caster_init(&casters[i], vol_caster_names[i], &m, t, build);
-        casters[i].object = scene_add(scene, vol_caster_names[i], &m, t, colors[i], true);
-        ok = ok && casters[i].object;
+        ok = scene_add(scene, vol_caster_names[i], &m, t, colors[i], true) != NULL;
     }
     return ok;
+}
+
+scene_object_t *vol_caster_object(scene_t *scene, int i) {
+    for (int k = 0; scene && i >= 0 && i < VOL_CASTERS && k < scene->count; k++)
+        if (scene->objects[k].caster && !strcmp(scene->objects[k].name, vol_caster_names[i])) return &scene->objects[k];
+    return NULL;
+}
+
+bool vol_casters_init(vol_caster_t casters[VOL_CASTERS], scene_t *scene, vol_adjacency_fn build) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
+        scene_object_t *o = vol_caster_object(scene, i);
+        if (!o) {
+            log_error("the scene has no caster '%s' (build it with vol_add_caster_objects)", vol_caster_names[i]);
+            return false;
+        }
+        if (!vol_caster_init(&casters[i], vol_caster_names[i], &o->mesh, o->model, build)) return false;
+        casters[i].object = o;
+    }
+    return true;
+}
+
+void vol_show_casters(scene_t *scene, const par_set_t *params) {
+    for (int i = 0; i < VOL_CASTERS; i++) {
+        scene_object_t *o = vol_caster_object(scene, i);
+        if (o) o->hidden = !par_b(params, vol_caster_names[i]);
+    }
 }
 
 /* ---- the vertex buffer -------------------------------------------------------- */

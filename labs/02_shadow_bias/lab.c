@@ -23,54 +23,6 @@
 #include "shadelab/shadow.h"
 #include "shadelab/ui.h"
 
-enum { M_NONE, M_CONSTANT, M_SLOPE, M_NORMAL, M_POLYGON, M_FRONT, M_RECOMMENDED, M_COUNT };
-
-static const par_def_t params[] = {
-    {"method", PAR_ENUM, .def = M_RECOMMENDED, .key = 'M',
-     .items = {"none", "constant", "slope_scaled", "normal_offset", "polygon_offset", "front_faces", "recommended"},
-     .help = "which fix is applied (recommended = your recommended_bias)"},
-    {"bias_constant", PAR_FLOAT, .def = 0.002f, .min = 0.0f, .max = 0.03f,
-     .help = "constant: depth offset in depth units [0,1] (also added by slope_scaled)"},
-    {"bias_slope", PAR_FLOAT, .def = 0.001f, .min = 0.0f, .max = 0.02f,
-     .help = "slope_scaled: k in clamp(k tan(theta), 0, max)"},
-    {"bias_slope_max", PAR_FLOAT, .def = 0.01f, .min = 0.0f, .max = 0.05f,
-     .help = "slope_scaled: the largest slope term"},
-    {"normal_offset", PAR_FLOAT, .def = 1.5f, .min = 0.0f, .max = 4.0f,
-     .help = "normal_offset: lookup moved along the normal, in shadow-map texels"},
-    {"offset_factor", PAR_FLOAT, .def = 2.0f, .min = 0.0f, .max = 8.0f,
-     .help = "polygon_offset: glPolygonOffset factor (times the polygon's depth slope)"},
-    {"offset_units", PAR_FLOAT, .def = 4.0f, .min = 0.0f, .max = 64.0f,
-     .help = "polygon_offset: glPolygonOffset units (smallest depth steps)"},
-    {"shadow_map_size", PAR_ENUM, .def = 1, .items = {"512", "1024", "2048", "4096"},
-     .help = "shadow-map resolution in texels per side"},
-    {"depth_format", PAR_ENUM, .def = 1, .items = {"16", "24", "32F"},
-     .help = "depth precision of the shadow map: 16 or 24 bit fixed, 32 bit float"},
-    {"light_elevation", PAR_FLOAT, .def = 15.0f, .min = 5.0f, .max = 90.0f,
-     .help = "height of the light above the horizon in degrees (low = grazing, acne)"},
-    {"light_azimuth", PAR_FLOAT, .def = 235.0f, .min = 0.0f, .max = 360.0f,
-     .help = "compass angle of the light in degrees"},
-};
-
-static const dbg_view_def_t views[] = {
-    {"final", "the lit scene with the chosen method"},
-    {"error", "against ray casting: red = wrongly shadowed (acne), cyan = wrongly lit (leaks)"},
-    {"triptych", "the same view with no bias, the recommended settings, and far too much"},
-    {"depth_texels", "fragment depth - stored depth, in shadow-map texels (red: behind)"},
-    {"shadow_map", "depth seen from the light, linearised (near = dark)"},
-    {"shadow_mask", "1 = lit, 0 = in shadow: what the grader checks"},
-};
-
-static const cam_preset_t presets[] = {
-    {"overview", "the whole scene from the light's side", {0.0f, 0.3f, 0.0f}, 205.0f, 30.0f, 8.0f},
-    {"grazing", "low over the ground, where the light grazes it", {0.0f, 0.3f, 0.0f}, 250.0f, 10.0f, 6.5f},
-    {"contact",
-     "the thin casters' contact shadows, from the side away from the light",
-     {-1.0f, 0.1f, 1.2f},
-     55.0f,
-     32.0f,
-     3.6f},
-};
-
 static const unsigned depth_formats[] = {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32F};
 
 static struct {
@@ -83,44 +35,7 @@ static struct {
     double error_acne, error_leak; /* of the last error view: fractions */
 } state;
 
-/* ---- scene --------------------------------------------------------------- */
-
-static void add(const char *name, mesh_cpu_t *m, vec3 pos, float yaw_deg, vec3 color) {
-    mat4 t;
-    glm_translate_make(t, pos);
-    glm_rotate_y(t, glm_rad(yaw_deg), t);
-    scene_add(&state.scene, name, m, t, color, true);
-}
-
-static void build_scene(void) {
-    mesh_cpu_t m;
-    mesh_plane(&m, &(mesh_plane_desc_t){.size = {9.0f, 9.0f}, .segments = 8});
-    add("ground", &m, (vec3){0, 0, 0}, 0, (vec3){0.72f, 0.70f, 0.66f});
-    /* A curved receiver: the light grazes it along its terminator. */
-    mesh_cylinder(&m, &(mesh_cylinder_desc_t){.radius = 0.6f, .height = 3.0f, .slices = 64});
-    mat4 t;
-    glm_translate_make(t, (vec3){0.4f, 0.6f, -1.4f});
-    glm_rotate_z(t, glm_rad(90.0f), t);
-    scene_add(&state.scene, "log", &m, t, (vec3){0.62f, 0.50f, 0.36f}, true);
-    mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.55f, .slices = 64, .stacks = 32});
-    add("sphere", &m, (vec3){1.7f, 0.55f, 0.9f}, 0, (vec3){0.85f, 0.75f, 0.30f});
-    /* Thin casters resting on the ground: where too much bias lets light in. */
-    mesh_box(&m, &(mesh_box_desc_t){.size = {1.3f, 0.05f, 0.9f}});
-    add("tile", &m, (vec3){-1.5f, 0.025f, 1.0f}, 15, (vec3){0.35f, 0.55f, 0.75f});
-    mesh_box(&m, &(mesh_box_desc_t){.size = {1.6f, 0.9f, 0.05f}});
-    add("fence", &m, (vec3){-0.2f, 0.45f, 1.6f}, -25, (vec3){0.55f, 0.70f, 0.45f});
-    /* A box a hair above the ground. */
-    mesh_box(&m, &(mesh_box_desc_t){.size = {0.5f, 0.5f, 0.5f}});
-    add("crate", &m, (vec3){-1.7f, 0.27f, -0.6f}, 30, (vec3){0.80f, 0.35f, 0.25f});
-}
-
-/* ---- light and settings ------------------------------------------------- */
-
-void lab02_light(const par_set_t *p, light_t *l) {
-    memset(l, 0, sizeof *l);
-    l->type = LIGHT_DIRECTIONAL;
-    light_direction(par_f(p, "light_azimuth"), par_f(p, "light_elevation"), l->direction);
-}
+/* ---- settings ------------------------------------------------------- */
 
 static bias_settings_t settings_for(const par_set_t *p, int method) {
     bias_settings_t s = {0};
@@ -194,7 +109,7 @@ static void final_in_rect(app_t *app, const bias_settings_t *b, dbg_rect_t r) {
     dbg_draw_sky(app_dbg(app));
     /* Always at the contact preset: the thin casters show peter-panning best. */
     cam_t cam = {0};
-    cam_from_preset(&cam, &presets[2]);
+    cam_from_preset(&cam, &app_world(app)->presets[2]);
     mat4 proj, view, vp;
     cam_view(&cam, view);
     cam_proj(&cam, (float)r.w / (float)r.h, proj);
@@ -265,8 +180,7 @@ static void error_view(app_t *app, const bias_settings_t *b) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
-    build_scene();
-    app_set_scene(app, &state.scene);
+    if (!app_build_scene(app, &state.scene)) return false;
     mesh_cpu_t world;
     if (!scene_world_mesh(&state.scene, false, &world)) return false;
     state.rt = rt_create(&world);
@@ -342,7 +256,7 @@ static void report(app_t *app, FILE *out) {
     fprintf(out, "\n|---|");
     for (int e = 0; e < n; e++) fprintf(out, "---|");
     fprintf(out, "\n");
-    const par_def_t *method = &params[0];
+    const par_def_t *method = &app_world(app)->params[0];
     for (int m = 0; m < M_COUNT; m++) {
         fprintf(out, "| `%s` |", method->items[m]);
         for (int e = 0; e < n; e++) {
@@ -366,8 +280,4 @@ static void cleanup(app_t *app) {
     tex_destroy(&state.error_tex);
 }
 
-LAB_MAIN(.name = "02_shadow_bias", .title = "Lab 02 - Shadow bias",
-         .summary = "Shadow acne and peter-panning, and the biases that trade one for the other.", .params = params,
-         .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views), .presets = presets,
-         .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup, .ui = ui,
-         .report = report);
+LAB_MAIN(.init = init, .frame = frame, .cleanup = cleanup, .ui = ui, .report = report);

@@ -1,13 +1,9 @@
-/* Lab 02 — what lab.c exposes to its graded tests (not student code). */
+/* Lab 02 — what lab.c exposes to the graded tests' producers (not student code). */
 #ifndef LAB02_LAB_H
 #define LAB02_LAB_H
 
-#include "shadelab/app.h"
-#include "shadelab/light.h"
 #include "student.h"
-
-/* The directional light the parameters describe. */
-void lab02_light(const par_set_t *params, light_t *out);
+#include "world.h"
 
 /* The settings the `method` parameter selects (recommended_bias for
  * "recommended"). */

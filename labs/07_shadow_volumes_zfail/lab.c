@@ -23,64 +23,6 @@
 #include "shadelab/gl.h"
 #include "shadelab/ui.h"
 
-static const par_def_t params[] = {
-    {"method", PAR_ENUM, .def = 0, .key = 'M', .items = {"mixed", "zpass", "zfail"},
-     .help = "z-pass or z-fail for every volume, or per caster where z-pass is safe (mixed)"},
-    {"far_plane", PAR_ENUM, .def = 0, .key = 'F', .items = {"infinite", "finite", "depth_clamp"},
-     .help = "the eye's projection: far plane at infinity, at 100 units, or at 100 with GL_DEPTH_CLAMP"},
-    {"light_type", PAR_ENUM, .def = 0, .key = 'L', .items = {"point", "directional"},
-     .help = "a point light at light_position, or a directional light from azimuth/elevation"},
-    {"light_position", PAR_VEC3, .def3 = {0.4f, 1.45f, 5.5f}, .min = -8.0f, .max = 8.0f,
-     .help = "the point light, world units: low in front, so shadows reach the far wall"},
-    {"azimuth", PAR_FLOAT, .def = 20.0f, .min = 0.0f, .max = 360.0f,
-     .help = "directional light: compass angle in degrees (0 = from +z, 90 = from +x)"},
-    {"elevation", PAR_FLOAT, .def = 35.0f, .min = 2.0f, .max = 90.0f,
-     .help = "directional light: degrees above the horizon"},
-    {"animate", PAR_BOOL, .def = 0, .key = 'A', .help = "move the light around the scene"},
-    {"stencil", PAR_ENUM, .def = 0, .items = {"two_pass", "single_pass"},
-     .help = "two draws with culling, or one with separate front/back operations that wrap"},
-    {"box", PAR_BOOL, .def = 1, .help = "the box caster"},
-    {"torus", PAR_BOOL, .def = 1, .help = "the torus caster"},
-    {"knot", PAR_BOOL, .def = 1, .help = "the torus-knot caster"},
-    {"bunny", PAR_BOOL, .def = 1, .help = "the bunny caster"},
-    {"near", PAR_FLOAT, .def = 0.1f, .min = 0.01f, .max = 2.0f, .help = "the eye's near plane distance"},
-};
-
-static const dbg_view_def_t views[] = {
-    {"final", "the scene with the chosen method (mixed: per caster, listed top left)"},
-    {"split", "the same frame, z-pass on the left, z-fail on the right"},
-    {"counts_zpass", "stencil counts when every volume uses z-pass"},
-    {"counts_zfail", "stencil counts when every volume uses z-fail"},
-    {"caps", "the volumes' near caps (green), sides (orange) and far caps at infinity (magenta)"},
-    {"shadow_mask", "white = lit, grey = in a volume, with the chosen method: what the grader checks"},
-};
-
-/* Camera presets for the slide's cases (with the default light). */
-static const cam_preset_t presets[] = {
-    {"overview", "the casters, their long shadows and the far wall", {0.5f, 0.6f, -3.0f}, 20.0f, 22.0f, 11.0f, 55.0f},
-    {"eye_in_shadow",
-     "the eye inside a shadow volume, looking back past the casters towards the light",
-     {-0.6f, 0.7f, -3.0f},
-     170.0f,
-     2.0f,
-     3.2f,
-     70.0f},
-    {"near_plane",
-     "the eye just outside the box's volume, looking into it: the near plane lies inside",
-     {-2.6f, 0.45f, -3.5f},
-     50.0f,
-     3.0f,
-     0.9f,
-     70.0f},
-    {"far_receiver",
-     "the far wall 60 units away, with the knot's shadow on it",
-     {16.0f, 2.0f, -60.0f},
-     18.0f,
-     4.0f,
-     62.0f,
-     30.0f},
-};
-
 enum { VIEW_FINAL, VIEW_SPLIT, VIEW_COUNTS_ZPASS, VIEW_COUNTS_ZFAIL, VIEW_CAPS, VIEW_MASK };
 enum { METHOD_MIXED, METHOD_ZPASS, METHOD_ZFAIL };
 
@@ -97,47 +39,13 @@ static struct {
     vol_light_t light;
 } state;
 
-/* ---- scene ----------------------------------------------------------------------- */
-
-static const vol_placement_t placements[VOL_CASTERS] = {
-    {{-1.6f, 0.5f, 0.4f}, 25.0f, 0.0f},    /* box */
-    {{-0.3f, 0.82f, -1.6f}, 10.0f, 90.0f}, /* torus, upright */
-    {{1.6f, 1.3f, -0.4f}, 0.0f, 70.0f},    /* knot */
-    {{0.4f, 0.0f, 1.2f}, -30.0f, 0.0f},    /* bunny */
-};
-
-static bool build_scene(app_t *app) {
-    mesh_cpu_t m;
-    mat4 t;
-    /* Receivers: a long ground and a wall far behind the casters. */
-    mesh_plane(&m, &(mesh_plane_desc_t){.size = {40.0f, 90.0f}, .segments = 8});
-    glm_translate_make(t, (vec3){0.0f, 0.0f, -30.0f});
-    scene_add(&state.scene, "ground", &m, t, (vec3){0.72f, 0.71f, 0.68f}, false);
-    mesh_plane(&m, &(mesh_plane_desc_t){.size = {120.0f, 40.0f}, .segments = 4});
-    glm_translate_make(t, (vec3){0.0f, 20.0f, -62.0f});
-    glm_rotate_x(t, glm_rad(90.0f), t);
-    scene_add(&state.scene, "far wall", &m, t, (vec3){0.62f, 0.66f, 0.72f}, false);
-    if (!mesh_load_gltf(&m, app_asset(app, "bunny.gltf"))) return false;
-    glm_scale_make(t, (vec3){1.2f, 1.2f, 1.2f});
-    mesh_transform(&m, t);
-    return vol_add_casters(&state.scene, state.casters, placements, &m, vol_build_adjacency);
-}
-
-const vol_caster_t *lab07_caster(int i) { return i >= 0 && i < VOL_CASTERS ? &state.casters[i] : NULL; }
-mesh_bounds_t lab07_caster_bounds(int i) { return mesh_bounds(&state.casters[i].mesh); }
-
-void lab07_light(const app_t *app, vol_light_t *out) {
-    vol_light_from_params(app_params((app_t *)app), app_time(app), out);
-}
-
 /* ---- the camera ----------------------------------------------------------------- */
 
 /* The projection the parameter asks for, installed as the frame's camera
  * (so the oracles unproject through it too). */
 static void set_projection(app_t *app) {
     const par_set_t *p = app_params(app);
-    cam_t *cam = app_cam(app);
-    cam->znear = par_f(p, "near");
+    cam_t *cam = app_cam(app); /* its near plane: update_world */
     int w, h;
     app_size(app, &w, &h);
     float aspect = (float)w / (float)(h > 0 ? h : 1);
@@ -148,16 +56,6 @@ static void set_projection(app_t *app) {
     else
         glm_perspective(glm_rad(cam->fov_y > 0 ? cam->fov_y : 45.0f), aspect, cam->znear, LAB07_FINITE_FAR, proj);
     app_set_projection(app, proj, far_plane == 0 ? INFINITY : LAB07_FINITE_FAR);
-}
-
-void lab07_near_rectangle(const app_t *app, vec3 out[4]) {
-    static const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    const app_camera_t *cam = app_camera(app);
-    for (int i = 0; i < 4; i++) {
-        vec4 p = {corners[i][0], corners[i][1], -1.0f, 1.0f}, w;
-        glm_mat4_mulv((vec4 *)cam->inv_view_proj, p, w);
-        glm_vec3_scale(w, 1.0f / w[3], out[i]);
-    }
 }
 
 /* ---- volumes (CPU, every frame) ------------------------------------------------------ */
@@ -172,7 +70,6 @@ static void update_volumes(app_t *app) {
     for (int i = 0; i < VOL_CASTERS; i++) {
         vol_caster_t *c = &state.casters[i];
         int tris = c->mesh.index_count / 3;
-        c->object->hidden = !par_b(p, vol_caster_names[i]);
         if (c->object->hidden) {
             c->first_vertex = n;
             c->vertex_count = state.sides[i] = state.near_caps[i] = state.far_caps[i] = 0;
@@ -341,8 +238,8 @@ static void caps_view(app_t *app) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
-    if (!build_scene(app)) return false;
-    app_set_scene(app, &state.scene);
+    if (!app_build_scene(app, &state.scene) || !vol_casters_init(state.casters, &state.scene, vol_build_adjacency))
+        return false;
     int capacity = 0;
     for (int i = 0; i < VOL_CASTERS; i++) /* sides for every edge, and each cap may claim every triangle */
         capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count + state.casters[i].mesh.index_count * 2;
@@ -399,15 +296,15 @@ static void report(app_t *app, FILE *out) {
     fprintf(out, "| preset | box | torus | knot | bunny | ms z-pass | ms z-fail | ms mixed (%dx%d, llvmpipe) |\n", w,
             h);
     fprintf(out, "|---|---|---|---|---|---:|---:|---:|\n");
-    for (int k = 0; k < LAB_COUNT(presets); k++) {
-        app_set_camera(app, presets[k].name);
+    for (int k = 0; k < app_world(app)->preset_count; k++) {
+        app_set_camera(app, app_world(app)->presets[k].name);
         double ms[3];
         for (int m = 2; m >= 0; m--) { /* mixed last: its choices are listed */
             float v[3] = {(float)m, 0, 0};
             par_set_value(p, par_find(p, "method"), v);
             ms[m] = app_time_view(app, VIEW_FINAL, 7);
         }
-        fprintf(out, "| `%s` |", presets[k].name);
+        fprintf(out, "| `%s` |", app_world(app)->presets[k].name);
         for (int i = 0; i < VOL_CASTERS; i++) fprintf(out, " %s |", state.zfail[i] ? "z-fail" : "z-pass");
         fprintf(out, " %.1f | %.1f | %.1f |\n", ms[METHOD_ZPASS], ms[METHOD_ZFAIL], ms[METHOD_MIXED]);
     }
@@ -417,7 +314,7 @@ static void report(app_t *app, FILE *out) {
     snprintf(path, sizeof path, "%s/split_eye_in_shadow.png", app_out_dir(app));
     if (app_render(app, VIEW_SPLIT, &img)) img_write(&img, path);
     img_free(&img);
-    app_set_camera(app, presets[0].name);
+    app_set_camera(app, app_world(app)->presets[0].name);
 }
 
 static void cleanup(app_t *app) {
@@ -430,9 +327,4 @@ static void cleanup(app_t *app) {
     free(state.vertices);
 }
 
-LAB_MAIN(.name = "07_shadow_volumes_zfail", .title = "Lab 07 - Shadow volumes, z-fail",
-         .summary =
-             "Robust stencil shadows: capped volumes to infinity counted behind the surface (Carmack's reverse).",
-         .params = params, .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views),
-         .presets = presets, .preset_count = LAB_COUNT(presets), .init = init, .frame = frame, .cleanup = cleanup,
-         .ui = ui, .report = report);
+LAB_MAIN(.init = init, .frame = frame, .cleanup = cleanup, .ui = ui, .report = report);

@@ -11,9 +11,10 @@
 #include "shadelab/log.h"
 
 extern const lab_def_t lab_def;
+extern const lab_world_t lab_world;
 
 typedef struct fixture_t {
-    scene_t scene;
+    app_t *app;
     mesh_cpu_t world;
     mesh_bounds_t bounds;
     par_set_t params;
@@ -22,16 +23,16 @@ typedef struct fixture_t {
 static fixture_t fx;
 
 static void setup(void) {
-    fx.scene.cpu_only = true;
-    cr_assert(lab01_build_scene(&fx.scene, NULL), "the lab's scene could not be built: %s", log_last_error());
-    cr_assert(scene_world_mesh(&fx.scene, false, &fx.world));
-    fx.bounds = lab01_bounds(&fx.scene);
-    cr_assert(par_init(&fx.params, lab_def.params, lab_def.param_count));
+    fx.app = app_open_world(&lab_world, &(app_opts_t){.width = 64, .height = 64, .quiet = true});
+    cr_assert(fx.app, "the lab's world could not be built: %s", log_last_error());
+    cr_assert(scene_world_mesh(app_scene(fx.app), false, &fx.world));
+    fx.bounds = lab01_bounds(app_scene(fx.app));
+    cr_assert(par_init(&fx.params, lab_def.world->params, lab_def.world->param_count));
 }
 
 static void teardown(void) {
     mesh_free(&fx.world);
-    scene_destroy(&fx.scene);
+    app_close(fx.app);
 }
 
 TestSuite(light_matrices, .init = setup, .fini = teardown, .timeout = 30);

@@ -440,14 +440,14 @@ Test(mixed, picks_the_method_per_caster) {
         lab07_light(app, &l);
         for (int c = 0; c < VOL_CASTERS; c++) {
             int eye, inside = near_points_in_shadow(app, &eye, c);
-            mesh_bounds_t b = lab07_caster_bounds(c);
+            mesh_bounds_t b = lab07_caster_bounds(app, c);
             bool answer = needs_zfail(&b, &l, app_camera(app)->eye, (const vec3 *)near);
             if (inside > 0) {
                 needed++;
                 cr_expect(answer,
                           "preset %s: the near plane lies in the %s's volume (%d of 81 points), so z-pass is "
                           "wrong there: needs_zfail must be true",
-                          presets_checked[pi], lab07_caster(c)->name, inside);
+                          presets_checked[pi], vol_caster_names[c], inside);
             }
             /* Clearly clear: far from the near plane's region. */
             vec3 centre;
@@ -458,7 +458,7 @@ Test(mixed, picks_the_method_per_caster) {
                 cr_expect(!answer,
                           "preset %s: the %s is far from the near plane and its volume misses it: z-pass is "
                           "safe, needs_zfail should be false",
-                          presets_checked[pi], lab07_caster(c)->name);
+                          presets_checked[pi], vol_caster_names[c]);
             }
         }
         app_close(app);

@@ -19,10 +19,10 @@ void probe_open_in(probe_t *p, app_t *app, const lab_def_t *lab, const char *fra
     p->app = app;
     p->width = width;
     char tests[512], variant[512], lab_dir[512], common[512];
-    snprintf(tests, sizeof tests, "%s/tests/%s/shaders", lab->root_dir, lab->name);
+    snprintf(tests, sizeof tests, "%s/tests/%s/shaders", lab->world->root_dir, lab->world->name);
     snprintf(variant, sizeof variant, "%s/shaders", lab->variant_dir);
-    snprintf(lab_dir, sizeof lab_dir, "%s/shaders", lab->lab_dir);
-    snprintf(common, sizeof common, "%s/common/shaders", lab->root_dir);
+    snprintf(lab_dir, sizeof lab_dir, "%s/shaders", lab->world->lab_dir);
+    snprintf(common, sizeof common, "%s/common/shaders", lab->world->root_dir);
     shd_desc_t d = {.vs = "fullscreen.vert", .fs = frag, .dirs = {tests, variant, lab_dir, common}};
     cr_assert(shd_create(&p->prog, &d), "your shader does not compile:\n%s", p->prog.error);
     cr_assert(width > 0 && width <= PROBE_MAX);

@@ -39,7 +39,7 @@ static void cleanup(app_t *app) {
     shd_destroy(&prog);
 }
 
-static const lab_def_t test_lab = {
+static const lab_world_t test_world = {
     .name = "00_test",
     .title = "test",
     .params = params,
@@ -48,14 +48,18 @@ static const lab_def_t test_lab = {
     .view_count = 2,
     .presets = presets,
     .preset_count = 2,
+    .uses_model = true,
+    .uses_env = true,
+    .lab_dir = TESTLAB,
+    .root_dir = SHADELAB_ROOT_DIR,
+};
+
+static const lab_def_t test_lab = {
+    .world = &test_world,
     .init = init,
     .frame = frame,
     .cleanup = cleanup,
-    .uses_model = true,
-    .uses_env = true,
     .variant_dir = TESTLAB,
-    .lab_dir = TESTLAB,
-    .root_dir = SHADELAB_ROOT_DIR,
 };
 
 /* ---- command line --------------------------------------------------------- */
@@ -135,8 +139,10 @@ Test(open, missing_env) {
     expect_open_fails((app_opts_t){.env = "/nonexistent/sky.exr"}, "--env /nonexistent/sky.exr");
 }
 Test(open, model_for_a_lab_without_models) {
+    lab_world_t plain_world = test_world;
+    plain_world.uses_model = false;
     lab_def_t plain = test_lab;
-    plain.uses_model = false;
+    plain.world = &plain_world;
     log_clear_error();
     app_t *app = app_open(&plain, &(app_opts_t){.backend = CTX_HEADLESS, .model = "x.gltf", .quiet = true});
     cr_expect(app == NULL);
@@ -283,4 +289,56 @@ Test(render, error_in_included_file_names_that_file) {
               s.error);
     cr_expect(strstr(s.error, "u_not_declared") != NULL, "%s", s.error);
     ctx_destroy(c);
+}
+
+/* ---- the world alone -------------------------------------------------------- */
+
+/* A world with a scene: a box, hidden while "red" is 0. */
+static bool box_scene(app_t *app, scene_t *scene) {
+    (void)app;
+    mesh_cpu_t m;
+    mat4 id = GLM_MAT4_IDENTITY_INIT;
+    return mesh_box(&m, NULL) && scene_add(scene, "box", &m, id, (vec3){1, 1, 1}, true);
+}
+static void hide_when_dark(app_t *app, scene_t *scene) {
+    scene->objects[0].hidden = par_f(app_params(app), "red") == 0.0f;
+    app_cam(app)->znear = 0.25f;
+}
+
+Test(world, scene_camera_and_no_drawing) {
+    lab_world_t w = test_world;
+    w.build_scene = box_scene;
+    w.update_world = hide_when_dark;
+    app_t *app = app_open_world(
+        &w,
+        &(app_opts_t){.width = 64, .height = 32, .camera = "side", .sets = {"red=0"}, .set_count = 1, .quiet = true});
+    cr_assert(app, "%s", log_last_error());
+    cr_expect(app_lab(app) == NULL && app_world(app) == &w);
+    cr_assert(app_scene(app) && app_scene(app)->count == 1, "the world's scene was not built");
+    cr_expect(app_scene(app)->objects[0].hidden, "update_world was not applied");
+    cr_expect_str_eq(app_preset_name(app), "side");
+    /* The camera is the preset's, with the range update_world set. */
+    cam_t cam;
+    cam_from_preset(&cam, &presets[1]);
+    cam.znear = 0.25f;
+    mat4 view, proj;
+    cam_view(&cam, view);
+    cam_proj(&cam, 2.0f, proj);
+    const app_camera_t *c = app_camera(app);
+    for (int i = 0; i < 16; i++) {
+        cr_expect_float_eq(((float *)c->view)[i], ((float *)view)[i], 1e-6f);
+        cr_expect_float_eq(((float *)c->proj)[i], ((float *)proj)[i], 1e-6f);
+    }
+    log_clear_error();
+    cr_expect(!app_render(app, 0, NULL), "a world-only app drew a view");
+    cr_expect(strstr(log_last_error(), "world-only") != NULL, "%s", log_last_error());
+    app_close(app);
+}
+
+Test(world, bad_options_are_refused_as_by_the_lab) {
+    log_clear_error();
+    app_t *app = app_open_world(&test_world, &(app_opts_t){.sets = {"red=2"}, .set_count = 1, .quiet = true});
+    cr_expect(app == NULL);
+    app_close(app);
+    cr_expect(strstr(log_last_error(), "0..1") != NULL, "%s", log_last_error());
 }

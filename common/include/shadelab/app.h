@@ -12,7 +12,6 @@
 
 #include <stdbool.h>
 #include <stdio.h>
-#include <stdio.h>
 
 #include <cglm/cglm.h>
 
@@ -30,7 +29,12 @@ extern "C" {
 
 typedef struct app_t app_t;
 
-typedef struct lab_def_t {
+/* What a lab shows, apart from how it draws it: its parameters, views and
+ * camera presets, and the scene it builds from them. A lab declares it in
+ * world.c with LAB_WORLD(...). The graded tests' judges link the world
+ * alone — no passes, no student code — to know the scene, cameras and
+ * lights their oracles need (app_open_world). */
+typedef struct lab_world_t {
     const char *name;    /* "01_shadow_mapping" */
     const char *title;   /* "Shadow mapping" */
     const char *summary; /* one line for --help and the lab table */
@@ -40,14 +44,29 @@ typedef struct lab_def_t {
     int view_count;
     const cam_preset_t *presets; /* the first is the default camera */
     int preset_count;
+    bool uses_model, uses_env; /* whether --model / --env mean anything to this lab */
+    /* Optional: builds the lab's scene from its parameters and --model
+     * (app_params, app_model_path, app_asset). The lab's init calls it
+     * through app_build_scene; a world-only app calls it itself. */
+    bool (*build_scene)(app_t *app, scene_t *scene);
+    /* Optional: applies the parameters that change the built world (objects
+     * shown or hidden, the camera's range): before every frame, and once in
+     * a world-only app. */
+    void (*update_world)(app_t *app, scene_t *scene);
+    /* Filled in by LAB_WORLD from the build: where the lab's files live. */
+    const char *lab_dir, *root_dir;
+} lab_world_t;
+
+/* How a lab draws its world: the passes, in lab.c with LAB_MAIN(...). */
+typedef struct lab_def_t {
+    const lab_world_t *world;
     bool (*init)(app_t *app);  /* create resources; false = failed (message logged) */
     void (*frame)(app_t *app); /* render app_view(app) into the target */
     void (*cleanup)(app_t *app);
     void (*ui)(app_t *app);                /* optional lines in the panel (window mode) */
     void (*report)(app_t *app, FILE *out); /* optional: --report FILE writes Markdown measurements */
-    bool uses_model, uses_env;             /* whether --model / --env mean anything to this lab */
     /* Filled in by LAB_MAIN from the build: where this variant's files live. */
-    const char *variant_dir, *lab_dir, *root_dir;
+    const char *variant_dir;
     bool is_solution;
 } lab_def_t;
 
@@ -66,9 +85,12 @@ typedef struct lab_def_t {
 #define SHADELAB_IS_SOLUTION 0
 #endif
 
+#define LAB_WORLD(...)                                                                                                 \
+    const lab_world_t lab_world = {__VA_ARGS__, .lab_dir = SHADELAB_LAB_DIR, .root_dir = SHADELAB_ROOT_DIR}
 #define LAB_DEF(...)                                                                                                   \
-    const lab_def_t lab_def = {__VA_ARGS__, .variant_dir = SHADELAB_VARIANT_DIR, .lab_dir = SHADELAB_LAB_DIR,          \
-                               .root_dir = SHADELAB_ROOT_DIR, .is_solution = SHADELAB_IS_SOLUTION}
+    extern const lab_world_t lab_world;                                                                                \
+    const lab_def_t lab_def = {                                                                                        \
+        .world = &lab_world, __VA_ARGS__, .variant_dir = SHADELAB_VARIANT_DIR, .is_solution = SHADELAB_IS_SOLUTION}
 #ifdef LAB_NO_MAIN
 #define LAB_MAIN(...) LAB_DEF(__VA_ARGS__)
 #else
@@ -100,14 +122,19 @@ typedef struct app_opts_t {
  * or a malformed value. Lab-specific checks (names of views, presets and
  * parameters) happen in app_open(). */
 bool app_parse_args(app_opts_t *opts, int argc, char **argv);
-void app_print_help(const lab_def_t *lab);
-void app_print_list(const lab_def_t *lab);
+void app_print_help(const lab_world_t *world);
+void app_print_list(const lab_world_t *world);
 
 int app_main(const lab_def_t *lab, int argc, char **argv);
 
 /* Creates the context and runs the lab's init with the options applied.
  * Returns NULL (message logged) on any bad input. */
 app_t *app_open(const lab_def_t *lab, const app_opts_t *opts);
+/* The lab's world without its passes, for the judges: the options are
+ * checked as app_open checks them, a headless context is made, the scene is
+ * built (build_scene, update_world) and the camera set; nothing is drawn and
+ * nothing of lab.c or the student's code runs. app_render refuses. */
+app_t *app_open_world(const lab_world_t *world, const app_opts_t *opts);
 void app_close(app_t *app);
 
 /* Renders one frame of view `view` and reads it back (RGBA). */
@@ -132,7 +159,13 @@ void app_reference_name(const app_t *app, int view, char *out, int size);
 
 /* ---- for labs ---------------------------------------------------------- */
 
-const lab_def_t *app_lab(const app_t *app);
+const lab_def_t *app_lab(const app_t *app); /* NULL in a world-only app */
+const lab_world_t *app_world(const app_t *app);
+/* The camera preset in use (NULL when the lab has none). */
+const char *app_preset_name(const app_t *app);
+/* Builds the world's scene into `scene` (world->build_scene) and makes it
+ * the app's (app_set_scene): the first step of a lab's init. */
+bool app_build_scene(app_t *app, scene_t *scene);
 par_set_t *app_params(app_t *app);
 dbg_t *app_dbg(app_t *app);
 int app_view(const app_t *app);
@@ -158,7 +191,7 @@ double app_time_view(app_t *app, int view, int frames);
 /* An asset's path under assets/ (static buffer, valid until the next call). */
 const char *app_asset(const app_t *app, const char *name);
 
-/* The eye camera of this frame. */
+/* The eye camera of this frame (of the preset, before any frame). */
 typedef struct app_camera_t {
     mat4 view, proj, view_proj, inv_view_proj;
     vec3 eye;

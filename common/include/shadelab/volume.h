@@ -110,11 +110,22 @@ typedef struct vol_placement_t {
     float yaw, tilt; /* degrees about y, then about x */
 } vol_placement_t;
 
-/* Makes the casters, places them, adds each to the scene as a caster and
- * prepares it with `build` (refusing open meshes, see vol_caster_init).
- * Takes ownership of `model`. */
-bool vol_add_casters(scene_t *scene, vol_caster_t casters[VOL_CASTERS], const vol_placement_t place[VOL_CASTERS],
-                     mesh_cpu_t *model, vol_adjacency_fn build);
+/* Makes the casters (a unit box, a torus, a (2, 3) torus knot and `model`),
+ * places them and adds each to the scene as a caster named
+ * vol_caster_names[i]: a lab world's part (no adjacency yet). Takes
+ * ownership of `model`. */
+bool vol_add_caster_objects(scene_t *scene, const vol_placement_t place[VOL_CASTERS], mesh_cpu_t *model);
+
+/* The scene's caster i (found by name), or NULL. */
+scene_object_t *vol_caster_object(scene_t *scene, int i);
+
+/* Prepares each caster of the scene for its volume with `build` (refusing
+ * open meshes, see vol_caster_init): the lab's part, in its init. */
+bool vol_casters_init(vol_caster_t casters[VOL_CASTERS], scene_t *scene, vol_adjacency_fn build);
+
+/* Shows the casters whose boolean parameter (named as the caster) is on and
+ * hides the others. */
+void vol_show_casters(scene_t *scene, const par_set_t *params);
 
 /* The frame's volume vertices on the GPU: `components` 3 (w = 1) or 4
  * (homogeneous, w = 0 at infinity) floats per vertex at attribute 0, as
