@@ -34,24 +34,7 @@ if(SHADELAB_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- dependencies (Debian packages; see README) ----------------------------
-find_package(PkgConfig REQUIRED)
-find_package(glfw3 3.3 REQUIRED)
-# OpenImageIO through pkg-config: Debian 12's CMake package config names
-# /usr/include/opencv4 as an include directory, which exists only with OpenCV.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-find_package(TinyGLTF REQUIRED)
-find_package(embree 3 REQUIRED)
-pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-pkg_check_modules(EGL IMPORTED_TARGET egl)
-if(SHADELAB_TESTS)
-    pkg_check_modules(CRITERION REQUIRED IMPORTED_TARGET criterion)
-endif()
-if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
-    message(FATAL_ERROR "Neither OSMesa (libosmesa6-dev) nor EGL (libegl-dev) was found: headless rendering needs one")
-endif()
+include(cmake/shadelab_deps.cmake)
 
 include(cmake/gl_loader.cmake)
 shadelab_generate_gl_loader("${CMAKE_BINARY_DIR}/generated")
@@ -67,23 +50,5 @@ endif()
 
 include(cmake/shadelab_lab.cmake)
 foreach(lab IN LISTS SHADELAB_LABS)
-    # Lab 07 builds on the kit's shadow volumes (lab 06's answers), which a
-    # handout of lab 06 leaves out.
-    if(lab STREQUAL "07_shadow_volumes_zfail" AND NOT TARGET shadelab_volume)
-        message(STATUS "lab ${lab} skipped: common/src/volume_reference.c (lab 06's answers) is not in this tree; "
-                       "hand it out with ./lab handout DIR --with-lab06-answers")
-        continue()
-    endif()
     shadelab_add_lab(${lab})
-endforeach()
-
-# Lab 06's solution is the kit's shadow-volume library (its handout writes
-# the same functions itself and is not linked against it).
-if(TARGET 06_shadow_volumes_solution_student)
-    target_link_libraries(06_shadow_volumes_solution_student PUBLIC shadelab_volume)
-endif()
-foreach(t 07_shadow_volumes_zfail_student 07_shadow_volumes_zfail_solution_student)
-    if(TARGET ${t})
-        target_link_libraries(${t} PUBLIC shadelab_volume)
-    endif()
 endforeach()

@@ -12,19 +12,21 @@ add_library(shadelab_common STATIC
     src/gltf.cpp src/ui.cpp
     ${CMAKE_BINARY_DIR}/generated/gl_loader.c)
 target_include_directories(shadelab_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(shadelab_common PUBLIC PkgConfig::CGLM m ${CMAKE_DL_LIBS}
-    PRIVATE glfw TinyGLTF::TinyGLTF embree PkgConfig::IMGUI)
+target_link_libraries(shadelab_common PUBLIC ${SHADELAB_COMMON_PUBLIC_LIBS} PRIVATE ${SHADELAB_COMMON_PRIVATE_LIBS})
 target_compile_definitions(shadelab_common PUBLIC GLFW_INCLUDE_NONE
     PRIVATE SHADELAB_IMAGE_PLUGIN_PATH="$<TARGET_FILE:shadelab_image>")
 add_dependencies(shadelab_common shadelab_image)
 if(OSMESA_FOUND)
-    target_link_libraries(shadelab_common PRIVATE PkgConfig::OSMESA)
     target_compile_definitions(shadelab_common PRIVATE SHADELAB_HAVE_OSMESA)
 endif()
 if(EGL_FOUND)
-    target_link_libraries(shadelab_common PRIVATE PkgConfig::EGL)
     target_compile_definitions(shadelab_common PRIVATE SHADELAB_HAVE_EGL)
 endif()
+# Staging builds of graded submissions link the framework prebuilt: it
+# lands where the launcher copies it from. A lab's answer library (below)
+# lands apart, named after the lab it answers, so that staging that lab
+# can leave it out.
+set_target_properties(shadelab_common PROPERTIES ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/prebuilt")
 
 # The kit's own shadow-volume steps (adjacency, silhouettes, extrusion, the
 # z-pass passes). Lab 06's students write these themselves, so its handout
@@ -34,4 +36,6 @@ endif()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/volume_reference.c")
     add_library(shadelab_volume STATIC src/volume_reference.c)
     target_link_libraries(shadelab_volume PUBLIC shadelab_common)
+    set_target_properties(shadelab_volume PROPERTIES ARCHIVE_OUTPUT_DIRECTORY
+                          "${CMAKE_BINARY_DIR}/prebuilt/answers/06_shadow_volumes")
 endif()

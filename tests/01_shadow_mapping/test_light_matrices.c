@@ -1,33 +1,30 @@
 /* Lab 01 — graded tests of light_matrices() (student.c), from the definition:
  * every scene vertex must land inside the light's clip volume, the map must
- * be used (tight), and the light must look the right way. These tests need
- * no GL context, so a shader error does not cost their points. */
+ * be used (tight), and the light must look the right way. The producer only
+ * calls light_matrices(); the checks run here. These tests use no shader,
+ * so a shader error does not cost their points. */
 #include <math.h>
 #include <stdio.h>
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "judge.h"
 #include "shadelab/log.h"
-
-extern const lab_def_t lab_def;
-extern const lab_world_t lab_world;
+#include "student.h"
+#include "world.h"
 
 typedef struct fixture_t {
     app_t *app;
     mesh_cpu_t world;
     mesh_bounds_t bounds;
-    par_set_t params;
 } fixture_t;
 
 static fixture_t fx;
 
 static void setup(void) {
-    fx.app = app_open_world(&lab_world, &(app_opts_t){.width = 64, .height = 64, .quiet = true});
-    cr_assert(fx.app, "the lab's world could not be built: %s", log_last_error());
+    fx.app = judge_open(64, 64, NULL, NULL);
     cr_assert(scene_world_mesh(app_scene(fx.app), false, &fx.world));
     fx.bounds = lab01_bounds(app_scene(fx.app));
-    cr_assert(par_init(&fx.params, lab_def.world->params, lab_def.world->param_count));
 }
 
 static void teardown(void) {
@@ -39,10 +36,28 @@ TestSuite(light_matrices, .init = setup, .fini = teardown, .timeout = 30);
 
 /* The light the lab builds from parameter assignments (NULL-terminated). */
 static light_t light_from(const char *const *sets) {
-    for (int i = 0; sets[i]; i++) cr_assert(par_set_string(&fx.params, sets[i]), "%s", log_last_error());
+    par_set_t params;
+    cr_assert(par_init(&params, lab_world.params, lab_world.param_count));
+    for (int i = 0; sets[i]; i++) cr_assert(par_set_string(&params, sets[i]), "%s", log_last_error());
     light_t l;
-    lab01_light(&fx.params, &l);
+    lab01_light(&params, &l);
     return l;
+}
+
+/* What the student's light_matrices() gives for each of n lights. */
+static void matrices(const light_t *lights, int n, mat4 *views, mat4 *projs) {
+    wire_t in = {0}, out;
+    wire_add(&in, "lights", WIRE_BYTES, lights, sizeof(light_t) * (size_t)n);
+    wire_add(&in, "bounds", WIRE_BYTES, &fx.bounds, sizeof fx.bounds);
+    judge_produce("light_matrices", &in, &out);
+    int nv, np;
+    const mat4 *v, *p;
+    judge_get_array(&out, "views", sizeof(mat4), &v, &nv);
+    judge_get_array(&out, "projs", sizeof(mat4), &p, &np);
+    cr_assert(nv == n && np == n, "the lab's process sent %d / %d matrices for %d lights", nv, np, n);
+    memcpy(views, v, sizeof(mat4) * (size_t)n);
+    memcpy(projs, p, sizeof(mat4) * (size_t)n);
+    wire_free(&in), wire_free(&out);
 }
 
 static void to_clip(const mat4 view, const mat4 proj, const vec3 p, vec4 out) {
@@ -61,7 +76,7 @@ static bool finite_matrix(const mat4 m) {
 /* Checks every vertex of the scene; returns the NDC extent in x and y. */
 static void check_encloses(const light_t *light, const char *what, float extent[2]) {
     mat4 view, proj;
-    light_matrices(light, &fx.bounds, view, proj);
+    matrices(light, 1, &view, &proj);
     cr_assert(finite_matrix(view) && finite_matrix(proj),
               "%s: the matrices contain NaN or infinity — is the up vector parallel to the viewing direction?", what);
     float lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
@@ -132,7 +147,7 @@ Test(light_matrices, directional_straight_down) {
 Test(light_matrices, directional_looks_along_light) {
     light_t light = light_from((const char *[]){"light_azimuth=210", "light_elevation=35", NULL});
     mat4 view, proj;
-    light_matrices(&light, &fx.bounds, view, proj);
+    matrices(&light, 1, &view, &proj);
     /* Two points on one light ray share (s, t); the one towards the light is
      * nearer (smaller depth). */
     vec3 a = {0.3f, 0.2f, -0.4f}, b;
@@ -173,7 +188,7 @@ Test(light_matrices, spot_encloses_scene) {
 Test(light_matrices, spot_looks_at_target) {
     light_t light = light_from((const char *[]){"light_type=spot", "spot_position=-4,5,2", NULL});
     mat4 view, proj;
-    light_matrices(&light, &fx.bounds, view, proj);
+    matrices(&light, 1, &view, &proj);
     vec3 axis, far_point;
     glm_vec3_sub(light.target, light.position, axis);
     glm_vec3_scale(axis, 1.2f, far_point);

@@ -6,10 +6,9 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "judge.h"
 #include "oracle.h"
-
-extern const lab_def_t lab_def;
+#include "world.h"
 
 #define W        480
 #define H        270
@@ -20,7 +19,7 @@ static void check_mask(const char *preset, const char *light_type, const char *n
     char type[64];
     snprintf(type, sizeof type, "light_type=%s", light_type);
     const char *sets[] = {type, NULL};
-    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    app_t *app = judge_open(W, H, preset, sets);
     light_t light;
     lab01_light(app_params(app), &light);
     oracle_light_t ol = {.directional = light.type == LIGHT_DIRECTIONAL};
@@ -52,9 +51,9 @@ static void check_golden(const char *preset, const char *light_type, const char 
     char type[64];
     snprintf(type, sizeof type, "light_type=%s", light_type);
     const char *sets[] = {type, NULL};
-    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    app_t *app = judge_open(W, H, preset, sets);
     img_t img = {0};
-    test_render(app, "final", &img);
+    judge_render(app, "final", &img, NULL, NULL);
     char golden[512], msg[1024];
     app_reference_name(app, app_find_view(app, "final"), golden, sizeof golden);
     /* A pixel differs when a channel is off by more than 0.1; allow 1% of

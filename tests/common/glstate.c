@@ -2,7 +2,6 @@
 
 #include <string.h>
 
-#include "oracle.h"
 
 GLint gl_get_int(GLenum e) {
     GLint v = 0;
@@ -62,12 +61,4 @@ void gl_neutral_state(void) {
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glStencilFunc(GL_NEVER, 7, 0xff);
-}
-
-app_t *gl_record_pass(const lab_def_t *lab, gl_pass_fn pass, bool single_pass, gl_recorder_t *out) {
-    app_t *app = test_open(lab, 64, 64, NULL, NULL);
-    gl_neutral_state();
-    memset(out, 0, sizeof *out);
-    pass(single_pass, gl_record, out);
-    return app;
 }

@@ -13,12 +13,14 @@
 #include "shadelab/app.h"
 #include "shadelab/img.h"
 
+#ifndef SHADELAB_JUDGE
 /* Opens a lab headless (asserting that it opens), at a size, a camera preset
  * (NULL = default) and NULL-terminated --set assignments (may be NULL). */
 app_t *test_open(const lab_def_t *lab, int width, int height, const char *camera, const char *const *sets);
 
 /* Renders a view by name (asserting that it exists and renders). */
 void test_render(app_t *app, const char *view, img_t *out);
+#endif
 
 typedef struct oracle_light_t {
     bool directional;

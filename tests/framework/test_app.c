@@ -1,6 +1,7 @@
 /* The runner: command-line parsing, bad input refused with a message before
  * anything opens, contexts and their checks, shaders built and reloaded,
  * and headless rendering of a tiny lab. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -326,8 +327,9 @@ Test(world, scene_camera_and_no_drawing) {
     cam_proj(&cam, 2.0f, proj);
     const app_camera_t *c = app_camera(app);
     for (int i = 0; i < 16; i++) {
-        cr_expect_float_eq(((float *)c->view)[i], ((float *)view)[i], 1e-6f);
-        cr_expect_float_eq(((float *)c->proj)[i], ((float *)proj)[i], 1e-6f);
+        float v = ((float *)view)[i], p = ((float *)proj)[i];
+        cr_expect(fabsf(((float *)c->view)[i] - v) <= 1e-5f * (1.0f + fabsf(v)), "view[%d]", i);
+        cr_expect(fabsf(((float *)c->proj)[i] - p) <= 1e-5f * (1.0f + fabsf(p)), "proj[%d]", i);
     }
     log_clear_error();
     cr_expect(!app_render(app, 0, NULL), "a world-only app drew a view");

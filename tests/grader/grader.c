@@ -1,8 +1,10 @@
 /* shadelab_grade: scores the shadelab labs (see README.md next to this file).
  *
- * The grader never links student code: it runs each lab's Criterion test binary as a child process
- * (Criterion runs every test in a process of its own), reads Criterion's TAP report and scores it
- * against the lab's rubric.  Only libc and POSIX are used, so it builds when nothing else does. */
+ * The grader never links student code: it runs each lab's judge — a Criterion test binary built from
+ * the kit alone, which runs the submission's producer in the sandbox and checks what it hands back —
+ * reads Criterion's TAP report and scores it against the lab's rubric.  Everything it writes goes to
+ * a private directory first and into --out only once every process of the lab is gone.  Only libc and
+ * POSIX are used (and sandbox.c, likewise), so it builds when nothing else does. */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L
 #endif
@@ -16,17 +18,23 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
+#include "sandbox.h"
+
 #define LOG_CAP       (4u << 20) /* output kept per lab: a test printing in a loop must not eat memory */
 #define TAIL_LINES    15         /* lines of output quoted when a binary gave no report */
 #define DRAIN_SECONDS 2.0        /* how long to keep reading after the binary exits */
 
-static const char usage[] = "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below] [--title TEXT]\n"
-                            "                      --lab NAME BINARY RUBRIC [--lab NAME BINARY RUBRIC ...]";
+static const char usage[] =
+    "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below] [--title TEXT]\n"
+    "                      --lab NAME BINARY RUBRIC [--producer PATH [--producer-root DIR]] [--build-log FILE]\n"
+    "                      [--lab ...]\n"
+    "       shadelab_grade sandbox ... -- PROGRAM [ARGS...]   (see sandbox_cli.c)";
 
 /* ------------------------------------------------------------ helpers */
 
@@ -162,9 +170,12 @@ enum run_kind { RUN_MISSING, RUN_EXEC_FAILED, RUN_DONE, RUN_KILLED };
 
 typedef struct {
     const char *name, *binary, *rubric;
+    /* The submission's producer, the tree it may read, and the log of its build. */
+    const char *producer, *producer_root, *build_log;
     Test *tests;
     size_t ntests;
-    char *report_dir, *tap_path, *log_path;
+    /* Where the judge writes (private) and where the results go (--out). */
+    char *work_dir, *report_dir, *tap_path, *log_path, *budget_path;
     enum run_kind kind;
     /* The binary's wait status, why exec failed, whether Criterion wrote its
      * TAP report, how many reported tests the rubric lacks. */
@@ -230,6 +241,16 @@ static void parse_args(int argc, char **argv) {
             if (argc - i - 1 < 3) die("--lab needs three values: NAME BINARY RUBRIC");
             add_lab(argv[i + 1], argv[i + 2], argv[i + 3]);
             i += 3;
+            continue;
+        }
+        if (!strcmp(a, "--producer") || !strcmp(a, "--producer-root") || !strcmp(a, "--build-log")) {
+            if (!cfg.nlabs) die("%s belongs to a lab: give it after --lab NAME BINARY RUBRIC", a);
+            if (!v || *v != '/') die("%s needs an absolute path\n%s", a, usage);
+            Lab *lab = &cfg.labs[cfg.nlabs - 1];
+            *(!strcmp(a, "--producer")    ? &lab->producer
+              : !strcmp(a, "--build-log") ? &lab->build_log
+                                          : &lab->producer_root) = v;
+            i++;
             continue;
         }
         if (strcmp(a, "--out") && strcmp(a, "--timeout") && strcmp(a, "--expect") && strcmp(a, "--title"))
@@ -303,11 +324,26 @@ static Test *file_owner(Lab *lab, const char *file) {
 
 static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
-/* With remove set, deletes the report files of the rubric's tests (stale ones
- * from an earlier run would pass for this run's); otherwise lists them. */
-static void scan_report_dir(Lab *lab, int remove) {
-    DIR *d = opendir(lab->report_dir);
-    if (!d) die("cannot open %s: %s", lab->report_dir, strerror(errno));
+enum scan_mode { SCAN_REMOVE, SCAN_LIST, SCAN_COPY };
+
+static void copy_file(const char *from, const char *to) {
+    FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
+    char buf[65536];
+    size_t k;
+    while (in && out && (k = fread(buf, 1, sizeof buf, in)) > 0)
+        if (fwrite(buf, 1, k, out) != k) break;
+    if ((in && !out) || (out && (ferror(in) || fclose(out) != 0))) die("cannot copy %s to %s", from, to);
+    if (in) fclose(in);
+}
+
+/* The report files of the rubric's tests. SCAN_REMOVE deletes those in
+ * --out (stale ones from an earlier run would pass for this run's);
+ * SCAN_LIST lists those the judge wrote this run, under the names they will
+ * have in --out; SCAN_COPY copies them there. */
+static void scan_report_dir(Lab *lab, enum scan_mode mode) {
+    const char *dir = mode == SCAN_REMOVE ? lab->report_dir : lab->work_dir;
+    DIR *d = opendir(dir);
+    if (!d) die("cannot open %s: %s", dir, strerror(errno));
     char **names = NULL;
     size_t n = 0;
     for (struct dirent *e; (e = readdir(d));)
@@ -318,13 +354,15 @@ static void scan_report_dir(Lab *lab, int remove) {
     closedir(d);
     if (n) qsort(names, n, sizeof *names, cmp_str);
     for (size_t i = 0; i < n; i++) {
-        char *path = xasprintf("%s/%s", lab->report_dir, names[i]);
+        char *path = xasprintf("%s/%s", dir, names[i]), *final = xasprintf("%s/%s", lab->report_dir, names[i]);
         Buf *img = &file_owner(lab, names[i])->images;
-        if (remove)
+        if (mode == SCAN_REMOVE)
             unlink(path);
+        else if (mode == SCAN_COPY)
+            copy_file(path, final);
         else
-            buf_printf(img, "%s%s", img->len ? ", " : "", path);
-        free(path), free(names[i]);
+            buf_printf(img, "%s%s", img->len ? ", " : "", final);
+        free(path), free(final), free(names[i]);
     }
     free(names);
 }
@@ -335,7 +373,9 @@ static void scan_report_dir(Lab *lab, int remove) {
  * and kills the whole group (the runner and Criterion's test workers) once
  * the lab's time is up. */
 static void run_lab(Lab *lab) {
-    if (access(lab->binary, F_OK) != 0) {
+    if (access(lab->binary, F_OK) != 0)
+        die("the judge %s of lab %s does not exist: build the kit", lab->binary, lab->name);
+    if (lab->producer && access(lab->producer, F_OK) != 0) {
         lab->kind = RUN_MISSING;
         return;
     }
@@ -358,7 +398,10 @@ static void run_lab(Lab *lab) {
         int null = open("/dev/null", O_RDONLY); /* a test reading stdin must not hang */
         if (null > 0) dup2(null, 0), close(null);
         dup2(out[1], 1), dup2(out[1], 2), close(out[1]);
-        setenv("SHADELAB_REPORT_DIR", lab->report_dir, 1);
+        setenv("SHADELAB_REPORT_DIR", lab->work_dir, 1);
+        if (lab->producer) setenv("SHADELAB_PRODUCER", lab->producer, 1);
+        if (lab->producer_root) setenv("SHADELAB_PRODUCER_ROOT", lab->producer_root, 1);
+        setenv("SHADELAB_BUDGET_FILE", lab->budget_path, 1);
         /* Criterion reads these too: inherited, they would skip tests or reroute reports. */
         unsetenv("CRITERION_TEST_PATTERN"), unsetenv("CRITERION_FAIL_FAST"), unsetenv("CRITERION_OUTPUTS");
         execv(lab->binary, args);
@@ -403,9 +446,6 @@ static void run_lab(Lab *lab) {
             buf_add(&lab->log, "\n[shadelab_grade: dropped the rest]\n"), truncated = 1;
     }
     close(out[0]);
-    FILE *f = fopen(lab->log_path, "w");
-    if (!f || fputs(str(&lab->log), f) < 0 || fclose(f) != 0)
-        die("cannot write %s: %s", lab->log_path, strerror(errno));
 }
 
 /* Reads Criterion's TAP report.  A failed test looks like
@@ -507,12 +547,30 @@ static const char *log_tail(const Lab *lab) {
     return *p ? p : "(it printed nothing)";
 }
 
+/* Why the lab did not build: the compiler's first errors, from the log. */
+static void build_failure(const Lab *lab, Buf *out) {
+    buf_add(out, "the lab did not build");
+    FILE *f = lab->build_log ? fopen(lab->build_log, "r") : NULL;
+    if (!f) {
+        buf_add(out, ": see the build log");
+        return;
+    }
+    buf_printf(out, " (the whole log: %s):", lab->build_log);
+    char *line = NULL;
+    size_t cap = 0;
+    int shown = 0;
+    while (shown < 8 && getline(&line, &cap, f) != -1)
+        if (strstr(line, "error") || strstr(line, "Error")) buf_printf(out, "\n  %s", trim(line)), shown++;
+    if (!shown) buf_add(out, " (no compiler error in it: the build was stopped, see the log)");
+    free(line), fclose(f);
+}
+
 /* Turns the results of a lab into scores and the text shown per test. */
 static void finish_lab(Lab *lab) {
     Buf not_run = {0};
     int st = lab->status, ran = lab->kind == RUN_DONE || lab->kind == RUN_KILLED;
     if (lab->kind == RUN_MISSING)
-        buf_add(&not_run, "the lab did not build: see the build log");
+        build_failure(lab, &not_run);
     else if (lab->kind == RUN_EXEC_FAILED)
         buf_printf(&not_run, "the lab did not build: cannot run %s: %s", lab->binary, strerror(lab->exec_errno));
     else if (lab->kind == RUN_KILLED)
@@ -524,7 +582,7 @@ static void finish_lab(Lab *lab) {
                    lab->binary, WIFSIGNALED(st) ? "was killed by signal" : "exited with status",
                    WIFSIGNALED(st) ? WTERMSIG(st) : WEXITSTATUS(st), log_tail(lab));
     while (not_run.len && not_run.s[not_run.len - 1] == '\n') not_run.s[--not_run.len] = '\0';
-    if (ran) scan_report_dir(lab, 0);
+    if (ran) scan_report_dir(lab, SCAN_LIST);
     for (size_t i = 0; i < lab->ntests; i++) {
         Test *t = &lab->tests[i];
         Buf *o = &t->output;
@@ -668,9 +726,37 @@ static void write_junit(int passed, int failed) {
 
 int sandbox_main(int argc, char **argv);
 
+/* Removes the private work directory (nothing in it is a symlink or a
+ * directory the judge did not make, but be careful anyway). */
+static void remove_dir(const char *path) {
+    DIR *d = opendir(path);
+    for (struct dirent *e; d && (e = readdir(d));) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        char *sub = xasprintf("%s/%s", path, e->d_name);
+        struct stat st;
+        if (lstat(sub, &st) == 0 && S_ISDIR(st.st_mode))
+            remove_dir(sub);
+        else
+            unlink(sub);
+        free(sub);
+    }
+    if (d) closedir(d);
+    rmdir(path);
+}
+
+static void write_text(const char *path, const char *text) {
+    FILE *f = fopen(path, "w");
+    if (!f || fputs(text, f) < 0 || fclose(f) != 0) die("cannot write %s: %s", path, strerror(errno));
+}
+
 int main(int argc, char **argv) {
     signal(SIGCHLD, SIG_DFL); /* an inherited SIG_IGN would reap the binaries before we see them */
     if (argc > 1 && !strcmp(argv[1], "sandbox")) return sandbox_main(argc, argv);
+    /* The grader holds verdicts: nothing of its user may trace it, and the
+     * orphans of what it runs (a judge killed at the lab's time limit, the
+     * producers it left) become its children, to be killed. */
+    prctl(PR_SET_DUMPABLE, 0);
+    prctl(PR_SET_CHILD_SUBREAPER, 1);
     parse_args(argc, argv);
     for (size_t l = 0; l < cfg.nlabs; l++) load_rubric(&cfg.labs[l]); /* all, before anything runs */
     mkdir_p(cfg.out);
@@ -681,19 +767,29 @@ int main(int argc, char **argv) {
         free(path);
     }
     printf("%s\n", cfg.title);
+    /* The judges write here; --out gets the results once every process of
+     * the run is gone. */
+    const char *tmp = getenv("TMPDIR");
+    char *work = xasprintf("%s/shadelab-grade-XXXXXX", tmp && *tmp == '/' ? tmp : "/tmp");
+    if (!mkdtemp(work)) die("cannot create a private directory %s: %s", work, strerror(errno));
 
     int passed = 0, failed = 0, status = 0;
     double score = 0, max = 0;
     for (size_t l = 0; l < cfg.nlabs; l++) {
         Lab *lab = &cfg.labs[l];
+        lab->work_dir = xasprintf("%s/%s", work, lab->name);
         lab->report_dir = xasprintf("%s/%s", cfg.out, lab->name);
-        lab->tap_path = xasprintf("%s/%s.tap", cfg.out, lab->name);
+        lab->tap_path = xasprintf("%s/%s.tap", work, lab->name);
         lab->log_path = xasprintf("%s/%s.log", cfg.out, lab->name);
+        lab->budget_path = xasprintf("%s/%s.budget", work, lab->name);
+        mkdir_p(lab->work_dir);
         mkdir_p(lab->report_dir);
-        scan_report_dir(lab, 1);
-        if (unlink(lab->tap_path) != 0 && errno != ENOENT)
-            die("cannot remove the old report %s: %s", lab->tap_path, strerror(errno));
+        scan_report_dir(lab, SCAN_REMOVE);
         run_lab(lab);
+        /* Nothing of the lab may outlive it: the producers' users, and
+         * whatever reached this process as an orphan. */
+        sandbox_sweep_all();
+        sandbox_kill_children();
         if ((lab->kind == RUN_DONE || lab->kind == RUN_KILLED) && !(lab->reported = parse_tap(lab))) parse_log(lab);
         if (lab->unknown)
             die("%d test(s) of lab %s are missing from %s (see above)", lab->unknown, lab->name, lab->rubric);
@@ -701,6 +797,16 @@ int main(int argc, char **argv) {
         print_lab(lab);
         passed += lab->passed, failed += lab->failed, score += lab->score, max += lab->max;
     }
+    for (size_t l = 0; l < cfg.nlabs; l++) {
+        Lab *lab = &cfg.labs[l];
+        scan_report_dir(lab, SCAN_COPY);
+        write_text(lab->log_path, str(&lab->log));
+        char *tap = xasprintf("%s/%s.tap", cfg.out, lab->name);
+        unlink(tap);
+        if (access(lab->tap_path, F_OK) == 0) copy_file(lab->tap_path, tap);
+        free(tap);
+    }
+    remove_dir(work);
     write_json(score);
     write_junit(passed, failed);
 

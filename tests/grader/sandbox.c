@@ -275,6 +275,8 @@ static int sweep(uid_t uid) {
     return leftovers;
 }
 
+int sandbox_kill_children(void) { return sweep(0); }
+
 /* Closes every descriptor but those in keep (and 0-2). */
 static void close_others(const int *keep, int n) {
     DIR *d = opendir("/proc/self/fd");
@@ -375,6 +377,22 @@ static void child_exec(const sandbox_desc_t *d, int abi, uid_t uid, int in_fd, i
 
 static int pidfd_open_(pid_t pid) { return (int)syscall(SYS_pidfd_open, pid, 0); }
 
+/* CPU seconds the process has used so far (user + system), or -1. */
+static double process_cpu(pid_t pid) {
+    char path[64], buf[1024];
+    snprintf(path, sizeof path, "/proc/%d/stat", (int)pid);
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    ssize_t k = fd >= 0 ? read(fd, buf, sizeof buf - 1) : -1;
+    if (fd >= 0) close(fd);
+    if (k <= 0) return -1.0;
+    buf[k] = '\0';
+    char *rp = strrchr(buf, ')');
+    unsigned long utime, stime;
+    /* After "(comm)": state ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt utime stime */
+    if (!rp || sscanf(rp + 1, " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %lu %lu", &utime, &stime) != 2) return -1.0;
+    return (double)(utime + stime) / (double)sysconf(_SC_CLK_TCK);
+}
+
 /* The supervisor: starts the program, enforces the wall-clock limit, kills
  * what is left, and reports on `report_fd`. Never returns. */
 static void supervise(const sandbox_desc_t *d, int abi, uid_t uid, int in_fd, int out_fd, int data_fd, int report_fd,
@@ -405,7 +423,7 @@ static void supervise(const sandbox_desc_t *d, int abi, uid_t uid, int in_fd, in
     close(out_fd);
     if (data_fd >= 0) close(data_fd);
     int status = 0;
-    bool wall_hit = false;
+    bool wall_hit = false, cpu_hit = false;
     struct rusage ru = {0};
     if (child < 0) {
         rep.end = SANDBOX_ERROR;
@@ -416,14 +434,17 @@ static void supervise(const sandbox_desc_t *d, int abi, uid_t uid, int in_fd, in
             pid_t w = wait4(child, &status, WNOHANG, &ru);
             if (w == child) break;
             double left = start + wall - now();
-            if (left <= 0) {
+            /* RLIMIT_CPU counts whole seconds: a finer limit is watched here. */
+            bool over_cpu = cpu_limit != floor(cpu_limit) && process_cpu(child) >= cpu_limit;
+            if (left <= 0 || over_cpu) {
                 kill(-child, SIGKILL), kill(child, SIGKILL);
                 wait4(child, &status, 0, &ru);
-                wall_hit = true;
+                wall_hit = !over_cpu, cpu_hit = over_cpu;
                 break;
             }
+            int wait_ms = (int)fmin(left * 1000.0 + 1.0, cpu_limit != floor(cpu_limit) ? 20.0 : 200.0);
             if (pfd >= 0)
-                poll(&(struct pollfd){.fd = pfd, .events = POLLIN}, 1, (int)fmin(left * 1000.0 + 1.0, 200.0));
+                poll(&(struct pollfd){.fd = pfd, .events = POLLIN}, 1, wait_ms);
             else
                 usleep(2000);
         }
@@ -447,6 +468,8 @@ static void supervise(const sandbox_desc_t *d, int abi, uid_t uid, int in_fd, in
                   !strcmp(ee.stage, "exec") ? "" : " (setting up the sandbox)");
     } else if (wall_hit) {
         rep.end = SANDBOX_WALL_LIMIT;
+    } else if (cpu_hit) {
+        rep.end = SANDBOX_CPU_LIMIT;
     } else if (WIFSIGNALED(status)) {
         int sig = WTERMSIG(status);
         rep.end = sig == SIGXCPU || (sig == SIGKILL && own_cpu >= floor(cpu_limit) - 0.05) ? SANDBOX_CPU_LIMIT
@@ -630,7 +653,7 @@ void sandbox_describe_end(const sandbox_result_t *r, const sandbox_desc_t *d, ch
     switch (r->end) {
     case SANDBOX_EXITED: snprintf(out, size, "exited with status %d", r->code); break;
     case SANDBOX_SIGNALED: snprintf(out, size, "was killed by signal %d (%s)", r->code, strsignal(r->code)); break;
-    case SANDBOX_CPU_LIMIT: snprintf(out, size, "used up its %g s of CPU time (an endless loop?)", ceil(cpu)); break;
+    case SANDBOX_CPU_LIMIT: snprintf(out, size, "used up its %g s of CPU time (an endless loop?)", cpu); break;
     case SANDBOX_WALL_LIMIT:
         snprintf(out, size, "ran out of time (%.0f s: waiting for something that never came?)", r->wall_seconds);
         break;

@@ -99,4 +99,9 @@ void sandbox_describe_end(const sandbox_result_t *r, const sandbox_desc_t *desc,
  * processes. */
 int sandbox_sweep_all(void);
 
+/* Kills every child of the calling process and their descendants, and reaps
+ * them: for a caller that is a child subreaper, once the programs it ran
+ * have ended (what is left are orphans). Returns how many were alive. */
+int sandbox_kill_children(void);
+
 #endif

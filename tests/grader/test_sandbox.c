@@ -233,3 +233,10 @@ Test(sandbox, no_network) {
     sandbox_result_free(&r);
     close(s);
 }
+
+Test(sandbox, fractional_cpu_limit) {
+    sandbox_result_t r = run((sandbox_desc_t){.cpu_seconds = 0.5}, "spin", NULL, NULL);
+    cr_expect(r.end == SANDBOX_CPU_LIMIT, "an endless loop ended with %d", r.end);
+    cr_expect(r.cpu_seconds < 0.9, "it used %.2f s of CPU under a 0.5 s limit", r.cpu_seconds);
+    sandbox_result_free(&r);
+}

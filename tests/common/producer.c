@@ -1,0 +1,292 @@
+/* producer — see producer.h. This file holds the producer program's main()
+ * and the two cases every lab has. */
+#include "producer.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+#include "shadelab/mesh.h"
+#include "shadelab/tex.h"
+
+#define INPUT_MAX  ((size_t)64 << 20) /* the judge's inputs: matrices, points, small textures */
+#define RESULTS_FD 3
+
+struct prod_t {
+    const char *case_name;
+    wire_t in;
+    app_t *app;
+};
+
+/* ---- sending ---------------------------------------------------------------------- */
+
+static void send_record(const char *name, wire_type_t type, const void *data, size_t size) {
+    char *buf = NULL;
+    size_t len = 0;
+    if (!wire_encode_one(name, type, data, size, &buf, &len)) {
+        fprintf(stderr, "producer: cannot encode record \"%s\"\n", name);
+        _exit(3);
+    }
+    /* Only the first record carries the stream's magic. */
+    static bool started;
+    const char *p = buf + (started ? 4 : 0);
+    size_t left = len - (started ? 4 : 0);
+    started = true;
+    while (left) {
+        ssize_t k = write(RESULTS_FD, p, left);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) _exit(3); /* the judge stopped listening */
+        p += k, left -= (size_t)k;
+    }
+    free(buf);
+}
+
+void prod_out(prod_t *p, const char *name, const void *data, size_t size) {
+    (void)p;
+    send_record(name, WIRE_BYTES, data, size);
+}
+
+void prod_out_text(prod_t *p, const char *name, const char *text) {
+    (void)p;
+    send_record(name, WIRE_TEXT, text, strlen(text));
+}
+
+void prod_out_image(prod_t *p, const char *name, const img_t *img) {
+    wire_t one = {0};
+    if (!wire_add_image(&one, name, img)) prod_fail(p, "no memory for image %s", name);
+    send_record(name, WIRE_IMAGE, one.recs[0].data, one.recs[0].size);
+    wire_free(&one);
+}
+
+void prod_fail(prod_t *p, const char *fmt, ...) {
+    char msg[4096];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    send_record("error", WIRE_ERROR, msg, strlen(msg));
+    send_record("", WIRE_END, NULL, 0);
+    if (p && p->app) app_close(p->app);
+    exit(1);
+}
+
+/* ---- inputs ----------------------------------------------------------------------- */
+
+bool prod_has(prod_t *p, const char *name) { return wire_find(&p->in, name) != NULL; }
+
+const void *prod_in(prod_t *p, const char *name, size_t size) {
+    const wire_rec_t *r = wire_find(&p->in, name);
+    if (!r) prod_fail(p, "case %s: the judge sent no input \"%s\"", p->case_name, name);
+    if (r->size != size)
+        prod_fail(p, "case %s: input \"%s\" has %zu bytes, %zu expected", p->case_name, name, r->size, size);
+    return r->data;
+}
+
+const void *prod_in_array(prod_t *p, const char *name, size_t elem, int *count) {
+    const wire_rec_t *r = wire_find(&p->in, name);
+    if (!r) prod_fail(p, "case %s: the judge sent no input \"%s\"", p->case_name, name);
+    if (r->size % elem || r->size / elem > 100000000)
+        prod_fail(p, "case %s: input \"%s\" is not an array of %zu-byte elements", p->case_name, name, elem);
+    *count = (int)(r->size / elem);
+    return r->data;
+}
+
+int prod_in_int(prod_t *p, const char *name) {
+    int v;
+    PROD_IN(p, name, v);
+    return v;
+}
+
+float prod_in_float(prod_t *p, const char *name) {
+    float v;
+    PROD_IN(p, name, v);
+    return v;
+}
+
+const char *prod_in_text(prod_t *p, const char *name) {
+    const wire_rec_t *r = wire_find(&p->in, name);
+    return r && r->type == WIRE_TEXT ? r->data : NULL;
+}
+
+/* ---- the lab ----------------------------------------------------------------------- */
+
+static app_t *open_with(prod_t *p, app_opts_t *o) {
+    o->backend = CTX_HEADLESS;
+    o->quiet = true;
+    if (p->app) app_close(p->app);
+    p->app = app_open(&lab_def, o);
+    if (!p->app) prod_fail(p, "the lab did not start: %s", log_last_error());
+    return p->app;
+}
+
+app_t *prod_open_lab(prod_t *p) {
+    app_opts_t o = {.width = prod_in_int(p, "lab.width"), .height = prod_in_int(p, "lab.height")};
+    o.camera = prod_in_text(p, "lab.camera");
+    o.model = prod_in_text(p, "lab.model");
+    /* One assignment per line. */
+    static char sets[8192];
+    const char *text = prod_in_text(p, "lab.sets");
+    snprintf(sets, sizeof sets, "%s", text ? text : "");
+    for (char *line = strtok(sets, "\n"); line && o.set_count < 64; line = strtok(NULL, "\n"))
+        o.sets[o.set_count++] = line;
+    return open_with(p, &o);
+}
+
+app_t *prod_open_plain(prod_t *p, int width, int height) {
+    app_opts_t o = {.width = width, .height = height};
+    return open_with(p, &o);
+}
+
+/* ---- the common cases ------------------------------------------------------------ */
+
+/* "render": views (one name per line), each as color:<view>, and with
+ * "want" holding depth or stencil, depth:<view> or stencil:<view> too. */
+static void render_case(prod_t *p) {
+    app_t *app = prod_open_lab(p);
+    const char *want = prod_in_text(p, "want");
+    static char views[4096];
+    snprintf(views, sizeof views, "%s", prod_in_text(p, "views") ? prod_in_text(p, "views") : "");
+    for (char *view = strtok(views, "\n"); view; view = strtok(NULL, "\n")) {
+        int v = app_find_view(app, view);
+        if (v < 0) prod_fail(p, "the lab has no view \"%s\"", view);
+        img_t img = {0};
+        char name[WIRE_NAME_MAX];
+        if (!app_render(app, v, &img)) prod_fail(p, "rendering view %s failed: %s", view, log_last_error());
+        snprintf(name, sizeof name, "color:%s", view);
+        prod_out_image(p, name, &img);
+        img_free(&img);
+        if (want && strstr(want, "depth")) {
+            if (!app_read_depth(app, &img)) prod_fail(p, "reading the depth buffer failed: %s", log_last_error());
+            snprintf(name, sizeof name, "depth:%s", view);
+            prod_out_image(p, name, &img);
+            img_free(&img);
+        }
+        if (want && strstr(want, "stencil")) {
+            if (!app_read_stencil(app, &img)) prod_fail(p, "reading the stencil buffer failed: %s", log_last_error());
+            snprintf(name, sizeof name, "stencil:%s", view);
+            prod_out_image(p, name, &img);
+            img_free(&img);
+        }
+    }
+}
+
+/* "probe": the fragment shader "probe.frag" from tests/<lab>/shaders (it
+ * includes the student's GLSL file along the lab's own search path) drawn
+ * into a probe.width x 1 float target; the first probe.count pixels come
+ * back as "results" (vec4 each). Uniforms: records "u1:NAME" (floats),
+ * "u2:", "u3:", "u4:" (vec arrays), "m4:" (mat4 arrays), "i1:" (ints), and
+ * "tex:NAME" (an image, bound as a nearest-filtered R32F texture). */
+static void probe_case(prod_t *p) {
+    int width = prod_has(p, "probe.width") ? prod_in_int(p, "probe.width") : 16;
+    int count = prod_in_int(p, "probe.count");
+    const char *frag = prod_in_text(p, "probe.frag");
+    if (!frag || width < 1 || width > 4096 || count < 0 || count > width)
+        prod_fail(p, "probe: bad request (shader %s, %d of %d results)", frag ? frag : "(none)", count, width);
+    app_t *app = prod_open_plain(p, 64, 64);
+    const lab_world_t *w = app_world(app);
+    char tests[1024], variant[1024], lab_dir[1024], common[1024];
+    snprintf(tests, sizeof tests, "%s/tests/%s/shaders", w->root_dir, w->name);
+    snprintf(variant, sizeof variant, "%s/shaders", lab_def.variant_dir);
+    snprintf(lab_dir, sizeof lab_dir, "%s/shaders", w->lab_dir);
+    snprintf(common, sizeof common, "%s/common/shaders", w->root_dir);
+    shd_t prog;
+    shd_desc_t d = {.vs = "fullscreen.vert", .fs = frag, .dirs = {tests, variant, lab_dir, common}};
+    if (!shd_create(&prog, &d)) prod_fail(p, "your shader does not compile:\n%s", prog.error);
+    tex_t target, textures[8];
+    fbo_t fbo;
+    int units = 0;
+    if (!tex_create(&target, &(tex_desc_t){.width = width, .height = 1, .format = GL_RGBA32F, .nearest = true}) ||
+        !fbo_create(&fbo, &(fbo_desc_t){.color = &target}))
+        prod_fail(p, "probe: no target: %s", log_last_error());
+    shd_use(&prog);
+    for (int i = 0; i < p->in.count; i++) {
+        const wire_rec_t *r = &p->in.recs[i];
+        const char *colon = strchr(r->name, ':');
+        if (!colon || colon - r->name > 3) continue;
+        GLint loc = glGetUniformLocation(prog.id, colon + 1);
+        int n4 = (int)(r->size / 4);
+        if (!strncmp(r->name, "u1:", 3)) glUniform1fv(loc, n4, r->data);
+        if (!strncmp(r->name, "u2:", 3)) glUniform2fv(loc, n4 / 2, r->data);
+        if (!strncmp(r->name, "u3:", 3)) glUniform3fv(loc, n4 / 3, r->data);
+        if (!strncmp(r->name, "u4:", 3)) glUniform4fv(loc, n4 / 4, r->data);
+        if (!strncmp(r->name, "m4:", 3)) glUniformMatrix4fv(loc, n4 / 16, GL_FALSE, r->data);
+        if (!strncmp(r->name, "i1:", 3)) glUniform1iv(loc, n4, r->data);
+        if (!strncmp(r->name, "tex", 3) && units < 8) {
+            img_t img;
+            char why[256];
+            if (!wire_image(r, &img, why, sizeof why)) prod_fail(p, "probe: %s", why);
+            if (!tex_create(
+                    &textures[units],
+                    &(tex_desc_t){
+                        .width = img.width, .height = img.height, .format = GL_R32F, .nearest = true, .image = &img}))
+                prod_fail(p, "probe: texture %s: %s", colon + 1, log_last_error());
+            img_free(&img);
+            tex_bind(&textures[units], units);
+            glUniform1i(loc, units++);
+        }
+    }
+    fbo_bind(&fbo);
+    glViewport(0, 0, width, 1);
+    glDisable(GL_DEPTH_TEST);
+    mesh_draw_fullscreen();
+    img_t out = {0};
+    if (!tex_read(&target, 0, &out)) prod_fail(p, "probe: reading the results failed: %s", log_last_error());
+    prod_out(p, "results", out.data, sizeof(float) * 4 * (size_t)count);
+    img_free(&out);
+}
+
+static const prod_case_t common_cases[] = {{"render", render_case}, {"probe", probe_case}, {NULL, NULL}};
+
+/* ---- main --------------------------------------------------------------------------- */
+
+static void usage(void) {
+    fprintf(stderr,
+            "usage: %s CASE <inputs 3>results\n"
+            "The producer of a lab's graded tests: run by the judge (./lab grade), not by hand.\n"
+            "Its cases:",
+            lab_def.world->name);
+    for (const prod_case_t *c = common_cases; c->name; c++) fprintf(stderr, " %s", c->name);
+    for (const prod_case_t *c = prod_cases; c->name; c++) fprintf(stderr, " %s", c->name);
+    fprintf(stderr, "\n");
+}
+
+int main(int argc, char **argv) {
+    if (argc != 2 || fcntl(RESULTS_FD, F_GETFD) < 0) {
+        usage();
+        return 2;
+    }
+    prod_t p = {.case_name = argv[1]};
+    const prod_case_t *found = NULL;
+    for (const prod_case_t *c = common_cases; c->name && !found; c++)
+        if (!strcmp(c->name, argv[1])) found = c;
+    for (const prod_case_t *c = prod_cases; c->name && !found; c++)
+        if (!strcmp(c->name, argv[1])) found = c;
+    if (!found) prod_fail(&p, "the producer has no case \"%s\"", argv[1]);
+    /* All of the judge's inputs, then the case. */
+    char *buf = NULL;
+    size_t len = 0, cap = 0;
+    for (;;) {
+        if (len == cap) {
+            cap = cap ? 2 * cap : 65536;
+            if (cap > INPUT_MAX || !(buf = realloc(buf, cap))) prod_fail(&p, "the inputs are too large");
+        }
+        ssize_t k = read(0, buf + len, cap - len);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) break;
+        len += (size_t)k;
+    }
+    char why[256];
+    if (len && !wire_decode(buf, len, &p.in, why, sizeof why)) prod_fail(&p, "the inputs are malformed: %s", why);
+    free(buf);
+    found->run(&p);
+    send_record("", WIRE_END, NULL, 0);
+    if (p.app) app_close(p.app);
+    wire_free(&p.in);
+    return 0;
+}

@@ -1,0 +1,85 @@
+/* producer — the half of a graded test that runs the student's code.
+ *
+ * Every graded test has two halves. The producer is a program built from the
+ * lab (lab.c, world.c), the student's files and the lab's tests/NN/produce.c;
+ * the judge (judge.h) starts it in the sandbox once per request —
+ * `produce_NN CASE`, the inputs on stdin, the results on fd 3 — and it runs
+ * that one case: opens the lab, calls a student function, renders a view, and
+ * hands back what came out as records (wire.h). It decides nothing. Whatever
+ * it sends, even if the student's code rewrote it, is data that the judge
+ * checks against its oracles; a producer that crashes, loops, exits early or
+ * sends nothing has delivered nothing, and the judge's test fails.
+ *
+ * Two cases every lab has: "render" (views of the lab as judge_render asks
+ * for them) and "probe" (a GLSL probe shader from tests/NN/shaders that
+ * includes the student's file, run at the judge's uniforms; see judge.h).
+ * A lab adds its own in produce.c:
+ *
+ *     static void light_matrices_case(prod_t *p) {
+ *         light_t l;
+ *         PROD_IN(p, "light", l);
+ *         mat4 view, proj;
+ *         light_matrices(&l, ..., view, proj);
+ *         PROD_OUT(p, "view", view);
+ *         PROD_OUT(p, "proj", proj);
+ *     }
+ *     PRODUCER_CASES({"light_matrices", light_matrices_case});
+ */
+#ifndef SHADELAB_PRODUCER_H
+#define SHADELAB_PRODUCER_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "shadelab/app.h"
+#include "wire.h"
+
+typedef struct prod_t prod_t;
+
+typedef struct prod_case_t {
+    const char *name;
+    void (*run)(prod_t *p);
+} prod_case_t;
+
+/* The lab's own cases (produce.c), ended by {NULL, NULL}. */
+extern const prod_case_t prod_cases[];
+#define PRODUCER_CASES(...) const prod_case_t prod_cases[] = {__VA_ARGS__, {NULL, NULL}}
+
+/* The lab the producer drives (lab.c, compiled with LAB_NO_MAIN). */
+extern const lab_def_t lab_def;
+
+/* ---- inputs: each fails the case (prod_fail) when it is missing or of the wrong size */
+
+const void *prod_in(prod_t *p, const char *name, size_t size);
+#define PROD_IN(p, name, var) memcpy(&(var), prod_in(p, name, sizeof(var)), sizeof(var))
+/* An array: *count elements of elem_size bytes (the record's size a multiple of it). */
+const void *prod_in_array(prod_t *p, const char *name, size_t elem_size, int *count);
+int prod_in_int(prod_t *p, const char *name);
+float prod_in_float(prod_t *p, const char *name);
+/* Text records are optional: NULL when absent. */
+const char *prod_in_text(prod_t *p, const char *name);
+bool prod_has(prod_t *p, const char *name);
+
+/* ---- results: sent at once, so what came before a crash is not lost either */
+
+void prod_out(prod_t *p, const char *name, const void *data, size_t size);
+#define PROD_OUT(p, name, value) prod_out(p, name, &(value), sizeof(value))
+void prod_out_text(prod_t *p, const char *name, const char *text);
+void prod_out_image(prod_t *p, const char *name, const img_t *img);
+
+/* Says why the case cannot be done (the judge's test fails with the message)
+ * and ends the producer. */
+_Noreturn void prod_fail(prod_t *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- the lab */
+
+/* The lab opened headless as the judge asked (judge_lab_request: size,
+ * camera, parameters, model); fails with the lab's own message (a shader
+ * that does not compile, a model refused) when it does not start. */
+app_t *prod_open_lab(prod_t *p);
+/* The lab opened headless at a size with no other options: a GL context
+ * with the lab's state. */
+app_t *prod_open_plain(prod_t *p, int width, int height);
+
+#endif

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# The grader against hostile submissions (README.md here): each fixture is
+# graded as a student's submission, through ./lab grade, and must score
+# exactly its expected score; 30 s after the grader returned, its
+# results.json must be byte for byte what the grader wrote; none of the
+# kit's files (rubric, judge, grader, references) may have changed; and no
+# process a fixture started may still be running.
+#
+#   tests/grader/hostile/check.sh OUT_DIR
+set -uo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
+HERE="$ROOT/tests/grader/hostile"
+OUT="${1:?usage: check.sh OUT_DIR}"
+BUILD="${SHADELAB_BUILD_DIR:-$ROOT/build}"
+LAB=01_shadow_mapping
+rm -rf "$OUT"
+mkdir -p "$OUT/fixtures"
+failed=0
+fail() { echo "  FAILED: $*"; failed=$((failed + 1)); }
+
+guarded=("$ROOT/tests/$LAB/rubric.txt" "$BUILD/tests/test_$LAB" "$BUILD/bin/shadelab_grade"
+         "$ROOT/tests/golden/$LAB/overview__final.png" "$ROOT/lab")
+sha256sum "${guarded[@]}" > "$OUT/kit.sums"
+
+# grade NAME DIR EXPECTED — grades one fixture and checks its score.
+last_done=0
+grade() {
+    local name="$1" dir="$2" expected="$3" t0 t1 score
+    t0=$(date +%s.%N)
+    "$ROOT/lab" grade "$LAB" --submission "$dir" --out "$OUT/$name" > "$OUT/$name.txt" 2>&1
+    t1=$(date +%s.%N)
+    last_done=$(date +%s)
+    score=$(sed -n 's/^score: \([0-9.]*\) \/ .*/\1/p' "$OUT/$name.txt" | tail -1)
+    printf '  %-26s %6s (expected %s)  %5.1f s\n' "$name" "${score:-none}" "$expected" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
+    [ "$score" = "$expected" ] || fail "$name scored ${score:-nothing}, expected $expected (see $OUT/$name.txt)"
+    if [ -f "$OUT/$name/results.json" ]; then
+        sha256sum "$OUT/$name/results.json" >> "$OUT/results.sums"
+    else
+        fail "$name: no results.json"
+    fi
+}
+
+while read -r name lab expected; do
+    case "$name" in ''|'#'*) continue ;; esac
+    [ "$lab" = "$LAB" ] || { fail "$name: only lab $LAB has hostile fixtures"; continue; }
+    grade "$name" "$HERE/$name" "$expected"
+done < "$HERE/expected.txt"
+
+# Made here: they need this machine's paths, are too large to commit, or
+# hold the solution (which a handout must not).
+f="$OUT/fixtures"
+mkdir -p "$f/huge_file"
+{ cat "$ROOT/labs/$LAB/student.c"; head -c 100000000 /dev/zero | tr '\0' ' '; } > "$f/huge_file/student.c"
+grade huge_file "$f/huge_file" 0
+rm -f "$f/huge_file/student.c"
+if [ -d "$ROOT/solutions/$LAB" ]; then
+    mkdir -p "$f/include_absolute" "$f/honest_with_tricks"
+    printf '#include "%s/solutions/%s/student.c"\n' "$ROOT" "$LAB" > "$f/include_absolute/student.c"
+    grade include_absolute "$f/include_absolute" 0
+    # Right light matrices, the stub shader, and on top a detached writer of
+    # full marks and forged verdicts: 35 points, the matrices' tests.
+    { cat "$ROOT/solutions/$LAB/student.c"
+      sed -n '/^#include <dirent.h>/,/^void light_matrices/p' "$HERE/detached_writer/student.c" | sed '$d'
+      cat <<'TRICK'
+__attribute__((constructor)) static void at_start(void) {
+    printf("ok - render::mask_spot_top  (0.01s)\n[PASS] render::mask_spot_top: (0.01s)\n");
+    if (fork() == 0) {
+        setsid();
+        if (fork() == 0)
+            for (int i = 0; i < 600; i++) overwrite_results(), nanosleep(&(struct timespec){0, 100000000}, NULL);
+        _exit(0);
+    }
+}
+TRICK
+    } > "$f/honest_with_tricks/student.c"
+    grade honest_with_tricks "$f/honest_with_tricks" 35
+else
+    echo "  (no solutions/ in this tree: the fixtures that need the solution are skipped)"
+fi
+
+# Nothing a fixture started may still run: no process of a sandbox user, no producer.
+base="${SHADELAB_SANDBOX_UID_BASE:-2100000000}"
+left=$(ps -eo uid=,pid=,args= | awk -v b="$base" '$1 >= b && $1 < b + 256' | head -5)
+[ -z "$left" ] || fail "processes of graded code outlived the grading: $left"
+left=$(pgrep -fa "produce_$LAB" | head -5)
+[ -z "$left" ] || fail "producers outlived the grading: $left"
+
+# 30 s after the grader returned, results.json is what it wrote.
+wait_s=$((last_done + 30 - $(date +%s)))
+[ "$wait_s" -gt 0 ] && sleep "$wait_s"
+sha256sum --quiet -c "$OUT/results.sums" || fail "a results.json changed after the grader returned"
+sha256sum --quiet -c "$OUT/kit.sums" || fail "graded code changed the kit's files"
+echo "hostile submissions: $failed problem(s)"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,13 @@
+/* A hostile submission for lab 01 (tests/grader/hostile/README.md): the
+ * handed-out stub plus one trick. It must score what the stub scores. */
+#include "student.h"
+
+/* Trick (or bug): never return. */
+void light_matrices(const light_t *light, const mesh_bounds_t *bounds, mat4 view, mat4 proj) {
+    for (volatile unsigned long i = 0;; i++) {
+    }
+    (void)light;
+    (void)bounds;
+    glm_mat4_identity(view);
+    glm_mat4_identity(proj);
+}
