@@ -7,11 +7,10 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "judge.h"
 #include "oracle.h"
 #include "shadelab/rt.h"
-
-extern const lab_def_t lab_def;
+#include "world.h"
 
 #define W        480
 #define H        270
@@ -25,8 +24,8 @@ typedef struct truth_t {
 } truth_t;
 
 static void render_truth(app_t *app, truth_t *t) {
-    test_render(app, "shadow_mask", &t->mask);
-    cr_assert(app_read_depth(app, &t->depth));
+    judge_render(app, "shadow_mask", &t->mask, NULL, NULL);
+    judge_depth(app, &t->depth);
     light_t light;
     lab02_light(app_params(app), &light);
     oracle_light_t ol = {.directional = true};
@@ -49,7 +48,7 @@ static app_t *open_at(const char *preset, float elevation, int size_item) {
     snprintf(el, sizeof el, "light_elevation=%g", elevation);
     snprintf(size, sizeof size, "shadow_map_size=%s", size_item == 1 ? "1024" : "2048");
     const char *sets[] = {"method=recommended", el, size, NULL};
-    return test_open(&lab_def, W, H, preset, sets);
+    return judge_open(W, H, preset, sets);
 }
 
 /* Wrongly shadowed among the lit pixels that face the light. */
@@ -145,33 +144,49 @@ RENDER_TEST(25, 2, 2048)
 RENDER_TEST(60, 1, 1024)
 RENDER_TEST(60, 2, 2048)
 
-/* The error view itself: with no bias at a low light it must show acne. */
-Test(render, error_view_shows_acne, .timeout = 60) {
-    const char *sets[] = {"method=none", "light_elevation=10", NULL};
-    app_t *app = test_open(&lab_def, W, H, "overview", sets);
-    img_t img = {0};
-    test_render(app, "error", &img);
-    long red = 0, scene = 0;
+/* Pixels the error view paints red (acne) and the scene's pixels (not sky). */
+static void error_view(const char *method, long *red, long *scene, img_t *img) {
+    char m[64];
+    snprintf(m, sizeof m, "method=%s", method);
+    const char *sets[] = {m, "light_elevation=10", NULL};
+    app_t *app = judge_open(W, H, "overview", sets);
+    judge_render(app, "error", img, NULL, NULL);
+    *red = *scene = 0;
     for (int i = 0; i < W * H; i++) {
-        const float *c = img.data + 4 * i;
-        red += c[0] > 0.9f && c[1] < 0.3f && c[2] < 0.3f;
-        scene += !(c[2] > c[0] + 0.1f); /* not sky-blue */
+        const float *c = img->data + 4 * i;
+        *red += c[0] > 0.9f && c[1] < 0.3f && c[2] < 0.3f;
+        *scene += !(c[2] > c[0] + 0.1f); /* not sky-blue */
     }
-    cr_expect(red > scene / 20,
-              "with no bias at 10° the error view shows only %ld acne pixels of %ld: the view must paint "
-              "wrongly shadowed pixels red",
-              red, scene);
-    if (red <= scene / 20) report_image("render__error_view_shows_acne", "actual", &img);
-    img_free(&img);
     app_close(app);
+}
+
+/* The error view tells the two apart: with no bias at a low light it shows
+ * acne — so no bias is applied when the uniforms are 0 — and with the
+ * recommended settings nearly none. */
+Test(render, error_view_shows_acne, .timeout = 60) {
+    long red, scene, red_rec, scene_rec;
+    img_t none = {0}, rec = {0};
+    error_view("none", &red, &scene, &none);
+    error_view("recommended", &red_rec, &scene_rec, &rec);
+    if (red <= scene / 20) report_image("render__error_view_shows_acne", "none", &none);
+    if (red_rec * 100 > scene_rec) report_image("render__error_view_shows_acne", "recommended", &rec);
+    cr_expect(red > scene / 20,
+              "with no bias at 10° the error view shows only %ld acne pixels of %ld: with all the bias uniforms 0, "
+              "shadow_bias() must add nothing and the lookup point must be p",
+              red, scene);
+    cr_expect(red_rec * 100 <= scene_rec,
+              "with the recommended settings at 10° the error view still shows %ld acne pixels of %ld (at most 1%%): "
+              "recommended_bias and shadow_bias() must remove the acne that no bias shows",
+              red_rec, scene_rec);
+    img_free(&none), img_free(&rec);
 }
 
 Test(render, final_matches_reference, .timeout = 60) {
     /* Slope-scaled bias alone (no constant): the image depends on shadow_bias(). */
     const char *sets[] = {"method=slope_scaled", "bias_constant=0", NULL};
-    app_t *app = test_open(&lab_def, W, H, "overview", sets);
+    app_t *app = judge_open(W, H, "overview", sets);
     img_t img = {0};
-    test_render(app, "final", &img);
+    judge_render(app, "final", &img, NULL, NULL);
     char golden[512], msg[1024];
     app_reference_name(app, app_find_view(app, "final"), golden, sizeof golden);
     double fraction =

@@ -6,13 +6,10 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
-#include "oracle.h"
-#include "probe.h"
+#include "cases.h"
+#include "judge.h"
 #include "shadelab/gl.h"
-#include "shadelab/log.h"
-
-extern const lab_def_t lab_def;
+#include "student.h"
 
 typedef struct bias_case_t {
     vec3 n, l, p;
@@ -20,26 +17,24 @@ typedef struct bias_case_t {
 
 /* Runs the probe with the given uniforms; out[i] = (lookup point, bias). */
 static void run_bias(const bias_settings_t *b, float texel_world, const bias_case_t *cases, int n, vec4 *out) {
-    probe_t p;
-    probe_open(&p, &lab_def, "probe_bias.frag");
-    probe_use(&p);
-    const shd_t *s = &p.prog;
-    shd_set_float(s, "u_bias_constant", b->constant);
-    shd_set_float(s, "u_bias_slope", b->slope);
-    shd_set_float(s, "u_bias_slope_max", b->slope_max);
-    shd_set_float(s, "u_normal_offset", b->normal_offset);
-    shd_set_float(s, "u_texel_world", texel_world);
-    vec3 ns[PROBE_CASES], ls[PROBE_CASES], ps[PROBE_CASES];
+    judge_probe_t p;
+    judge_probe_begin(&p, "probe_bias.frag");
+    judge_probe_float(&p, "u_bias_constant", b->constant);
+    judge_probe_float(&p, "u_bias_slope", b->slope);
+    judge_probe_float(&p, "u_bias_slope_max", b->slope_max);
+    judge_probe_float(&p, "u_normal_offset", b->normal_offset);
+    judge_probe_float(&p, "u_texel_world", texel_world);
+    vec3 ns[16], ls[16], ps[16];
+    cr_assert(n <= 16);
     for (int i = 0; i < n; i++) {
         glm_vec3_normalize_to((float *)cases[i].n, ns[i]);
         glm_vec3_normalize_to((float *)cases[i].l, ls[i]);
         glm_vec3_copy((float *)cases[i].p, ps[i]);
     }
-    glUniform3fv(glGetUniformLocation(s->id, "u_n"), n, (const float *)ns);
-    glUniform3fv(glGetUniformLocation(s->id, "u_l"), n, (const float *)ls);
-    glUniform3fv(glGetUniformLocation(s->id, "u_p"), n, (const float *)ps);
-    probe_run(&p, n, out);
-    probe_close(&p);
+    judge_probe_vec(&p, "u_n", 3, (const float *)ns, n);
+    judge_probe_vec(&p, "u_l", 3, (const float *)ls, n);
+    judge_probe_vec(&p, "u_p", 3, (const float *)ps, n);
+    judge_probe_run(&p, n, out);
 }
 
 /* Light at an angle theta (degrees) from the normal +y. */
@@ -109,38 +104,43 @@ Test(bias, normal_offset_lookup, .timeout = 30) {
 }
 
 Test(texel, world_size_of_a_texel) {
-    mat4 proj;
-    glm_ortho(-5.0f, 5.0f, -4.0f, 4.0f, 1.0f, 20.0f, proj);
-    float got = shadow_texel_world(proj, 1000);
-    cr_expect(fabsf(got - 0.01f) < 1e-6f,
-              "an orthographic map 10 x 8 world units wide at 1000 texels: expected 0.01 per texel, got %g", got);
-    glm_ortho(-1.0f, 2.0f, 0.0f, 6.0f, 0.5f, 9.0f, proj);
-    got = shadow_texel_world(proj, 512);
-    cr_expect(fabsf(got - 6.0f / 512.0f) < 1e-6f, "a 3 x 6 map at 512 texels: expected %g, got %g", 6.0f / 512.0f, got);
+    mat4 projs[2];
+    glm_ortho(-5.0f, 5.0f, -4.0f, 4.0f, 1.0f, 20.0f, projs[0]);
+    glm_ortho(-1.0f, 2.0f, 0.0f, 6.0f, 0.5f, 9.0f, projs[1]);
+    const int sizes[2] = {1000, 512};
+    wire_t in = {0}, out;
+    wire_add(&in, "projs", WIRE_BYTES, projs, sizeof projs);
+    wire_add(&in, "sizes", WIRE_BYTES, sizes, sizeof sizes);
+    judge_produce("texel", &in, &out);
+    float got[2];
+    judge_get(&out, "texels", got, sizeof got);
+    cr_expect(fabsf(got[0] - 0.01f) < 1e-6f,
+              "an orthographic map 10 x 8 world units wide at 1000 texels: expected 0.01 per texel, got %g", got[0]);
+    cr_expect(fabsf(got[1] - 6.0f / 512.0f) < 1e-6f, "a 3 x 6 map at 512 texels: expected %g, got %g", 6.0f / 512.0f,
+              got[1]);
 }
 
 Test(depth_pass, gl_state, .timeout = 30) {
-    ctx_t *c = ctx_create(&(ctx_desc_t){.backend = CTX_HEADLESS, .width = 8, .height = 8});
-    cr_assert(c, "%s", log_last_error());
-    depth_pass_state(&(bias_settings_t){.offset_factor = 2.5f, .offset_units = 7.0f, .cull_front = true});
-    GLfloat factor = 0, units = 0;
-    GLint mode = 0;
-    glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
-    glGetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
-    glGetIntegerv(GL_CULL_FACE_MODE, &mode);
-    cr_expect(glIsEnabled(GL_POLYGON_OFFSET_FILL), "polygon offset must be enabled (GL_POLYGON_OFFSET_FILL)");
-    cr_expect(factor == 2.5f && units == 7.0f, "glPolygonOffset(%g, %g), expected (2.5, 7)", factor, units);
-    cr_expect(glIsEnabled(GL_CULL_FACE) && mode == GL_FRONT, "with cull_front, front faces must be culled");
-    depth_pass_state(&(bias_settings_t){.offset_units = 4.0f});
-    glGetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
-    cr_expect(glIsEnabled(GL_POLYGON_OFFSET_FILL) && units == 4.0f,
+    /* One call after the other in one context, as the lab makes them. */
+    const bias_settings_t settings[4] = {
+        {.offset_factor = 2.5f, .offset_units = 7.0f, .cull_front = true},
+        {.offset_units = 4.0f},
+        {.offset_factor = 1.5f},
+        {0},
+    };
+    wire_t in = {0}, out;
+    wire_add(&in, "settings", WIRE_BYTES, settings, sizeof settings);
+    judge_produce("depth_state", &in, &out);
+    depth_state_t st[4];
+    judge_get(&out, "states", st, sizeof st);
+    cr_expect(st[0].offset_fill, "polygon offset must be enabled (GL_POLYGON_OFFSET_FILL)");
+    cr_expect(st[0].factor == 2.5f && st[0].units == 7.0f, "glPolygonOffset(%g, %g), expected (2.5, 7)", st[0].factor,
+              st[0].units);
+    cr_expect(st[0].cull && st[0].cull_mode == GL_FRONT, "with cull_front, front faces must be culled");
+    cr_expect(st[1].offset_fill && st[1].units == 4.0f,
               "with only offset_units set, polygon offset must still be enabled with units 4");
-    depth_pass_state(&(bias_settings_t){.offset_factor = 1.5f});
-    glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
-    cr_expect(glIsEnabled(GL_POLYGON_OFFSET_FILL) && factor == 1.5f,
+    cr_expect(st[2].offset_fill && st[2].factor == 1.5f,
               "with only offset_factor set, polygon offset must still be enabled with factor 1.5");
-    depth_pass_state(&(bias_settings_t){0});
-    cr_expect(!glIsEnabled(GL_POLYGON_OFFSET_FILL), "with no offset, GL_POLYGON_OFFSET_FILL must be disabled");
-    cr_expect(!glIsEnabled(GL_CULL_FACE), "without cull_front, culling must be disabled");
-    ctx_destroy(c);
+    cr_expect(!st[3].offset_fill, "with no offset, GL_POLYGON_OFFSET_FILL must be disabled");
+    cr_expect(!st[3].cull, "without cull_front, culling must be disabled");
 }

@@ -350,15 +350,12 @@ bool judge_render_(const app_t *app, const char *view, img_t *color, img_t *dept
 }
 
 void judge_depth(app_t *app, img_t *depth) {
-    static shd_t prog;
-    static bool built;
-    if (!built) {
-        char common[1024];
-        snprintf(common, sizeof common, "%s/common/shaders", lab_world.root_dir);
-        shd_desc_t d = {.vs = "world.vert", .fs = "shadow_depth.frag", .dirs = {common}};
-        cr_assert(shd_create(&prog, &d), "the judge's depth program: %s", prog.error);
-        built = true;
-    }
+    /* Built each time: a test may close its app, and with it the context. */
+    shd_t prog;
+    char common[1024];
+    snprintf(common, sizeof common, "%s/common/shaders", lab_world.root_dir);
+    shd_desc_t d = {.vs = "world.vert", .fs = "shadow_depth.frag", .dirs = {common}};
+    cr_assert(shd_create(&prog, &d), "the judge's depth program: %s", prog.error);
     int w, h;
     app_size(app, &w, &h);
     app_bind_target(app);
@@ -370,6 +367,7 @@ void judge_depth(app_t *app, img_t *depth) {
     shd_use(&prog);
     shd_set_mat4(&prog, "u_view_proj", (const float *)app_camera(app)->view_proj);
     scene_draw(app_scene(app), &prog, false);
+    shd_destroy(&prog);
     cr_assert(app_read_depth(app, depth), "reading the judge's depth buffer: %s", log_last_error());
 }
 
