@@ -33,6 +33,10 @@ static void check_mask(const char *preset, const char *light_type, const char *n
               "shadow_lit() in shaders/shadow.glsl, and that light_matrices() covers the scene",
               light_type, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
               name);
+    cr_expect(oracle_found_shadows(&s, 0.005, ORACLE_SHADOWS_FOUND),
+              "%s light, camera '%s': of the %d pixels in shadow here, your mask has only %.1f%% in shadow (%.0f%% "
+              "needed). See %s_difference.png (green: wrongly lit)",
+              light_type, preset, s.shadowed, 100.0 * s.shadowed_found, 100.0 * ORACLE_SHADOWS_FOUND, name);
     app_close(app);
 }
 

@@ -7,11 +7,8 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
-#include "probe.h"
-#include "shadelab/gl.h"
-
-extern const lab_def_t lab_def;
+#include "judge.h"
+#include "student.h"
 
 static const char *names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 
@@ -40,14 +37,26 @@ static int gl_face(const vec3 r, float *s, float *t) {
     return face;
 }
 
+/* The student's six face views for `light` and projection for near..far. */
+static void face_matrices(const vec3 light, float near, float far, mat4 views[6], mat4 proj) {
+    wire_t in = {0}, out;
+    wire_add(&in, "light", WIRE_BYTES, light, sizeof(vec3));
+    wire_add(&in, "near", WIRE_BYTES, &near, sizeof near);
+    wire_add(&in, "far", WIRE_BYTES, &far, sizeof far);
+    judge_produce("faces", &in, &out);
+    judge_get(&out, "views", views, 6 * sizeof(mat4));
+    judge_get(&out, "proj", proj, sizeof(mat4));
+    wire_free(&in), wire_free(&out);
+}
+
+static const vec3 face_light = {0.3f, 2.0f, 0.4f};
+
 /* Where the face's rendering puts direction r: NDC (x, y) -> (s, t) with
  * t = 0 at the bottom row, the first row of the face's texture. */
-static bool rendered_st(int face, const vec3 r, float *s, float *t, float *depth) {
-    const vec3 light = {0.3f, 2.0f, 0.4f};
-    mat4 view, proj, vp;
-    cube_face_view(face, light, view);
-    cube_face_proj(0.05f, 20.0f, proj);
-    glm_mat4_mul(proj, view, vp);
+static bool rendered_st(const mat4 view, const mat4 proj, const vec3 r, float *s, float *t, float *depth) {
+    const float *light = face_light;
+    mat4 vp;
+    glm_mat4_mul((vec4 *)proj, (vec4 *)view, vp);
     vec4 c;
     glm_mat4_mulv(vp, (vec4){light[0] + r[0], light[1] + r[1], light[2] + r[2], 1.0f}, c);
     if (c[3] <= 0.0f) return false;
@@ -71,11 +80,11 @@ static const char *diagnosis(float s, float t, float s_gl, float t_gl) {
     return "the position is off in a way no up vector explains: check the projection (90°, aspect 1)";
 }
 
-static void check_direction(int face, const vec3 r, const char *what) {
+static void check_direction(int face, const mat4 view, const mat4 proj, const vec3 r, const char *what) {
     float s_gl, t_gl, s, t, depth;
     int f = gl_face(r, &s_gl, &t_gl);
     cr_assert_eq(f, face, "test setup: %s belongs to face %s", what, names[f]);
-    cr_assert(rendered_st(face, r, &s, &t, &depth),
+    cr_assert(rendered_st(view, proj, r, &s, &t, &depth),
               "face %s: direction %s (%.2f, %.2f, %.2f) is behind the face's camera — does the view look along "
               "the face's axis?",
               names[face], what, r[0], r[1], r[2]);
@@ -88,12 +97,14 @@ static void check_direction(int face, const vec3 r, const char *what) {
 }
 
 static void check_face(int face) {
+    mat4 views[6], proj;
+    face_matrices(face_light, 0.05f, 20.0f, views, proj);
     /* The axis, the four corners (ma = 1, the other two ±1 × 0.999), and a
      * few points in between. */
     vec3 axis = {0}, r;
     axis[face / 2] = face % 2 ? -1.0f : 1.0f;
     int a = (face / 2 + 1) % 3, b = (face / 2 + 2) % 3;
-    check_direction(face, axis, "the axis");
+    check_direction(face, views[face], proj, axis, "the axis");
     const float corner = 0.999f;
     for (int i = 0; i < 4; i++) {
         glm_vec3_copy(axis, r);
@@ -101,14 +112,14 @@ static void check_face(int face) {
         r[b] = i & 2 ? corner : -corner;
         char what[32];
         snprintf(what, sizeof what, "corner %d", i);
-        check_direction(face, r, what);
+        check_direction(face, views[face], proj, r, what);
     }
     const float mids[3][2] = {{0.5f, -0.2f}, {-0.7f, 0.3f}, {0.1f, 0.8f}};
     for (int i = 0; i < 3; i++) {
         glm_vec3_scale(axis, 2.0f, r);
         r[a] = 2.0f * mids[i][0];
         r[b] = 2.0f * mids[i][1];
-        check_direction(face, r, "inside");
+        check_direction(face, views[face], proj, r, "inside");
     }
 }
 
@@ -120,9 +131,8 @@ Test(faces, positive_z) { check_face(4); }
 Test(faces, negative_z) { check_face(5); }
 
 Test(faces, projection_covers_one_face) {
-    mat4 proj, want;
-    cube_face_proj(0.1f, 30.0f, proj);
-    glm_perspective(glm_rad(90.0f), 1.0f, 0.1f, 30.0f, want);
+    mat4 views[6], proj;
+    face_matrices(face_light, 0.1f, 30.0f, views, proj);
     /* A 90° square frustum: a point at 45° off the axis lands on the edge. */
     vec4 c;
     glm_mat4_mulv(proj, (vec4){1.0f, 1.0f, -1.0f, 1.0f}, c);
@@ -137,22 +147,20 @@ Test(faces, projection_covers_one_face) {
 }
 
 Test(distance, stored_distance_is_normalised, .timeout = 30) {
-    probe_t p;
-    probe_open(&p, &lab_def, "probe_distance.frag");
-    probe_use(&p);
+    judge_probe_t p;
+    judge_probe_begin(&p, "probe_distance.frag");
     const vec3 light = {1.0f, 2.0f, -0.5f};
     const float far = 16.0f;
-    shd_set_vec3(&p.prog, "u_light_pos", light);
-    shd_set_float(&p.prog, "u_far", far);
+    judge_probe_vec(&p, "u_light_pos", 3, light, 1);
+    judge_probe_float(&p, "u_far", far);
     vec3 pts[4] = {{1, 2, -0.5f}, {4, 2, -0.5f}, {1, -6, -0.5f}, {-2, 5, 2.5f}};
-    glUniform3fv(glGetUniformLocation(p.prog.id, "u_points"), 4, (const float *)pts);
+    judge_probe_vec(&p, "u_points", 3, (const float *)pts, 4);
     vec4 out[4];
-    probe_run(&p, 4, out);
+    judge_probe_run(&p, 4, out);
     for (int i = 0; i < 4; i++) {
         float want = glm_vec3_distance(pts[i], (float *)light) / far;
         cr_expect(fabsf(out[i][0] - want) < 1e-5f,
                   "stored_distance(%.1f, %.1f, %.1f) = %g, expected |p - light| / far = %g", pts[i][0], pts[i][1],
                   pts[i][2], out[i][0], want);
     }
-    probe_close(&p);
 }

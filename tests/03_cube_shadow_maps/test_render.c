@@ -5,10 +5,9 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "judge.h"
 #include "oracle.h"
-
-extern const lab_def_t lab_def;
+#include "world.h"
 
 #define W        400
 #define H        300
@@ -19,7 +18,7 @@ static void check_mask(const char *preset, const char *light, const char *name) 
     char pos[96];
     snprintf(pos, sizeof pos, "light_position=%s", light);
     const char *sets[] = {pos, NULL};
-    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    app_t *app = judge_open(W, H, preset, sets);
     oracle_light_t ol = {.directional = false};
     lab03_light_position(app, ol.dir_or_pos);
     mask_stats_t s = oracle_check_mask(app, ol, BAND, REQUIRED, name);
@@ -30,6 +29,10 @@ static void check_mask(const char *preset, const char *light, const char *name) 
               "here are the ones to check in the cube_faces and face_id views",
               light, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
               name);
+    cr_expect(oracle_found_shadows(&s, 0.005, ORACLE_SHADOWS_FOUND),
+              "light at (%s), camera '%s': of the %d pixels in shadow here, your mask has only %.1f%% in shadow "
+              "(90%% needed). See %s_difference.png (green: wrongly lit)",
+              light, preset, s.shadowed, 100.0 * s.shadowed_found, name);
     app_close(app);
 }
 

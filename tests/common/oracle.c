@@ -253,6 +253,7 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
             if (t < 0.0f || *img_px(band, x, y) > 0.0f) continue;
             bool lit = img_px(actual, x, y)[0] > 0.5f;
             s.compared++;
+            if (t <= 0.5f) s.shadowed++;
             if (lit == (t > 0.5f))
                 s.agree++;
             else if (lit)
@@ -261,8 +262,13 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
                 s.wrongly_shadowed++;
         }
     s.agreement = s.compared ? (double)s.agree / s.compared : 0.0;
-    if (s.agreement < required) write_mask_report(name, truth, band, actual);
+    s.shadowed_found = s.shadowed ? (double)(s.shadowed - s.wrongly_lit) / s.shadowed : 1.0;
+    if (s.agreement < required || s.shadowed_found < ORACLE_SHADOWS_FOUND) write_mask_report(name, truth, band, actual);
     return s;
+}
+
+bool oracle_found_shadows(const mask_stats_t *s, double min_shadowed, double found) {
+    return s->compared > 0 && s->shadowed >= min_shadowed * s->compared && s->shadowed_found >= found;
 }
 
 mask_stats_t oracle_check_volume_mask(app_t *app, oracle_light_t light, int band, double required, const char *name) {

@@ -69,11 +69,21 @@ typedef struct mask_stats_t {
     int compared; /* pixels outside the band and not background */
     int agree;
     int wrongly_shadowed, wrongly_lit;
-    double agreement; /* agree / compared */
+    int shadowed;          /* of the compared, those the truth has in shadow */
+    double agreement;      /* agree / compared */
+    double shadowed_found; /* of the shadowed, the fraction the mask has in shadow (1 when there are none) */
 } mask_stats_t;
 
+/* Whether a mask comparison found the shadows and not only the light: at
+ * least `min_shadowed` of the compared pixels are in shadow in truth, and
+ * the mask has at least `found` of them in shadow. Mask tests require it
+ * too, so that a mask that is lit everywhere earns nothing. */
+bool oracle_found_shadows(const mask_stats_t *s, double min_shadowed, double found);
+#define ORACLE_SHADOWS_FOUND 0.9 /* the `found` the mask tests ask for */
+
 /* Compares a rendered mask (channel 0, > 0.5 = lit) with the truth outside
- * the band; writes report images named `name` when agreement < required. */
+ * the band; writes report images named `name` when agreement < required or
+ * fewer than ORACLE_SHADOWS_FOUND of the shadowed pixels are found. */
 mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const img_t *actual, double required,
                                  const char *name);
 
