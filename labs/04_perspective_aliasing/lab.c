@@ -94,6 +94,14 @@ static void fit_points(const vec3 *p, int n, mat4 view, mat4 proj) {
     glm_ortho(lo[0], hi[0], lo[1], hi[1], -hi[2], -lo[2], proj);
 }
 
+int lab04_light_maps(mat4 view_proj[4], float split_far[4]) {
+    for (int i = 0; i < state.count; i++) {
+        glm_mat4_copy(state.maps[i].view_proj, view_proj[i]);
+        split_far[i] = state.split_far[i];
+    }
+    return state.count;
+}
+
 static void light_cameras(app_t *app) {
     par_set_t *p = app_params(app);
     lab04_light(p, state.light);

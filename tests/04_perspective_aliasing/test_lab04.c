@@ -5,22 +5,27 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "cases.h"
+#include "judge.h"
 #include "oracle.h"
 #include "shadelab/rt.h"
-
-extern const lab_def_t lab_def;
+#include "student.h"
+#include "world.h"
 
 Test(splits, practical_scheme) {
-    const float cases[][4] = {
-        {0.3f, 100.0f, 4, 0.75f}, {1.0f, 50.0f, 3, 0.0f}, {0.1f, 200.0f, 4, 1.0f}, {0.5f, 80.0f, 2, 0.5f}};
+    split_case_t cases[4] = {
+        {0.3f, 100.0f, 0.75f, 4}, {1.0f, 50.0f, 0.0f, 3}, {0.1f, 200.0f, 1.0f, 4}, {0.5f, 80.0f, 0.5f, 2}};
+    wire_t in = {0}, out;
+    wire_add(&in, "splits", WIRE_BYTES, cases, sizeof cases);
+    judge_produce("splits", &in, &out);
+    judge_get(&out, "splits", cases, sizeof cases);
     for (int k = 0; k < 4; k++) {
-        float n = cases[k][0], f = cases[k][1], lambda = cases[k][3], c[8] = {0};
-        int m = (int)cases[k][2];
-        split_distances(n, f, m, lambda, c);
+        float n = cases[k].n, f = cases[k].f, lambda = cases[k].lambda, *c = cases[k].c;
+        int m = cases[k].m;
         for (int i = 0; i <= m; i++) {
             float t = (float)i / (float)m;
             float want = lambda * n * powf(f / n, t) + (1.0f - lambda) * (n + (f - n) * t);
@@ -43,10 +48,20 @@ static void slice(float yaw_deg, float a, float b, vec3 out[8]) {
     }
 }
 
-static void check_contains(const vec3 corners[8], const vec3 light, bool stabilize, const char *what) {
-    mat4 view, proj, vp;
-    fit_cascade(corners, 8, light, 1024, stabilize, view, proj);
-    glm_mat4_mul(proj, view, vp);
+/* The student's fit_cascade() for each of n slices (corners and light set). */
+static void fit(fit_case_t *fits, int n) {
+    wire_t in = {0}, out;
+    wire_add(&in, "fits", WIRE_BYTES, fits, sizeof(fit_case_t) * (size_t)n);
+    judge_produce("fit", &in, &out);
+    judge_get(&out, "fits", fits, sizeof(fit_case_t) * (size_t)n);
+    wire_free(&in), wire_free(&out);
+}
+
+static void check_contains(const fit_case_t *fc, const char *what) {
+    const vec3 *corners = fc->corners;
+    const float *light = fc->light;
+    mat4 vp;
+    glm_mat4_mul((vec4 *)fc->proj, (vec4 *)fc->view, vp);
     for (int i = 0; i < 8; i++) {
         vec4 c;
         glm_mat4_mulv(vp, (vec4){corners[i][0], corners[i][1], corners[i][2], 1.0f}, c);
@@ -74,39 +89,55 @@ Test(cascades, contain_their_slice) {
     vec3 light;
     light_direction(120.0f, 35.0f, light);
     const float ranges[][2] = {{0.3f, 2.0f}, {2.0f, 9.0f}, {9.0f, 30.0f}, {30.0f, 100.0f}};
+    fit_case_t fits[8] = {0};
     for (int s = 0; s < 2; s++)
         for (int k = 0; k < 4; k++) {
-            vec3 c[8];
-            slice(17.0f * (float)k, ranges[k][0], ranges[k][1], c);
+            fit_case_t *fc = &fits[4 * s + k];
+            slice(17.0f * (float)k, ranges[k][0], ranges[k][1], fc->corners);
+            glm_vec3_copy(light, fc->light);
+            fc->resolution = 1024, fc->stabilize = s;
+        }
+    fit(fits, 8);
+    for (int s = 0; s < 2; s++)
+        for (int k = 0; k < 4; k++) {
             char what[96];
             snprintf(what, sizeof what, "slice %.1f..%.0f%s", ranges[k][0], ranges[k][1], s ? " (stabilised)" : "");
-            check_contains((const vec3 *)c, light, s == 1, what);
+            check_contains(&fits[4 * s + k], what);
         }
 }
 
 /* The world origin's texel coordinate in a cascade's map. */
-static void origin_texel(const vec3 corners[8], const vec3 light, float out[2], float *scale) {
-    mat4 view, proj, vp;
-    fit_cascade(corners, 8, light, 1024, true, view, proj);
-    glm_mat4_mul(proj, view, vp);
+static void origin_texel(const fit_case_t *fc, float out[2], float *scale) {
+    mat4 vp;
+    glm_mat4_mul((vec4 *)fc->proj, (vec4 *)fc->view, vp);
     out[0] = (vp[3][0] + 1.0f) * 0.5f * 1024.0f;
     out[1] = (vp[3][1] + 1.0f) * 0.5f * 1024.0f;
-    *scale = proj[0][0];
+    *scale = fc->proj[0][0];
 }
 
 Test(cascades, stabilised_grid_stays_fixed) {
     vec3 light;
     light_direction(120.0f, 35.0f, light);
-    vec3 a[8], b[8];
-    slice(10.0f, 9.0f, 30.0f, a);
+    /* The slice, then moved by a fraction of a texel and turned a little. */
+    fit_case_t fits[6] = {0};
+    for (int k = 0; k < 6; k++) {
+        fit_case_t *fc = &fits[k];
+        glm_vec3_copy(light, fc->light);
+        fc->resolution = 1024, fc->stabilize = 1;
+        if (k == 0) {
+            slice(10.0f, 9.0f, 30.0f, fc->corners);
+            continue;
+        }
+        float dx = 0.013f * (float)k, turn = 0.2f * (float)(k - 1);
+        slice(10.0f + turn, 9.0f, 30.0f, fc->corners);
+        for (int i = 0; i < 8; i++) fc->corners[i][0] += dx, fc->corners[i][2] -= 0.5f * dx;
+    }
+    fit(fits, 6);
     float t0[2], s0, t1[2], s1;
-    origin_texel((const vec3 *)a, light, t0, &s0);
-    /* Move the camera by a fraction of a texel, and turn it a little. */
+    origin_texel(&fits[0], t0, &s0);
     for (int k = 0; k < 5; k++) {
         float dx = 0.013f * (float)(k + 1), turn = 0.2f * (float)k;
-        slice(10.0f + turn, 9.0f, 30.0f, b);
-        for (int i = 0; i < 8; i++) b[i][0] += dx, b[i][2] -= 0.5f * dx;
-        origin_texel((const vec3 *)b, light, t1, &s1);
+        origin_texel(&fits[k + 1], t1, &s1);
         float fx = t1[0] - t0[0] - roundf(t1[0] - t0[0]), fy = t1[1] - t0[1] - roundf(t1[1] - t0[1]);
         cr_expect(fabsf(s1 - s0) <= 1e-6f * fabsf(s0),
                   "stabilised cascade: turning the camera by %.1f° changed the box's size (x scale %g -> %g): size it "
@@ -135,11 +166,11 @@ static alias_t measure(const char *method) {
     char m[64];
     snprintf(m, sizeof m, "method=%s", method);
     /* Tightly fitted cascades: stabilisation trades texels for stability. */
-    app_t *app = test_open(&lab_def, 480, 270, "avenue", (const char *[]){m, "stabilize=off", NULL});
+    app_t *app = judge_open(480, 270, "avenue", (const char *[]){m, "stabilize=off", NULL});
     img_t val = {0}, mask = {0}, depth = {0};
-    test_render(app, "shadow_mask", &mask);
-    test_render(app, "aliasing_value", &val);
-    cr_assert(app_read_depth(app, &depth));
+    judge_render(app, "shadow_mask", &mask, NULL, NULL);
+    judge_render(app, "aliasing_value", &val, NULL, NULL);
+    judge_depth(app, &depth);
     static float m_px[480 * 270];
     int n = 0;
     for (int y = 0; y < 270; y++)
@@ -174,14 +205,49 @@ Test(aliasing, lispsm_twice_better, .timeout = 90) { check_better("lispsm"); }
 
 /* ---- shadows against ray casting ----------------------------------------- */
 
+/* Whether the method is there at all: several cascades with their own
+ * slices, and a warp with a perspective of its own — else its masks are the
+ * uniform map's and earn nothing. */
+static void check_in_use(const char *method) {
+    char m[64];
+    snprintf(m, sizeof m, "method=%s", method);
+    app_t *app = judge_open(480, 270, "avenue", (const char *[]){m, NULL});
+    wire_t in = {0}, out;
+    judge_lab_request(app, &in);
+    judge_produce("maps", &in, &out);
+    maps_t maps;
+    JUDGE_GET(&out, "maps", maps);
+    bool cascades = !strcmp(method, "cascades") || !strcmp(method, "both");
+    bool warp = !strcmp(method, "lispsm") || !strcmp(method, "both");
+    if (cascades) {
+        int distinct = maps.count > 0 && maps.split_far[0] < LAB04_FAR * 0.999f;
+        for (int i = 1; i < maps.count && i < 4; i++) distinct += maps.split_far[i] > maps.split_far[i - 1] * 1.001f;
+        cr_assert(distinct >= 3,
+                  "%s: the light maps' slices end at %g, %g, %g, %g: the view range must be split into slices "
+                  "(split_distances), each with a map of its own",
+                  method, maps.split_far[0], maps.split_far[1], maps.split_far[2], maps.split_far[3]);
+    }
+    for (int i = 0; warp && i < maps.count && i < 4; i++) {
+        const vec4 *vp = maps.view_proj[i];
+        float persp = fabsf(vp[0][3]) + fabsf(vp[1][3]) + fabsf(vp[2][3]);
+        cr_assert(persp > 1e-4f * fabsf(vp[3][3]),
+                  "%s: light map %d is an orthographic projection (its fourth row is (0, 0, 0, w)): LiSPSM warps "
+                  "it with a perspective of its own",
+                  method, i);
+    }
+    wire_free(&in), wire_free(&out);
+    app_close(app);
+}
+
 static void check_method(const char *method) {
+    check_in_use(method);
     static const char *cases[] = {"custom", "behind", "facing", "parallel"};
     for (int k = 0; k < 4; k++) {
         char m[64], c[64], name[128];
         snprintf(m, sizeof m, "method=%s", method);
         snprintf(c, sizeof c, "light_case=%s", cases[k]);
         snprintf(name, sizeof name, "masks__%s_%s", method, cases[k]);
-        app_t *app = test_open(&lab_def, 480, 270, "avenue", (const char *[]){m, c, NULL});
+        app_t *app = judge_open(480, 270, "avenue", (const char *[]){m, c, NULL});
         oracle_light_t ol = {.directional = true};
         lab04_light(app_params(app), ol.dir_or_pos);
         mask_stats_t s = oracle_check_mask(app, ol, 3, 0.98, name);
@@ -194,7 +260,6 @@ static void check_method(const char *method) {
     }
 }
 
-Test(masks, uniform, .timeout = 120) { check_method("uniform"); }
 Test(masks, cascades, .timeout = 120) { check_method("cascades"); }
 Test(masks, lispsm, .timeout = 120) { check_method("lispsm"); }
 Test(masks, both, .timeout = 120) { check_method("both"); }
