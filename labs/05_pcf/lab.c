@@ -53,13 +53,11 @@ static void make_poisson(void) {
 /* ---- passes ------------------------------------------------------------- */
 
 static void depth_pass(app_t *app) {
-    par_set_t *p = app_params(app);
-    lab05_light(p, state.light.direction, NULL);
-    mesh_bounds_t bounds = scene_bounds(&state.scene, false);
+    lab05_light(app_params(app), state.light.direction, NULL);
     mat4 view, proj;
-    shadow_fit_directional(state.light.direction, &bounds, view, proj);
+    int size = lab05_light_camera(app, view, proj);
     shadow_map_set_camera(&state.map, view, proj);
-    shadow_map_resize(&state.map, 512 << par_i(p, "shadow_map_size"), 0);
+    shadow_map_resize(&state.map, size, 0);
     app_pass_begin(app, "shadow depth");
     shadow_map_render(&state.map, &state.scene, &state.depth_prog);
     app_pass_end(app);

@@ -3,6 +3,8 @@
  * it draws it (lab.c). The graded tests' judges link this file alone. */
 #include "world.h"
 
+#include "shadelab/shadow.h"
+
 static const par_def_t params[] = {
     {"method", PAR_ENUM, .def = M_GRID, .key = 'M', .items = {"hard", "hardware_2x2", "grid", "poisson", "pcss"},
      .help = "the filter: one test, hardware 2x2, N x N grid, rotated Poisson disk, PCSS"},
@@ -68,6 +70,14 @@ void lab05_light(const par_set_t *p, vec3 direction, float *angular_size_deg) {
      * with the plates' edges and the hard shadow shows its stair steps. */
     light_direction(250.0f, 78.0f, direction);
     if (angular_size_deg) *angular_size_deg = par_f(p, "light_size");
+}
+
+int lab05_light_camera(const app_t *app, mat4 view, mat4 proj) {
+    vec3 dir;
+    lab05_light(NULL, dir, NULL);
+    mesh_bounds_t bounds = scene_bounds(app_scene(app), false);
+    shadow_fit_directional(dir, &bounds, view, proj);
+    return 512 << par_i(app_params((app_t *)app), "shadow_map_size");
 }
 
 LAB_WORLD(.name = "05_pcf", .title = "Lab 05 - Percentage-closer filtering",

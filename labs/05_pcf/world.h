@@ -11,6 +11,10 @@ enum { M_HARD, M_HARDWARE, M_GRID, M_POISSON, M_PCSS, M_COUNT };
 /* The light: unit vector towards it, and its angular diameter in degrees. */
 void lab05_light(const par_set_t *params, vec3 direction, float *angular_size_deg);
 
+/* The light's camera for the shadow map (fitted to the scene), and the
+ * map's size in texels. */
+int lab05_light_camera(const app_t *app, mat4 view, mat4 proj);
+
 /* Heights of the three plates (their undersides) and their x centres. */
 #define LAB05_PLATES 3
 extern const float lab05_plate_height[LAB05_PLATES], lab05_plate_x[LAB05_PLATES];

@@ -10,14 +10,12 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "judge.h"
 #include "oracle.h"
-#include "probe.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
-
-extern const lab_def_t lab_def;
+#include "world.h"
 
 /* A rendered lit-fraction image with what the oracles need. */
 typedef struct frame_t {
@@ -29,16 +27,18 @@ typedef struct frame_t {
     float bias;
 } frame_t;
 
+/* The student's lit fraction; the scene's depth, the shadow map and the
+ * light camera as the judge draws and computes them from the lab's world. */
 static void render_at(frame_t *f, const char *preset, int w, int h, const char *const *sets) {
     memset(f, 0, sizeof *f);
     f->w = w, f->h = h;
-    f->app = test_open(&lab_def, w, h, preset, sets);
-    test_render(f->app, "lit_value", &f->lit);
-    cr_assert(app_read_depth(f->app, &f->depth));
-    const shadow_map_t *m = lab05_shadow_map();
-    cr_assert(tex_read(&m->depth, 0, &f->map));
-    glm_mat4_copy((vec4 *)m->view_proj, f->light_vp);
-    f->size = m->size;
+    f->app = judge_open(w, h, preset, sets);
+    judge_render(f->app, "lit_value", &f->lit, NULL, NULL);
+    judge_depth(f->app, &f->depth);
+    mat4 view, proj;
+    f->size = lab05_light_camera(f->app, view, proj);
+    judge_shadow_map(f->app, view, proj, f->size, &f->map);
+    glm_mat4_mul(proj, view, f->light_vp);
     f->bias = par_f(app_params(f->app), "bias");
 }
 
@@ -97,9 +97,12 @@ static void check_grid(int n, float radius, const char *map_size) {
     snprintf(size, sizeof size, "shadow_map_size=%s", map_size);
     frame_t f;
     render(&f, 640, 360, (const char *[]){"method=grid", kernel, rad, size, NULL});
-    int penumbra = 0, good = 0, other = 0, other_good = 0;
+    int penumbra = 0, good = 0, other = 0, other_good = 0, umbra = 0, umbra_good = 0;
     float worst_want = 0, worst_got = 0;
-    const float tol = 1.0f / (float)(n * n) + 1.5f / 255.0f;
+    /* One sample may land on the other side of a texel edge than the
+     * oracle's: 1/N^2. A single sample flips the whole result, so the hard
+     * test is held to the 8-bit step, its rare flips to the 1% allowed. */
+    const float tol = (n > 1 ? 1.0f / (float)(n * n) : 0.0f) + 1.5f / 255.0f;
     for (int y = 0; y < f.h; y += 2)
         for (int x = 0; x < f.w; x += 2) {
             vec3 s;
@@ -113,9 +116,17 @@ static void check_grid(int n, float radius, const char *map_size) {
             } else {
                 other++;
                 other_good += ok;
+                umbra += want == 0.0f;
+                umbra_good += want == 0.0f && ok;
             }
         }
     if (n > 1) cr_assert(penumbra > 40, "too few penumbra pixels to judge (%d)", penumbra);
+    cr_assert(umbra > 200, "test setup: too few pixels in full shadow to judge (%d)", umbra);
+    /* The shadows themselves, not only the light around them. */
+    cr_expect(umbra_good >= 0.95 * umbra,
+              "%dx%d grid: of the %d pixels in full shadow only %.1f%% are dark (the kernel's samples all fail "
+              "there: the mean is 0)",
+              n, n, umbra, 100.0 * umbra_good / umbra);
     double agree = penumbra ? (double)good / penumbra : 1.0, agree_other = other ? (double)other_good / other : 0;
     if (agree < 0.95) report_image("pcf__grid_actual", "lit", &f.lit);
     cr_expect(agree >= 0.95,
@@ -136,20 +147,17 @@ Test(pcf, grid_1x1_is_the_hard_test, .timeout = 60) { check_grid(1, 1.0f, "1024"
 Test(pcf, grid_4x4_2048_exact, .timeout = 60) { check_grid(4, 1.0f, "2048"); }
 
 Test(pcf, hardware_sampler_state, .timeout = 30) {
-    app_t *app = test_open(&lab_def, 32, 32, NULL, NULL);
-    unsigned s = lab05_compare_sampler();
-    GLint mode = 0, func = 0, min = 0, mag = 0;
-    glGetSamplerParameteriv(s, GL_TEXTURE_COMPARE_MODE, &mode);
-    glGetSamplerParameteriv(s, GL_TEXTURE_COMPARE_FUNC, &func);
-    glGetSamplerParameteriv(s, GL_TEXTURE_MIN_FILTER, &min);
-    glGetSamplerParameteriv(s, GL_TEXTURE_MAG_FILTER, &mag);
+    wire_t out;
+    judge_produce("sampler", NULL, &out);
+    int state[4];
+    judge_get(&out, "state", state, sizeof state);
+    int mode = state[0], func = state[1], min = state[2], mag = state[3];
     cr_expect(mode == GL_COMPARE_REF_TO_TEXTURE, "GL_TEXTURE_COMPARE_MODE is 0x%x, expected GL_COMPARE_REF_TO_TEXTURE",
               mode);
     cr_expect(func == GL_LEQUAL, "GL_TEXTURE_COMPARE_FUNC is 0x%x, expected GL_LEQUAL", func);
     cr_expect(min == GL_LINEAR && mag == GL_LINEAR,
               "the filters are 0x%x / 0x%x: hardware PCF needs GL_LINEAR for both (GL_NEAREST compares one texel)", min,
               mag);
-    app_close(app);
 }
 
 Test(pcf, hardware_matches_bilinear_comparisons, .timeout = 60) {
@@ -178,25 +186,23 @@ Test(pcf, hardware_matches_bilinear_comparisons, .timeout = 60) {
 }
 
 /* Evaluates filter `method` at n ground points from `start` in steps of
- * `step`, with the lab's shadow map and uniforms. */
-static void probe_line(app_t *app, int method, const vec3 start, const vec3 step, int n, vec4 *out) {
-    probe_t p;
-    probe_open_in(&p, app, &lab_def, "probe_filter.frag", n);
-    probe_use(&p);
-    lab05_bind_filter(app, &p.prog);
-    shd_set_mat4(&p.prog, "u_light_view_proj", (const float *)lab05_shadow_map()->view_proj);
-    shd_set_vec3(&p.prog, "u_start", start);
-    shd_set_vec3(&p.prog, "u_step", step);
-    shd_set_int(&p.prog, "u_method", method);
-    probe_run(&p, n, out);
-    probe_close(&p);
+ * `step`, with the shadow map and uniforms of the lab opened as app is. */
+static void probe_line(const app_t *app, int method, const vec3 start, const vec3 step, int n, vec4 *out) {
+    wire_t in = {0}, res;
+    judge_lab_request(app, &in);
+    wire_add(&in, "start", WIRE_BYTES, start, sizeof(vec3));
+    wire_add(&in, "step", WIRE_BYTES, step, sizeof(vec3));
+    wire_add(&in, "count", WIRE_BYTES, &n, sizeof n);
+    wire_add(&in, "method", WIRE_BYTES, &method, sizeof method);
+    judge_produce("filter_line", &in, &res);
+    judge_get(&res, "results", out, sizeof(vec4) * (size_t)n);
+    wire_free(&in), wire_free(&res);
 }
 
 /* Across the middle plate's shadow edge on the ground: lit far away, 0
  * inside, never rising while entering the shadow, and soft. */
 static void check_profile(int method, const char *name) {
-    app_t *app = test_open(&lab_def, 64, 64, "top", (const char *[]){"kernel=5", "radius=2", NULL});
-    cr_assert(app_render(app, 0, NULL));
+    app_t *app = judge_open(64, 64, "top", (const char *[]){"kernel=5", "radius=2", NULL});
     enum { N = 300 };
     /* From open ground at x = -1.1 to the middle of the shadow at x = 0.3. */
     vec3 start = {-1.1f, 0.0f, 0.1f}, step = {1.4f / N, 0.0f, 0.0f};
@@ -234,8 +240,7 @@ static void poisson_at(const char *radius, const char *count, float x, vec4 *out
     char r[64], c[64];
     snprintf(r, sizeof r, "poisson_radius=%s", radius);
     snprintf(c, sizeof c, "poisson_count=%s", count);
-    app_t *app = test_open(&lab_def, 64, 64, "top", (const char *[]){r, c, NULL});
-    cr_assert(app_render(app, 0, NULL));
+    app_t *app = judge_open(64, 64, "top", (const char *[]){r, c, NULL});
     probe_line(app, 3, (vec3){x, 0.0f, 0.1f}, (vec3){0, 0, 0}, n, out);
     app_close(app);
 }
@@ -334,9 +339,8 @@ Test(pcss, penumbra_matches_area_light, .timeout = 120) {
     /* The lab renders once (its shadow map), then pcss() is evaluated at
      * ground points on lines across each plate's shadow edge, and compared
      * with the visibility of a disk light ray-traced at the same points. */
-    app_t *app = test_open(&lab_def, 64, 64, "top",
-                           (const char *[]){"method=pcss", "kernel=7", "light_size=8", "shadow_map_size=2048", NULL});
-    cr_assert(app_render(app, 0, NULL));
+    app_t *app = judge_open(64, 64, "top",
+                            (const char *[]){"method=pcss", "kernel=7", "light_size=8", "shadow_map_size=2048", NULL});
     enum { N = 400 };
     mesh_cpu_t world;
     cr_assert(scene_world_mesh(app_scene(app), false, &world));

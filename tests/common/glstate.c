@@ -2,7 +2,6 @@
 
 #include <string.h>
 
-
 GLint gl_get_int(GLenum e) {
     GLint v = 0;
     glGetIntegerv(e, &v);

@@ -19,6 +19,7 @@
 #include "sandbox.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
+#include "shadelab/shadow.h"
 
 #define DATA_LIMIT   ((size_t)512 << 20) /* images of a few views */
 #define OUTPUT_LIMIT ((size_t)64 << 10)  /* what the producer printed, for messages */
@@ -369,6 +370,22 @@ void judge_depth(app_t *app, img_t *depth) {
     scene_draw(app_scene(app), &prog, false);
     shd_destroy(&prog);
     cr_assert(app_read_depth(app, depth), "reading the judge's depth buffer: %s", log_last_error());
+}
+
+void judge_shadow_map(app_t *app, const mat4 view, const mat4 proj, int size, img_t *map) {
+    shd_t prog;
+    char common[1024];
+    snprintf(common, sizeof common, "%s/common/shaders", lab_world.root_dir);
+    shd_desc_t d = {.vs = "shadow_depth.vert", .fs = "shadow_depth.frag", .dirs = {common}};
+    cr_assert(shd_create(&prog, &d), "the judge's depth program: %s", prog.error);
+    shadow_map_t m = {0};
+    cr_assert(shadow_map_resize(&m, size, 0), "the judge's shadow map: %s", log_last_error());
+    shadow_map_set_camera(&m, view, proj);
+    shadow_map_render(&m, app_scene(app), &prog);
+    cr_assert(tex_read(&m.depth, 0, map), "reading the judge's shadow map: %s", log_last_error());
+    shadow_map_destroy(&m);
+    shd_destroy(&prog);
+    app_bind_target(app);
 }
 
 /* ---- probes ------------------------------------------------------------------------- */

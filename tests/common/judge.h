@@ -83,6 +83,11 @@ void judge_lab_request(const app_t *app, wire_t *in);
  * oracles start from (window depth in [0,1], top row first). */
 void judge_depth(app_t *app, img_t *depth);
 
+/* The shadow map of the scene from a light camera, drawn by the judge with
+ * the kit's depth pass (shadow_map_render): depth in [0,1], `size` texels a
+ * side, as tex_read gives it (texel row t is image row size - 1 - t). */
+void judge_shadow_map(app_t *app, const mat4 view, const mat4 proj, int size, img_t *map);
+
 /* ---- probes ---------------------------------------------------------------------------- */
 
 /* A GLSL probe: tests/NN_topic/shaders/<frag> includes the student's file and

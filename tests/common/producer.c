@@ -176,6 +176,41 @@ static void render_case(prod_t *p) {
     }
 }
 
+void prod_probe_open(prod_t *p, app_t *app, const char *frag, int width, prod_probe_t *probe) {
+    if (width < 1 || width > 4096) prod_fail(p, "probe: a target %d pixels wide", width);
+    memset(probe, 0, sizeof *probe);
+    probe->width = width;
+    const lab_world_t *w = app_world(app);
+    char tests[1024], variant[1024], lab_dir[1024], common[1024];
+    snprintf(tests, sizeof tests, "%s/tests/%s/shaders", w->root_dir, w->name);
+    snprintf(variant, sizeof variant, "%s/shaders", lab_def.variant_dir);
+    snprintf(lab_dir, sizeof lab_dir, "%s/shaders", w->lab_dir);
+    snprintf(common, sizeof common, "%s/common/shaders", w->root_dir);
+    shd_desc_t d = {.vs = "fullscreen.vert", .fs = frag, .dirs = {tests, variant, lab_dir, common}};
+    if (!shd_create(&probe->prog, &d)) prod_fail(p, "your shader does not compile:\n%s", probe->prog.error);
+    if (!tex_create(&probe->target,
+                    &(tex_desc_t){.width = width, .height = 1, .format = GL_RGBA32F, .nearest = true}) ||
+        !fbo_create(&probe->fbo, &(fbo_desc_t){.color = &probe->target}))
+        prod_fail(p, "probe: no target: %s", log_last_error());
+    shd_use(&probe->prog);
+}
+
+void prod_probe_send(prod_t *p, prod_probe_t *probe, int n) {
+    if (n < 0 || n > probe->width) prod_fail(p, "probe: %d results from a target %d wide", n, probe->width);
+    fbo_bind(&probe->fbo);
+    glViewport(0, 0, probe->width, 1);
+    glDisable(GL_DEPTH_TEST);
+    shd_use(&probe->prog);
+    mesh_draw_fullscreen();
+    img_t out = {0};
+    if (!tex_read(&probe->target, 0, &out)) prod_fail(p, "probe: reading the results failed: %s", log_last_error());
+    prod_out(p, "results", out.data, sizeof(float) * 4 * (size_t)n);
+    img_free(&out);
+    shd_destroy(&probe->prog);
+    fbo_destroy(&probe->fbo);
+    tex_destroy(&probe->target);
+}
+
 /* "probe": the fragment shader "probe.frag" from tests/<lab>/shaders (it
  * includes the student's GLSL file along the lab's own search path) drawn
  * into a probe.width x 1 float target; the first probe.count pixels come
@@ -186,30 +221,16 @@ static void probe_case(prod_t *p) {
     int width = prod_has(p, "probe.width") ? prod_in_int(p, "probe.width") : 16;
     int count = prod_in_int(p, "probe.count");
     const char *frag = prod_in_text(p, "probe.frag");
-    if (!frag || width < 1 || width > 4096 || count < 0 || count > width)
-        prod_fail(p, "probe: bad request (shader %s, %d of %d results)", frag ? frag : "(none)", count, width);
-    app_t *app = prod_open_plain(p, 64, 64);
-    const lab_world_t *w = app_world(app);
-    char tests[1024], variant[1024], lab_dir[1024], common[1024];
-    snprintf(tests, sizeof tests, "%s/tests/%s/shaders", w->root_dir, w->name);
-    snprintf(variant, sizeof variant, "%s/shaders", lab_def.variant_dir);
-    snprintf(lab_dir, sizeof lab_dir, "%s/shaders", w->lab_dir);
-    snprintf(common, sizeof common, "%s/common/shaders", w->root_dir);
-    shd_t prog;
-    shd_desc_t d = {.vs = "fullscreen.vert", .fs = frag, .dirs = {tests, variant, lab_dir, common}};
-    if (!shd_create(&prog, &d)) prod_fail(p, "your shader does not compile:\n%s", prog.error);
-    tex_t target, textures[8];
-    fbo_t fbo;
+    if (!frag) prod_fail(p, "probe: no shader named");
+    prod_probe_t probe;
+    prod_probe_open(p, prod_open_plain(p, 64, 64), frag, width, &probe);
+    tex_t textures[8];
     int units = 0;
-    if (!tex_create(&target, &(tex_desc_t){.width = width, .height = 1, .format = GL_RGBA32F, .nearest = true}) ||
-        !fbo_create(&fbo, &(fbo_desc_t){.color = &target}))
-        prod_fail(p, "probe: no target: %s", log_last_error());
-    shd_use(&prog);
     for (int i = 0; i < p->in.count; i++) {
         const wire_rec_t *r = &p->in.recs[i];
         const char *colon = strchr(r->name, ':');
         if (!colon || colon - r->name > 3) continue;
-        GLint loc = glGetUniformLocation(prog.id, colon + 1);
+        GLint loc = glGetUniformLocation(probe.prog.id, colon + 1);
         int n4 = (int)(r->size / 4);
         if (!strncmp(r->name, "u1:", 3)) glUniform1fv(loc, n4, r->data);
         if (!strncmp(r->name, "u2:", 3)) glUniform2fv(loc, n4 / 2, r->data);
@@ -231,14 +252,7 @@ static void probe_case(prod_t *p) {
             glUniform1i(loc, units++);
         }
     }
-    fbo_bind(&fbo);
-    glViewport(0, 0, width, 1);
-    glDisable(GL_DEPTH_TEST);
-    mesh_draw_fullscreen();
-    img_t out = {0};
-    if (!tex_read(&target, 0, &out)) prod_fail(p, "probe: reading the results failed: %s", log_last_error());
-    prod_out(p, "results", out.data, sizeof(float) * 4 * (size_t)count);
-    img_free(&out);
+    prod_probe_send(p, &probe, count);
 }
 
 static const prod_case_t common_cases[] = {{"render", render_case}, {"probe", probe_case}, {NULL, NULL}};

@@ -33,6 +33,7 @@
 #include <string.h>
 
 #include "shadelab/app.h"
+#include "shadelab/tex.h"
 #include "wire.h"
 
 typedef struct prod_t prod_t;
@@ -81,5 +82,22 @@ app_t *prod_open_lab(prod_t *p);
 /* The lab opened headless at a size with no other options: a GL context
  * with the lab's state. */
 app_t *prod_open_plain(prod_t *p, int width, int height);
+
+/* ---- probes: a GLSL probe (tests/<lab>/shaders/<frag>, which includes the
+ * student's file) drawn into a width x 1 float target, one result per pixel */
+
+typedef struct prod_probe_t {
+    shd_t prog;
+    tex_t target;
+    fbo_t fbo;
+    int width;
+} prod_probe_t;
+
+/* Builds the probe along the lab's search path in app's context (fails the
+ * case, with the compiler's message, when the student's file does not
+ * compile); leaves its program bound for uniforms. */
+void prod_probe_open(prod_t *p, app_t *app, const char *frag, int width, prod_probe_t *probe);
+/* Draws it and sends the first n results as "results" (vec4 each). */
+void prod_probe_send(prod_t *p, prod_probe_t *probe, int n);
 
 #endif

@@ -28,14 +28,14 @@ float pcf_hard(vec3 s) { return shadow_test(s.xy, s.z); }
 // the samples at s.xy + (i - (N - 1) / 2, j - (N - 1) / 2) * u_radius texels,
 // i, j = 0 .. N - 1 — never the comparison of a mean depth.
 float pcf_grid(vec3 s) {
-    // TODO(lab)
-    return pcf_hard(s);
+    // TODO(lab). Until then: everything lit.
+    return 1.0;
 }
 
 // Hardware 2x2 PCF: one lookup through u_shadow_cmp (reference s.z - u_bias).
 float pcf_hardware(vec3 s) {
-    // TODO(lab)
-    return pcf_hard(s);
+    // TODO(lab). Until then: everything lit.
+    return 1.0;
 }
 
 // A Poisson disk of u_poisson_count samples, radius u_poisson_radius texels,
@@ -44,8 +44,8 @@ float pcf_hardware(vec3 s) {
 float poisson_angle(vec2 pixel) { return 6.2831853 * fract(sin(dot(pixel, vec2(12.9898, 78.233))) * 43758.5453); }
 
 float pcf_poisson(vec3 s, vec2 pixel) {
-    // TODO(lab)
-    return pcf_hard(s);
+    // TODO(lab). Until then: everything lit.
+    return 1.0;
 }
 
 // Going further — PCSS: (1) the mean depth d_b of the texels within
@@ -54,6 +54,6 @@ float pcf_poisson(vec3 s, vec2 pixel) {
 // (similar triangles), which is w / u_map_world in s.xy units, (3) a grid of
 // u_kernel x u_kernel samples spread over that width.
 float pcss(vec3 s) {
-    // TODO(lab) (optional, graded separately)
-    return pcf_hard(s);
+    // TODO(lab) (optional, graded separately). Until then: everything lit.
+    return 1.0;
 }
