@@ -67,7 +67,8 @@ function(shadelab_lab_variant lab variant variant_dir)
     if(SHADELAB_TESTS AND EXISTS "${CMAKE_SOURCE_DIR}/tests/${lab}/produce.c")
         # The producer: the lab and the student's files, run by the judge in
         # the sandbox (tests/common/producer.h).
-        file(GLOB produce_sources "${CMAKE_SOURCE_DIR}/tests/${lab}/produce*.c")
+        # cases*.c: what both halves build alike (test meshes, references).
+        file(GLOB produce_sources "${CMAKE_SOURCE_DIR}/tests/${lab}/produce*.c" "${CMAKE_SOURCE_DIR}/tests/${lab}/cases*.c")
         add_executable(produce_${lab}${suffix} ${produce_sources} "${lab_dir}/lab.c" "${lab_dir}/world.c")
         target_compile_definitions(produce_${lab}${suffix} PRIVATE ${defs} LAB_NO_MAIN)
         target_link_libraries(produce_${lab}${suffix} PRIVATE ${lab}${suffix}_student shadelab_producerlib)
@@ -90,7 +91,7 @@ endfunction()
 # submission it grades (the producer it runs is the submission's).
 function(shadelab_add_judge lab)
     set(lab_dir "${CMAKE_SOURCE_DIR}/labs/${lab}")
-    file(GLOB judge_sources "${CMAKE_SOURCE_DIR}/tests/${lab}/test_*.c")
+    file(GLOB judge_sources "${CMAKE_SOURCE_DIR}/tests/${lab}/test_*.c" "${CMAKE_SOURCE_DIR}/tests/${lab}/cases*.c")
     add_executable(test_${lab} ${judge_sources} "${lab_dir}/world.c")
     target_compile_definitions(test_${lab} PRIVATE SHADELAB_LAB_DIR="${lab_dir}" SHADELAB_ROOT_DIR="${CMAKE_SOURCE_DIR}"
         SHADELAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden/${lab}")

@@ -7,12 +7,6 @@
 
 /* The pixel probe: the volume faces the eye ray through the picked pixel
  * crosses closer than surface_t, in order. */
-typedef struct lab06_crossing_t {
-    float t;    /* distance from the eye */
-    int sign;   /* +1 front face (entering), -1 back face (leaving) */
-    int caster; /* index of the caster whose volume it is */
-    int quad;   /* which extruded silhouette edge of that caster */
-} lab06_crossing_t;
 int lab06_probe(const app_t *app, float surface_t, lab06_crossing_t *out, int max);
 
 #endif

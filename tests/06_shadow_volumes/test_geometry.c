@@ -1,7 +1,9 @@
 /* Lab 06 — graded tests of the CPU half: edge adjacency, facing, silhouettes
  * and extrusion, each against a reference written here from the definition
  * (REFERENCE: shadow volumes), on a box, a torus, a torus knot and the bunny;
- * and the refusal of meshes that are not closed. No GL context is needed. */
+ * and the refusal of meshes that are not closed. The producer runs the
+ * student's functions on the test meshes (cases.c builds them alike on both
+ * sides) and sends what they returned; the checks run here. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,107 +11,38 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "cases.h"
+#include "judge.h"
 #include "shadelab/log.h"
+#include "world.h"
 
-extern const lab_def_t lab_def;
-
-/* ---- meshes -------------------------------------------------------------------- */
-
-enum { MESH_BOX, MESH_TORUS, MESH_KNOT, MESH_BUNNY, MESH_COUNT };
-static const char *mesh_names[MESH_COUNT] = {"box", "torus", "knot", "bunny"};
-
-static void make_mesh(int which, mesh_cpu_t *m) {
-    switch (which) {
-    case MESH_BOX: cr_assert(mesh_box(m, &(mesh_box_desc_t){.size = {1.0f, 0.6f, 1.4f}})); break;
-    case MESH_TORUS: cr_assert(mesh_torus(m, &(mesh_torus_desc_t){.ring_segments = 32, .tube_segments = 12})); break;
-    case MESH_KNOT:
-        cr_assert(mesh_torus_knot(m, &(mesh_torus_knot_desc_t){.segments = 120, .tube_segments = 10}));
-        break;
-    default:
-        cr_assert(mesh_load_gltf(m, SHADELAB_ROOT_DIR "/assets/bunny.gltf"), "assets/bunny.gltf: %s", log_last_error());
-    }
-    /* Off the axes, so no triangle is edge-on to the lights below by accident. */
-    mat4 t;
-    glm_translate_make(t, (vec3){0.3f, 0.2f, -0.1f});
-    glm_rotate(t, 0.4f, (vec3){0.3f, 1.0f, 0.2f});
-    mesh_transform(m, t);
-    cr_assert(mesh_weld(m, 1e-5f));
-}
-
-/* ---- references from the definition -------------------------------------------- */
-
-/* A directed half-edge a -> b of triangle tri, sortable by (a, b). */
-typedef struct ref_half_t {
-    uint32_t a, b;
-    int tri;
-} ref_half_t;
-
-static int cmp_half(const void *x, const void *y) {
-    const ref_half_t *p = x, *q = y;
-    if (p->a != q->a) return p->a < q->a ? -1 : 1;
-    return p->b < q->b ? -1 : p->b > q->b;
-}
-
-static ref_half_t *half_edges(const mesh_cpu_t *m, int *count) {
-    int n = m->index_count;
-    ref_half_t *h = malloc(sizeof *h * (size_t)n);
-    for (int i = 0; i < n; i++) h[i] = (ref_half_t){m->indices[i], m->indices[i / 3 * 3 + (i + 1) % 3], i / 3};
-    qsort(h, (size_t)n, sizeof *h, cmp_half);
-    *count = n;
-    return h;
-}
-
-/* The triangle that runs through a -> b, or -1. */
-static int find_half(const ref_half_t *h, int n, uint32_t a, uint32_t b) {
-    ref_half_t key = {a, b, 0};
-    const ref_half_t *f = bsearch(&key, h, (size_t)n, sizeof *h, cmp_half);
-    return f ? f->tri : -1;
-}
-
-static bool tri_runs(const mesh_cpu_t *m, int tri, uint32_t a, uint32_t b) {
-    for (int k = 0; k < 3; k++)
-        if (m->indices[3 * tri + k] == a && m->indices[3 * tri + (k + 1) % 3] == b) return true;
-    return false;
-}
-
-/* n · (to the light), in double, and how sure its sign is (the cosine). */
-static double facing(const mesh_cpu_t *m, int tri, const vol_light_t *l, double *cosine) {
-    const float *p0 = m->positions[m->indices[3 * tri]], *p1 = m->positions[m->indices[3 * tri + 1]],
-                *p2 = m->positions[m->indices[3 * tri + 2]];
-    double e1[3], e2[3], n[3], d[3];
-    for (int k = 0; k < 3; k++) {
-        e1[k] = (double)p1[k] - p0[k];
-        e2[k] = (double)p2[k] - p0[k];
-        d[k] = l->directional ? (double)l->vector[k] : (double)l->vector[k] - p0[k];
-    }
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    double dot = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-    double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (cosine) *cosine = len > 0 ? dot / len : 0;
-    return dot;
+static void mesh(int which, mesh_cpu_t *m) {
+    cr_assert(make_mesh(which, lab_world.root_dir, m), "test mesh %s: %s", mesh_names[which], log_last_error());
 }
 
 /* ---- adjacency ------------------------------------------------------------------- */
 
-static void check_adjacency(int which) {
+static void check_adjacency(int which, double cpu_seconds) {
     mesh_cpu_t m;
-    make_mesh(which, &m);
+    mesh(which, &m);
     const char *name = mesh_names[which];
-    vol_adjacency_t adj;
-    cr_assert(vol_adjacency_alloc(&adj, &m));
-    char why[512] = "";
-    cr_assert(build_adjacency(&m, &adj, why, (int)sizeof why), "%s is closed, but build_adjacency refused it: %s", name,
-              why);
+    wire_t in = {0}, out;
+    wire_add(&in, "mesh", WIRE_BYTES, &which, sizeof which);
+    judge_produce_limited("adjacency", &in, cpu_seconds, &out);
+    int ok, edge_count, n;
+    const vol_edge_t *edges;
+    JUDGE_GET(&out, "ok", ok);
+    JUDGE_GET(&out, "edge_count", edge_count);
+    judge_get_array(&out, "edges", sizeof(vol_edge_t), &edges, &n);
+    cr_assert(ok, "%s is closed, but build_adjacency refused it: %s", name, judge_get_text(&out, "why"));
     int tris = m.index_count / 3;
-    cr_assert_eq(adj.edge_count, 3 * tris / 2, "%s: %d triangles, so %d edges (each shared by two); got %d", name, tris,
-                 3 * tris / 2, adj.edge_count);
+    cr_assert_eq(edge_count, 3 * tris / 2, "%s: %d triangles, so %d edges (each shared by two); got %d", name, tris,
+                 3 * tris / 2, edge_count);
+    cr_assert_eq(n, edge_count, "%s: the adjacency holds %d edges but says %d", name, n, edge_count);
     /* Each edge once, with the two triangles that share it, tri[0] running v[0] -> v[1]. */
-    ref_half_t *seen = malloc(sizeof *seen * (size_t)adj.edge_count);
-    for (int e = 0; e < adj.edge_count; e++) {
-        const vol_edge_t *edge = &adj.edges[e];
+    ref_half_t *seen = malloc(sizeof *seen * (size_t)n);
+    for (int e = 0; e < n; e++) {
+        const vol_edge_t *edge = &edges[e];
         uint32_t a = edge->v[0], b = edge->v[1];
         cr_assert(a != b && a < (uint32_t)m.vertex_count && b < (uint32_t)m.vertex_count,
                   "%s: edge %d has vertices %u, %u", name, e, a, b);
@@ -123,36 +56,26 @@ static void check_adjacency(int which) {
                   edge->tri[1]);
         seen[e] = (ref_half_t){a < b ? a : b, a < b ? b : a, e};
     }
-    qsort(seen, (size_t)adj.edge_count, sizeof *seen, cmp_half);
-    for (int e = 1; e < adj.edge_count; e++)
+    qsort(seen, (size_t)n, sizeof *seen, cmp_half);
+    for (int e = 1; e < n; e++)
         cr_assert(seen[e].a != seen[e - 1].a || seen[e].b != seen[e - 1].b, "%s: edge %u-%u is listed twice", name,
                   seen[e].a, seen[e].b);
     free(seen);
-    vol_adjacency_free(&adj);
+    wire_free(&in), wire_free(&out);
     mesh_free(&m);
 }
 
-Test(adjacency, box) { check_adjacency(MESH_BOX); }
+Test(adjacency, box) { check_adjacency(MESH_BOX, JUDGE_CPU_SECONDS); }
 Test(adjacency, torus_and_knot) {
-    check_adjacency(MESH_TORUS);
-    check_adjacency(MESH_KNOT);
+    check_adjacency(MESH_TORUS, JUDGE_CPU_SECONDS);
+    check_adjacency(MESH_KNOT, JUDGE_CPU_SECONDS);
 }
-Test(adjacency, bunny) { check_adjacency(MESH_BUNNY); }
+Test(adjacency, bunny) { check_adjacency(MESH_BUNNY, JUDGE_CPU_SECONDS); }
 
-/* A 100k-triangle knot, as the lab's --bench uses: an O(n^2) search takes
- * minutes here, sorting or hashing well under a second. */
-Test(adjacency, large_mesh_fast, .timeout = 10) {
-    mesh_cpu_t m;
-    cr_assert(mesh_torus_knot(&m, &(mesh_torus_knot_desc_t){.segments = 2500, .tube_segments = 20}));
-    cr_assert(mesh_weld(&m, 1e-5f));
-    vol_adjacency_t adj;
-    cr_assert(vol_adjacency_alloc(&adj, &m));
-    char why[256] = "";
-    cr_assert(build_adjacency(&m, &adj, why, (int)sizeof why), "the knot is closed: %s", why);
-    cr_expect_eq(adj.edge_count, 150000, "100000 triangles: 150000 edges, got %d", adj.edge_count);
-    vol_adjacency_free(&adj);
-    mesh_free(&m);
-}
+/* A 100k-triangle knot, as the lab's --bench uses: sorting or hashing takes
+ * a fraction of a second here, an O(n^2) search minutes — far beyond the
+ * producer's 4 s. */
+Test(adjacency, large_mesh_fast, .timeout = 60) { check_adjacency(MESH_BIG_KNOT, 4.0); }
 
 /* ---- refusal --------------------------------------------------------------------- */
 
@@ -179,69 +102,41 @@ static bool names_count(const char *why, long total, long part_a, long part_b) {
     return has_total || (has_a && has_b);
 }
 
-static void expect_refused(mesh_cpu_t *m, const char *what, long total, long open, long crowded) {
-    vol_adjacency_t adj;
-    cr_assert(vol_adjacency_alloc(&adj, m));
-    char why[512] = "";
-    bool ok = build_adjacency(m, &adj, why, (int)sizeof why);
-    cr_expect(!ok,
-              "%s is not closed (%ld edges with one triangle, %ld with more than two): build_adjacency must "
-              "return false",
-              what, open, crowded);
-    cr_expect(why[0] != '\0', "%s: refused without a message in `why`", what);
-    cr_expect(names_count(why, total, open, crowded),
-              "%s: the message should say how many edges are bad (%ld: %ld open, %ld shared by more than two); it "
-              "says \"%s\"",
-              what, total, open, crowded, why);
-    vol_adjacency_free(&adj);
-}
-
 Test(refusal, open_and_non_manifold_meshes) {
-    mesh_cpu_t m;
-    cr_assert(mesh_box(&m, &(mesh_box_desc_t){.welded = true}));
-    m.index_count -= 6; /* the last face gone: a hole with 4 edges */
-    expect_refused(&m, "a box without one face", 4, 4, 0);
-    mesh_free(&m);
-    /* A closed box with a fin on one edge: that edge has three triangles, the
-     * fin's two other edges one each. */
-    cr_assert(mesh_box(&m, &(mesh_box_desc_t){.welded = true}));
-    mesh_cpu_t fin;
-    cr_assert(mesh_alloc(&fin, m.vertex_count + 1, m.index_count + 3));
-    memcpy(fin.positions, m.positions, sizeof(vec3) * (size_t)m.vertex_count);
-    memcpy(fin.indices, m.indices, sizeof(uint32_t) * (size_t)m.index_count);
-    glm_vec3_copy((vec3){3.0f, 3.0f, 3.0f}, fin.positions[m.vertex_count]);
-    fin.indices[m.index_count] = m.indices[0];
-    fin.indices[m.index_count + 1] = m.indices[1];
-    fin.indices[m.index_count + 2] = (uint32_t)m.vertex_count;
-    expect_refused(&fin, "a box with a fin on one edge", 3, 2, 1);
-    mesh_free(&fin);
-    mesh_free(&m);
-    /* Two closed tetrahedra sharing one edge: four triangles on it, which
-     * pair off if half-edges are matched greedily. */
-    cr_assert(mesh_alloc(&m, 6, 24));
-    const float p[6][3] = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0.3f}, {0.5f, 0.2f, 1}, {0.5f, -1, 0.3f}, {0.5f, 0.2f, -1}};
-    for (int i = 0; i < 6; i++) glm_vec3_copy((float *)p[i], m.positions[i]);
-    /* Each tetrahedron (0, 1, c, d) wound consistently: (0,2,1) (0,1,3) (0,3,2) (1,2,3). */
-    const uint32_t tets[2][2] = {{2, 3}, {4, 5}};
-    for (int k = 0; k < 2; k++) {
-        uint32_t c = tets[k][0], d = tets[k][1];
-        const uint32_t t[12] = {0, c, 1, 0, 1, d, 0, d, c, 1, c, d};
-        memcpy(m.indices + 12 * k, t, sizeof t);
+    static const struct {
+        const char *what;
+        long total, open, crowded;
+    } bad[BAD_MESHES] = {{"a box without one face", 4, 4, 0},
+                         {"a box with a fin on one edge", 3, 2, 1},
+                         {"two tetrahedra sharing an edge", 1, 0, 1}};
+    wire_t out;
+    judge_produce("refusal", NULL, &out);
+    int ok[BAD_MESHES];
+    judge_get(&out, "ok", ok, sizeof ok);
+    for (int i = 0; i < BAD_MESHES; i++) {
+        char name[16];
+        snprintf(name, sizeof name, "why%d", i);
+        const char *why = judge_get_text(&out, name);
+        cr_expect(!ok[i],
+                  "%s is not closed (%ld edges with one triangle, %ld with more than two): build_adjacency must "
+                  "return false",
+                  bad[i].what, bad[i].open, bad[i].crowded);
+        cr_expect(why[0] != '\0', "%s: refused without a message in `why`", bad[i].what);
+        cr_expect(names_count(why, bad[i].total, bad[i].open, bad[i].crowded),
+                  "%s: the message should say how many edges are bad (%ld: %ld open, %ld shared by more than two); "
+                  "it says \"%s\"",
+                  bad[i].what, bad[i].total, bad[i].open, bad[i].crowded, why);
     }
-    expect_refused(&m, "two tetrahedra sharing an edge", 1, 0, 1);
-    mesh_free(&m);
 }
 
 /* The lab itself refuses a --model that is not closed, naming the caster. */
 Test(refusal, lab_refuses_open_model) {
-    app_opts_t o = {.backend = CTX_HEADLESS,
-                    .width = 64,
-                    .height = 64,
-                    .quiet = true,
-                    .model = SHADELAB_ROOT_DIR "/tests/06_shadow_volumes/data/open_box.gltf"};
-    app_t *app = app_open(&lab_def, &o);
-    cr_assert(app == NULL, "the lab started with an open mesh (a box without its top) as a caster");
-    const char *msg = log_last_error();
+    wire_t out;
+    judge_produce("open_model", NULL, &out);
+    int opened;
+    JUDGE_GET(&out, "opened", opened);
+    cr_assert(!opened, "the lab started with an open mesh (a box without its top) as a caster");
+    const char *msg = judge_get_text(&out, "message");
     cr_expect(strstr(msg, "bunny") && names_count(msg, 4, 4, 0),
               "the message should name the caster and the 4 open edges; it says \"%s\"", msg);
 }
@@ -270,46 +165,32 @@ Test(silhouette, faces_light) {
         {{true, {0, 1, 0}}, true, "directional light from above"},
         {{true, {0.6f, -0.8f, 0}}, false, "directional light from below"},
         {{true, {0.995f, 0.0998f, 0}}, true, "directional light grazing from above"},
+        /* Winding decides, not the vertex normals (which point the other way in this case). */
+        {{false, {0, 5, 0}}, true, "with vertex normals pointing down (use the geometric normal (b - a) x (c - a))"},
     };
-    for (int i = 0; i < (int)(sizeof cases / sizeof cases[0]); i++)
-        cr_expect_eq(faces_light(&m, 0, &cases[i].l), cases[i].expect, "%s: faces_light should be %s", cases[i].what,
+    enum { N = (int)(sizeof cases / sizeof cases[0]) };
+    vol_light_t ls[N];
+    for (int i = 0; i < N; i++) ls[i] = cases[i].l;
+    /* The last case's mesh has its normals flipped: the producer runs every
+     * case on the mesh as sent, so two requests. */
+    int got[N];
+    for (int flip = 0; flip < 2; flip++) {
+        for (int k = 0; k < 3; k++) glm_vec3_copy((vec3){0, flip ? -1.0f : 1.0f, 0}, m.normals[k]);
+        wire_t in = {0}, out;
+        wire_add(&in, "positions", WIRE_BYTES, m.positions, 3 * sizeof(vec3));
+        wire_add(&in, "normals", WIRE_BYTES, m.normals, 3 * sizeof(vec3));
+        wire_add(&in, "lights", WIRE_BYTES, flip ? &ls[N - 1] : ls, sizeof(vol_light_t) * (flip ? 1 : N - 1));
+        judge_produce("faces_light", &in, &out);
+        judge_get(&out, "facing", flip ? &got[N - 1] : got, sizeof(int) * (flip ? 1 : N - 1));
+        wire_free(&in), wire_free(&out);
+    }
+    for (int i = 0; i < N; i++)
+        cr_expect_eq(got[i] != 0, cases[i].expect, "%s: faces_light should be %s", cases[i].what,
                      cases[i].expect ? "true" : "false");
-    /* Winding decides, not the vertex normals (which point the other way here). */
-    for (int k = 0; k < 3; k++) glm_vec3_copy((vec3){0, -1, 0}, m.normals[k]);
-    cr_expect(faces_light(&m, 0, &(vol_light_t){false, {0, 5, 0}}),
-              "use the geometric normal (b - a) x (c - a), not the vertex normals");
     mesh_free(&m);
 }
 
 /* ---- silhouettes ----------------------------------------------------------------- */
-
-#define LIGHT_CASES 5
-static const vol_light_t lights[LIGHT_CASES] = {
-    {false, {2.3f, 3.1f, 1.7f}},   {false, {-1.9f, 0.4f, -2.6f}},  {false, {0.2f, -3.0f, 0.9f}},
-    {true, {0.36f, 0.80f, 0.48f}}, {true, {-0.62f, 0.20f, 0.76f}},
-};
-
-/* The reference silhouette: directed edges a -> b of light-facing triangles
- * whose neighbour across the edge does not face the light. Edges where
- * either triangle is within 1e-4 of edge-on are ambiguous in float and
- * reported in *ambiguous instead. */
-static int ref_silhouette(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_light_t *l, ref_half_t *out,
-                          ref_half_t *ambiguous, int *n_ambiguous) {
-    int n = 0;
-    *n_ambiguous = 0;
-    for (int i = 0; i < nh; i++) {
-        int t = h[i].tri, u = find_half(h, nh, h[i].b, h[i].a);
-        cr_assert(u >= 0, "reference: mesh not closed");
-        double ct, cu;
-        bool ft = facing(m, t, l, &ct) > 0, fu = facing(m, u, l, &cu) > 0;
-        if (fabs(ct) < 1e-4 || fabs(cu) < 1e-4) {
-            if (h[i].a < h[i].b) ambiguous[(*n_ambiguous)++] = (ref_half_t){h[i].a, h[i].b, 0};
-            continue;
-        }
-        if (ft && !fu) out[n++] = h[i];
-    }
-    return n;
-}
 
 static bool is_ambiguous(const ref_half_t *amb, int n, uint32_t a, uint32_t b) {
     for (int i = 0; i < n; i++)
@@ -319,37 +200,37 @@ static bool is_ambiguous(const ref_half_t *amb, int n, uint32_t a, uint32_t b) {
 
 static void check_silhouettes(int which) {
     mesh_cpu_t m;
-    make_mesh(which, &m);
+    mesh(which, &m);
     int nh;
     ref_half_t *h = half_edges(&m, &nh);
-    /* The reference adjacency, so a mistake in build_adjacency does not fail this test too. */
-    vol_adjacency_t adj;
-    cr_assert(vol_adjacency_alloc(&adj, &m));
-    for (int i = 0; i < nh; i++)
-        if (h[i].a < h[i].b)
-            adj.edges[adj.edge_count++] =
-                (vol_edge_t){{h[i].a, h[i].b}, {(uint32_t)h[i].tri, (uint32_t)find_half(h, nh, h[i].b, h[i].a)}};
     ref_half_t *ref = malloc(sizeof *ref * (size_t)nh), *amb = malloc(sizeof *amb * (size_t)nh);
-    vol_segment_t *got = malloc(sizeof *got * (size_t)adj.edge_count);
+    wire_t in = {0}, out;
+    wire_add(&in, "mesh", WIRE_BYTES, &which, sizeof which);
+    judge_produce("silhouettes", &in, &out);
     for (int li = 0; li < LIGHT_CASES; li++) {
         const vol_light_t *l = &lights[li];
-        int n_amb, n_ref = ref_silhouette(&m, h, nh, l, ref, amb, &n_amb);
-        int n_got = find_silhouette(&m, &adj, l, got);
-        cr_assert(n_got >= 0 && n_got <= adj.edge_count, "%s, light %d: find_silhouette returned %d", mesh_names[which],
-                  li, n_got);
+        int n_amb, n_ref = ref_silhouette(&m, h, nh, l, ref, amb, &n_amb), n_got, n_sent;
+        cr_assert(n_ref >= 0, "reference: mesh %s is not closed", mesh_names[which]);
+        char name[32];
+        snprintf(name, sizeof name, "count%d", li);
+        JUDGE_GET(&out, name, n_got);
+        snprintf(name, sizeof name, "segments%d", li);
+        const vol_segment_t *got;
+        judge_get_array(&out, name, sizeof(vol_segment_t), &got, &n_sent);
+        cr_assert(n_got >= 0 && n_got <= nh / 2 && n_got == n_sent, "%s, light %d: find_silhouette returned %d",
+                  mesh_names[which], li, n_got);
         /* Every edge found is a silhouette edge, in the light-facing triangle's direction. */
         int matched = 0;
         for (int i = 0; i < n_got; i++) {
             uint32_t a = got[i].v[0], b = got[i].v[1];
             if (is_ambiguous(amb, n_amb, a, b)) continue;
-            ref_half_t key = {a, b, 0};
             bool in_ref = false;
             for (int k = 0; k < n_ref && !in_ref; k++) in_ref = ref[k].a == a && ref[k].b == b;
             if (!in_ref) {
                 bool reversed = false;
                 for (int k = 0; k < n_ref && !reversed; k++) reversed = ref[k].a == b && ref[k].b == a;
                 cr_assert(false, "%s, %s light %d: edge %u -> %u is %s", mesh_names[which],
-                          l->directional ? "directional" : "point", li, key.a, key.b,
+                          l->directional ? "directional" : "point", li, a, b,
                           reversed ? "a silhouette edge, but written the wrong way round: write it as the "
                                      "light-facing triangle runs through it"
                                    : "not a silhouette edge (both its triangles face the light, or neither)");
@@ -359,8 +240,8 @@ static void check_silhouettes(int which) {
         cr_assert_eq(matched, n_ref, "%s, %s light %d: %d silhouette edges expected, %d found", mesh_names[which],
                      l->directional ? "directional" : "point", li, n_ref, matched);
     }
-    free(ref), free(amb), free(got), free(h);
-    vol_adjacency_free(&adj);
+    free(ref), free(amb), free(h);
+    wire_free(&in), wire_free(&out);
     mesh_free(&m);
 }
 
@@ -395,21 +276,29 @@ static void tri_normal(const float *a, const float *b, const float *c, vec3 n) {
  * also whether each quad faces out of the volume. */
 static void check_extrusion(int which, bool check_winding) {
     mesh_cpu_t m;
-    make_mesh(which, &m);
+    mesh(which, &m);
     int nh;
     ref_half_t *h = half_edges(&m, &nh);
     ref_half_t *ref = malloc(sizeof *ref * (size_t)nh), *amb = malloc(sizeof *amb * (size_t)nh);
     vol_segment_t *seg = malloc(sizeof *seg * (size_t)nh);
-    vec3 *out = malloc(sizeof(vec3) * (size_t)nh * VOL_VERTICES_PER_EDGE);
-    const float distance = 7.5f, tol = 1e-3f * distance;
+    const float distance = EXTRUDE_DISTANCE, tol = 1e-3f * distance;
+    wire_t in = {0}, res;
+    wire_add(&in, "mesh", WIRE_BYTES, &which, sizeof which);
+    judge_produce("extrusion", &in, &res);
     for (int li = 0; li < LIGHT_CASES; li++) {
         const vol_light_t *l = &lights[li];
         const char *kind = l->directional ? "directional" : "point";
-        int n_amb, n = ref_silhouette(&m, h, nh, l, ref, amb, &n_amb);
+        int n_amb, n = ref_silhouette(&m, h, nh, l, ref, amb, &n_amb), written, sent;
         for (int i = 0; i < n; i++) seg[i] = (vol_segment_t){{ref[i].a, ref[i].b}};
-        int written = extrude_silhouette(&m, seg, n, l, distance, out);
+        char name[32];
+        snprintf(name, sizeof name, "written%d", li);
+        JUDGE_GET(&res, name, written);
+        snprintf(name, sizeof name, "vertices%d", li);
+        const vec3 *out;
+        judge_get_array(&res, name, sizeof(vec3), &out, &sent);
         cr_assert_eq(written, VOL_VERTICES_PER_EDGE * n, "%s, %s light %d: %d edges should give %d vertices, got %d",
                      mesh_names[which], kind, li, n, VOL_VERTICES_PER_EDGE * n, written);
+        cr_assert_eq(sent, written, "%s: the lab's process sent %d vertices of %d", mesh_names[which], sent, written);
         for (int i = 0; i < n; i++) {
             vec3 c[4];
             glm_vec3_copy(m.positions[seg[i].v[0]], c[0]);
@@ -475,7 +364,8 @@ static void check_extrusion(int which, bool check_winding) {
                       mesh_names[which], kind, li, i, seg[i].v[0], seg[i].v[1]);
         }
     }
-    free(ref), free(amb), free(seg), free(out), free(h);
+    free(ref), free(amb), free(seg), free(h);
+    wire_free(&in), wire_free(&res);
     mesh_free(&m);
 }
 

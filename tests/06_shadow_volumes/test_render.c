@@ -10,33 +10,48 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "cases.h"
 #include "glstate.h"
+#include "judge.h"
 #include "oracle.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
-
-extern const lab_def_t lab_def;
+#include "world.h"
 
 /* ---- pass state ---------------------------------------------------------------- */
 
-static app_t *gl_context(void) { return test_open(&lab_def, 64, 64, NULL, NULL); }
+static pass_state_t pass_state(const char *which) {
+    wire_t out;
+    judge_produce(which, NULL, &out);
+    pass_state_t s;
+    JUDGE_GET(&out, "state", s);
+    wire_free(&out);
+    return s;
+}
 
 Test(passes, ambient_state) {
-    app_t *app = gl_context();
-    gl_neutral_state();
-    ambient_pass_state();
-    GLboolean dw;
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
-    cr_expect(gl_colour_writes(), "the ambient pass writes colour (glColorMask)");
-    cr_expect(dw, "the ambient pass writes depth (glDepthMask): the later passes test against it");
-    cr_expect(glIsEnabled(GL_DEPTH_TEST), "the ambient pass needs the depth test");
-    GLint f = gl_get_int(GL_DEPTH_FUNC);
-    cr_expect(f == GL_LESS || f == GL_LEQUAL, "the ambient pass keeps the nearest surface (GL_LESS)");
-    cr_expect(!glIsEnabled(GL_STENCIL_TEST), "the ambient pass does not use the stencil");
-    cr_expect(!glIsEnabled(GL_BLEND), "the ambient pass replaces the background: no blending");
-    app_close(app);
+    pass_state_t s = pass_state("ambient_state");
+    cr_expect(s.colour, "the ambient pass writes colour (glColorMask)");
+    cr_expect(s.depth_write, "the ambient pass writes depth (glDepthMask): the later passes test against it");
+    cr_expect(s.depth_test, "the ambient pass needs the depth test");
+    cr_expect(s.depth_func == GL_LESS || s.depth_func == GL_LEQUAL,
+              "the ambient pass keeps the nearest surface (GL_LESS)");
+    cr_expect(!s.stencil_test, "the ambient pass does not use the stencil");
+    cr_expect(!s.blend, "the ambient pass replaces the background: no blending");
+}
+
+/* The draws of stencil_pass(single_pass) as GL saw them. */
+static void record_pass(bool single_pass, gl_recorder_t *r) {
+    int single = single_pass;
+    wire_t in = {0}, out;
+    wire_add(&in, "single", WIRE_BYTES, &single, sizeof single);
+    judge_produce("stencil_pass", &in, &out);
+    const draw_state_t *calls;
+    judge_get_array(&out, "calls", sizeof(draw_state_t), &calls, &r->count);
+    cr_assert(r->count <= 8, "the pass drew %d times", r->count);
+    memcpy(r->calls, calls, sizeof(draw_state_t) * (size_t)r->count);
+    wire_free(&in), wire_free(&out);
 }
 
 /* The checks every stencil-pass draw shares. */
@@ -61,7 +76,7 @@ static bool draws_back(const draw_state_t *s) { return !s->cull || s->cull_mode 
 
 Test(passes, stencil_two_pass) {
     gl_recorder_t r;
-    app_t *app = gl_record_pass(&lab_def, stencil_pass, false, &r);
+    record_pass(false, &r);
     cr_assert(r.count >= 1, "stencil_pass(false, ...) never called draw_volumes");
     int front = 0, back = 0;
     for (int i = 0; i < r.count; i++) {
@@ -89,12 +104,11 @@ Test(passes, stencil_two_pass) {
               "two-pass: two draws, front faces in one and back faces in the other (got %d draws: %d with front, %d "
               "with back faces)",
               r.count, front, back);
-    app_close(app);
 }
 
 Test(passes, stencil_single_pass) {
     gl_recorder_t r;
-    app_t *app = gl_record_pass(&lab_def, stencil_pass, true, &r);
+    record_pass(true, &r);
     cr_assert(r.count == 1, "stencil_pass(true, ...) should draw the volumes once, not %d times", r.count);
     const draw_state_t *s = &r.calls[0];
     check_counting_draw(s, 0);
@@ -105,7 +119,6 @@ Test(passes, stencil_single_pass) {
               "single pass: back faces GL_DECR_WRAP, got %s — the order of +1 and -1 at a pixel is arbitrary, so "
               "the count may go below 0 on the way: saturating would lose it",
               gl_op_name(s->back_pass));
-    app_close(app);
 }
 
 /* GL's stencil test: (ref & mask) FUNC (stencil & mask). */
@@ -124,28 +137,22 @@ static bool stencil_passes(GLint func, GLint ref, GLint mask, int stencil) {
 }
 
 Test(passes, lit_state) {
-    app_t *app = gl_context();
-    gl_neutral_state();
-    lit_pass_state();
-    cr_expect(gl_colour_writes(), "the lit pass writes colour");
-    cr_expect(glIsEnabled(GL_STENCIL_TEST), "the lit pass is limited by the stencil test");
+    pass_state_t s = pass_state("lit_state");
+    cr_expect(s.colour, "the lit pass writes colour");
+    cr_expect(s.stencil_test, "the lit pass is limited by the stencil test");
     /* Whatever the function, it must pass exactly where the count is 0. */
-    GLint func = gl_get_int(GL_STENCIL_FUNC), ref = gl_get_int(GL_STENCIL_REF),
-          mask = gl_get_int(GL_STENCIL_VALUE_MASK) & 0xff;
     static const int counts[] = {0, 1, 2, 3, 7, 128, 255};
     for (int i = 0; i < (int)(sizeof counts / sizeof counts[0]); i++)
-        cr_expect(stencil_passes(func, ref, mask, counts[i]) == (counts[i] == 0),
+        cr_expect(stencil_passes(s.stencil_func, s.stencil_ref, s.stencil_mask, counts[i]) == (counts[i] == 0),
                   "the lit pass must draw only where the count is 0 (glStencilFunc(GL_EQUAL, 0, 0xff)); with this "
                   "stencil function a count of %d %s",
                   counts[i], counts[i] ? "is lit too" : "is not lit");
-    cr_expect(glIsEnabled(GL_DEPTH_TEST), "the lit pass shades the visible surfaces only: depth test on");
-    GLint f = gl_get_int(GL_DEPTH_FUNC);
-    cr_expect(f == GL_EQUAL || f == GL_LEQUAL, "the surfaces the ambient pass left: GL_EQUAL (or GL_LEQUAL)");
+    cr_expect(s.depth_test, "the lit pass shades the visible surfaces only: depth test on");
+    cr_expect(s.depth_func == GL_EQUAL || s.depth_func == GL_LEQUAL,
+              "the surfaces the ambient pass left: GL_EQUAL (or GL_LEQUAL)");
     /* The scene shader writes alpha 1, so GL_SRC_ALPHA is GL_ONE here. */
-    GLint src = gl_get_int(GL_BLEND_SRC_RGB), dst = gl_get_int(GL_BLEND_DST_RGB);
-    cr_expect(glIsEnabled(GL_BLEND) && (src == GL_ONE || src == GL_SRC_ALPHA) && dst == GL_ONE,
+    cr_expect(s.blend && (s.blend_src == GL_ONE || s.blend_src == GL_SRC_ALPHA) && s.blend_dst == GL_ONE,
               "added to the ambient image: glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE)");
-    app_close(app);
 }
 
 /* ---- counts and masks -------------------------------------------------------------- */
@@ -183,10 +190,9 @@ static void count_image(const img_t *counts, img_t *out) {
  * volumes outside a 1-pixel band around changes of the count. Returns the
  * number of compared pixels with a count of at least 2. */
 static int check_counts(const char *name, const char *preset, const char *const *sets) {
-    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    app_t *app = judge_open(W, H, preset, sets);
     img_t color = {0}, stencil = {0}, truth = {0}, band = {0};
-    test_render(app, "final", &color);
-    cr_assert(app_read_stencil(app, &stencil));
+    judge_render(app, "final", &color, NULL, &stencil);
     int eye_count = -1;
     cr_assert(oracle_volume_counts(app, light_of(app), W, H, &truth, &eye_count));
     cr_assert_eq(eye_count, 0, "%s: the eye is inside a volume; z-pass cannot work there (the preset is wrong)", name);
@@ -223,15 +229,22 @@ static int check_counts(const char *name, const char *preset, const char *const 
     int px, py;
     img_t depth = {0};
     lab06_probe_pixel(app, &px, &py);
-    cr_assert(app_read_depth(app, &depth));
+    judge_depth(app, &depth);
     float d = *img_px(&depth, px, py);
     if (d < 1.0f && *img_px(&band, px, py) == 0) {
         const app_camera_t *cam = app_camera(app);
         vec3 p;
         rt_unproject(cam->inv_view_proj, px, py, d, W, H, p);
-        lab06_crossing_t hits[64];
-        int n = lab06_probe(app, glm_vec3_distance(p, (float *)cam->eye), hits, 64), sum = 0;
+        float distance = glm_vec3_distance(p, (float *)cam->eye);
+        wire_t in = {0}, out;
+        judge_lab_request(app, &in);
+        wire_add(&in, "distance", WIRE_BYTES, &distance, sizeof distance);
+        judge_produce("probe_crossings", &in, &out);
+        const lab06_crossing_t *hits;
+        int n, sum = 0;
+        judge_get_array(&out, "crossings", sizeof(lab06_crossing_t), &hits, &n);
         for (int i = 0; i < n; i++) sum += hits[i].sign;
+        wire_free(&in), wire_free(&out);
         float s = *img_px(&stencil, px, py);
         cr_expect(sum == (s >= 128 ? s - 256 : s),
                   "%s: the probe's crossings at (%d, %d) add up to %d, the stencil holds %g", name, px, py, sum, s);
@@ -262,18 +275,21 @@ Test(counts, torus_point_light_twice) {
 }
 
 static void check_mask(const char *name, const char *preset, const char *const *sets) {
-    app_t *app = test_open(&lab_def, W, H, preset, sets);
-    mask_stats_t s = oracle_check_mask(app, light_of(app), 1, 0.995, name);
+    app_t *app = judge_open(W, H, preset, sets);
+    img_t mask = {0};
+    judge_render(app, "shadow_mask", &mask, NULL, NULL);
+    mask_stats_t s = oracle_check_mask_image(app, &mask, light_of(app), 1, 0.995, name);
     const char *dir = getenv("SHADELAB_REPORT_DIR");
     cr_expect(s.agreement >= 0.995,
               "%s: the shadow mask agrees with ray casting on %.2f%% of %d pixels (needs 99.5%%): %d wrongly in "
               "shadow, %d wrongly lit (images: %s/%s_expected.png, _actual.png, _difference.png)",
               name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit,
               dir ? dir : "$SHADELAB_REPORT_DIR", name);
+    cr_expect(oracle_found_shadows(&s, 0.005, ORACLE_SHADOWS_FOUND),
+              "%s: of the %d pixels in shadow here, your mask has only %.1f%% in shadow (%.0f%% needed)", name,
+              s.shadowed, 100.0 * s.shadowed_found, 100.0 * ORACLE_SHADOWS_FOUND);
     /* The mask's ambient pass writes 0.25 and its lit pass 0.75: lit pixels
      * are 1 only if the lit pass adds. */
-    img_t mask = {0};
-    cr_assert(app_read_color(app, &mask));
     int lit = 0, replaced = 0;
     for (int i = 0; i < W * H; i++) {
         float v = mask.data[4 * i];

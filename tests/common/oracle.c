@@ -289,12 +289,29 @@ mask_stats_t oracle_check_volume_mask(app_t *app, oracle_light_t light, int band
     return s;
 }
 
+#ifdef SHADELAB_JUDGE
+mask_stats_t oracle_check_mask_image(app_t *app, const img_t *mask, oracle_light_t light, int band_px, double required,
+                                     const char *name) {
+    img_t depth = {0}, truth = {0}, band = {0};
+    /* The scene's depth as the judge draws it. */
+    judge_depth(app, &depth);
+    cr_assert(oracle_shadow_mask(app, &depth, light, &truth), "the ray-cast ground truth could not be computed");
+    oracle_edge_band(&truth, band_px, &band);
+    mask_stats_t s = oracle_compare_mask(&truth, &band, mask, required, name);
+    img_free(&depth), img_free(&truth), img_free(&band);
+    return s;
+}
+#endif
+
 mask_stats_t oracle_check_mask(app_t *app, oracle_light_t light, int band_px, double required, const char *name) {
     img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
 #ifdef SHADELAB_JUDGE
-    /* The student's mask, and the scene's depth as the judge draws it. */
+    /* The student's mask. */
     judge_render(app, "shadow_mask", &mask, NULL, NULL);
-    judge_depth(app, &depth);
+    mask_stats_t judged = oracle_check_mask_image(app, &mask, light, band_px, required, name);
+    img_free(&mask);
+    (void)depth, (void)truth, (void)band;
+    return judged;
 #else
     test_render(app, "shadow_mask", &mask);
     cr_assert(app_read_depth(app, &depth));

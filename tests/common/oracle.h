@@ -92,6 +92,11 @@ mask_stats_t oracle_compare_mask(const img_t *truth, const img_t *band, const im
  * compares, and writes report images `name`_* when below `required`. */
 mask_stats_t oracle_check_mask(app_t *app, oracle_light_t light, int band, double required, const char *name);
 
+/* The same check of a mask already rendered (the lab's shadow_mask view at
+ * app's size, camera and parameters). */
+mask_stats_t oracle_check_mask_image(app_t *app, const img_t *mask, oracle_light_t light, int band, double required,
+                                     const char *name);
+
 /* As oracle_check_mask, with the truth from oracle_volume_counts (lit
  * where no volume holds the visible point): exact surface points from eye
  * rays instead of the depth buffer, so thin casters in a large scene keep

@@ -1,0 +1,180 @@
+/* Lab 06 — the producer of the graded tests (see tests/common/producer.h):
+ * what the student's code computes, handed to the judges as data. Renders
+ * are the common case; this lab adds the CPU steps on the test meshes
+ * (cases.c), the GL state of the three passes, and the probe's crossings. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cases.h"
+#include "glstate.h"
+#include "lab.h"
+#include "producer.h"
+#include "shadelab/log.h"
+
+static void mesh_for(prod_t *p, mesh_cpu_t *m) {
+    int which = prod_in_int(p, "mesh");
+    if (which < 0 || which >= MESH_COUNT || !make_mesh(which, lab_def.world->root_dir, m))
+        prod_fail(p, "test mesh %d could not be made: %s", which, log_last_error());
+}
+
+/* build_adjacency() on test mesh "mesh": "ok", "why", "edge_count", "edges". */
+static void adjacency_case(prod_t *p) {
+    mesh_cpu_t m;
+    mesh_for(p, &m);
+    vol_adjacency_t adj;
+    if (!vol_adjacency_alloc(&adj, &m)) prod_fail(p, "no memory for the adjacency");
+    char why[512] = "";
+    int ok = build_adjacency(&m, &adj, why, (int)sizeof why);
+    why[sizeof why - 1] = '\0';
+    PROD_OUT(p, "ok", ok);
+    prod_out_text(p, "why", why);
+    PROD_OUT(p, "edge_count", adj.edge_count);
+    int n = adj.edge_count < 0 ? 0 : adj.edge_count > adj.capacity ? adj.capacity : adj.edge_count;
+    prod_out(p, "edges", adj.edges, sizeof(vol_edge_t) * (size_t)n);
+}
+
+/* build_adjacency() on the meshes that are not closed: "ok" (one int each), "why0".. */
+static void refusal_case(prod_t *p) {
+    int ok[BAD_MESHES];
+    for (int i = 0; i < BAD_MESHES; i++) {
+        mesh_cpu_t m;
+        vol_adjacency_t adj;
+        if (!make_bad_mesh(i, &m) || !vol_adjacency_alloc(&adj, &m)) prod_fail(p, "bad mesh %d", i);
+        char why[512] = "", name[16];
+        ok[i] = build_adjacency(&m, &adj, why, (int)sizeof why);
+        why[sizeof why - 1] = '\0';
+        snprintf(name, sizeof name, "why%d", i);
+        prod_out_text(p, name, why);
+    }
+    prod_out(p, "ok", ok, sizeof ok);
+}
+
+/* The lab started with the open box as its --model: "opened", "message". */
+static void open_model_case(prod_t *p) {
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/06_shadow_volumes/data/open_box.gltf", lab_def.world->root_dir);
+    app_opts_t o = {.backend = CTX_HEADLESS, .width = 64, .height = 64, .quiet = true, .model = path};
+    app_t *app = app_open(&lab_def, &o);
+    int opened = app != NULL;
+    PROD_OUT(p, "opened", opened);
+    prod_out_text(p, "message", log_last_error());
+    app_close(app);
+}
+
+/* faces_light() for triangle 0 of the mesh of "positions" and "normals",
+ * under each of "lights": "facing". */
+static void faces_light_case(prod_t *p) {
+    const vec3 *pos = prod_in(p, "positions", 3 * sizeof(vec3)), *nor = prod_in(p, "normals", 3 * sizeof(vec3));
+    int n;
+    const vol_light_t *ls = prod_in_array(p, "lights", sizeof(vol_light_t), &n);
+    mesh_cpu_t m;
+    if (n > 16 || !mesh_alloc(&m, 3, 3)) prod_fail(p, "faces_light: bad request");
+    for (int k = 0; k < 3; k++)
+        glm_vec3_copy((float *)pos[k], m.positions[k]), glm_vec3_copy((float *)nor[k], m.normals[k]);
+    m.indices[0] = 0, m.indices[1] = 1, m.indices[2] = 2;
+    int out[16];
+    for (int i = 0; i < n; i++) out[i] = faces_light(&m, 0, &ls[i]);
+    prod_out(p, "facing", out, sizeof(int) * (size_t)n);
+}
+
+/* find_silhouette() on test mesh "mesh" with the reference adjacency, for
+ * each light of cases.c: "count<i>", "segments<i>". */
+static void silhouettes_case(prod_t *p) {
+    mesh_cpu_t m;
+    mesh_for(p, &m);
+    int nh;
+    ref_half_t *h = half_edges(&m, &nh);
+    vol_adjacency_t adj;
+    if (!h || !vol_adjacency_alloc(&adj, &m)) prod_fail(p, "no memory");
+    ref_adjacency(&m, h, nh, &adj);
+    vol_segment_t *got = malloc(sizeof *got * (size_t)adj.edge_count);
+    for (int li = 0; li < LIGHT_CASES; li++) {
+        int n = find_silhouette(&m, &adj, &lights[li], got);
+        char name[32];
+        snprintf(name, sizeof name, "count%d", li);
+        PROD_OUT(p, name, n);
+        snprintf(name, sizeof name, "segments%d", li);
+        prod_out(p, name, got, sizeof *got * (size_t)(n < 0 ? 0 : n > adj.edge_count ? adj.edge_count : n));
+    }
+}
+
+/* extrude_silhouette() of the reference silhouette of test mesh "mesh",
+ * for each light of cases.c: "written<i>", "vertices<i>". */
+static void extrusion_case(prod_t *p) {
+    mesh_cpu_t m;
+    mesh_for(p, &m);
+    int nh;
+    ref_half_t *h = half_edges(&m, &nh);
+    ref_half_t *ref = malloc(sizeof *ref * (size_t)nh), *amb = malloc(sizeof *amb * (size_t)nh);
+    vol_segment_t *seg = malloc(sizeof *seg * (size_t)nh);
+    vec3 *out = malloc(sizeof(vec3) * (size_t)nh * VOL_VERTICES_PER_EDGE);
+    if (!h || !ref || !amb || !seg || !out) prod_fail(p, "no memory");
+    for (int li = 0; li < LIGHT_CASES; li++) {
+        int n_amb, n = ref_silhouette(&m, h, nh, &lights[li], ref, amb, &n_amb);
+        for (int i = 0; i < n; i++) seg[i] = (vol_segment_t){{ref[i].a, ref[i].b}};
+        int written = extrude_silhouette(&m, seg, n, &lights[li], EXTRUDE_DISTANCE, out);
+        char name[32];
+        snprintf(name, sizeof name, "written%d", li);
+        PROD_OUT(p, name, written);
+        int max = VOL_VERTICES_PER_EDGE * n;
+        snprintf(name, sizeof name, "vertices%d", li);
+        prod_out(p, name, out, sizeof(vec3) * (size_t)(written < 0 ? 0 : written > max ? max : written));
+    }
+}
+
+static pass_state_t query_state(void) {
+    GLboolean dw;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
+    return (pass_state_t){.colour = gl_colour_writes(),
+                          .depth_write = dw,
+                          .depth_test = glIsEnabled(GL_DEPTH_TEST),
+                          .depth_func = gl_get_int(GL_DEPTH_FUNC),
+                          .stencil_test = glIsEnabled(GL_STENCIL_TEST),
+                          .blend = glIsEnabled(GL_BLEND),
+                          .stencil_func = gl_get_int(GL_STENCIL_FUNC),
+                          .stencil_ref = gl_get_int(GL_STENCIL_REF),
+                          .stencil_mask = gl_get_int(GL_STENCIL_VALUE_MASK) & 0xff,
+                          .blend_src = gl_get_int(GL_BLEND_SRC_RGB),
+                          .blend_dst = gl_get_int(GL_BLEND_DST_RGB)};
+}
+
+/* The state ambient_pass_state() / lit_pass_state() set from a neutral one: "state". */
+static void ambient_state_case(prod_t *p) {
+    prod_open_plain(p, 64, 64);
+    gl_neutral_state();
+    ambient_pass_state();
+    pass_state_t s = query_state();
+    PROD_OUT(p, "state", s);
+}
+
+static void lit_state_case(prod_t *p) {
+    prod_open_plain(p, 64, 64);
+    gl_neutral_state();
+    lit_pass_state();
+    pass_state_t s = query_state();
+    PROD_OUT(p, "state", s);
+}
+
+/* stencil_pass("single"), its draws recorded as GL saw them: "calls". */
+static void stencil_pass_case(prod_t *p) {
+    prod_open_plain(p, 64, 64);
+    gl_neutral_state();
+    gl_recorder_t r = {0};
+    stencil_pass(prod_in_int(p, "single") != 0, gl_record, &r);
+    prod_out(p, "calls", r.calls, sizeof(draw_state_t) * (size_t)r.count);
+}
+
+/* After one frame of the lab opened as the judge asks, the probe's
+ * crossings closer than "distance": "crossings". */
+static void probe_crossings_case(prod_t *p) {
+    app_t *app = prod_open_lab(p);
+    if (!app_render(app, 0, NULL)) prod_fail(p, "rendering a frame failed");
+    lab06_crossing_t hits[64];
+    int n = lab06_probe(app, prod_in_float(p, "distance"), hits, 64);
+    prod_out(p, "crossings", hits, sizeof(lab06_crossing_t) * (size_t)(n < 0 ? 0 : n > 64 ? 64 : n));
+}
+
+PRODUCER_CASES({"adjacency", adjacency_case}, {"refusal", refusal_case}, {"open_model", open_model_case},
+               {"faces_light", faces_light_case}, {"silhouettes", silhouettes_case}, {"extrusion", extrusion_case},
+               {"ambient_state", ambient_state_case}, {"lit_state", lit_state_case},
+               {"stencil_pass", stencil_pass_case}, {"probe_crossings", probe_crossings_case});
