@@ -9,61 +9,57 @@
 
 #include <criterion/criterion.h>
 
-#include "lab.h"
+#include "cases.h"
 #include "glstate.h"
+#include "judge.h"
 #include "oracle.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
-
-extern const lab_def_t lab_def;
+#include "student.h"
+#include "world.h"
 
 #define W 400
 #define H 225
 
-static const vol_light_t lights[] = {
-    {false, {2.3f, 3.1f, 1.7f}},
-    {false, {-1.9f, 0.4f, -2.6f}},
-    {true, {0.36f, 0.80f, 0.48f}},
-};
-#define LIGHTS ((int)(sizeof lights / sizeof lights[0]))
-
-static void make_mesh(int which, mesh_cpu_t *m) {
-    if (which == 0) cr_assert(mesh_box(m, &(mesh_box_desc_t){.size = {1.0f, 0.6f, 1.4f}}));
-    if (which == 1) cr_assert(mesh_torus(m, &(mesh_torus_desc_t){.ring_segments = 24, .tube_segments = 10}));
-    if (which == 2)
-        cr_assert(mesh_load_gltf(m, SHADELAB_ROOT_DIR "/assets/bunny.gltf"), "assets/bunny.gltf: %s", log_last_error());
-    mat4 t;
-    glm_translate_make(t, (vec3){0.3f, 0.2f, -0.1f});
-    glm_rotate(t, 0.4f, (vec3){0.3f, 1.0f, 0.2f});
-    mesh_transform(m, t);
-    cr_assert(mesh_weld(m, 1e-5f));
+static void mesh(int which, mesh_cpu_t *m) {
+    cr_assert(make_mesh(which, lab_world.root_dir, m), "test mesh %s: %s", mesh_names[which], log_last_error());
 }
-static const char *mesh_names[3] = {"box", "torus", "bunny"};
 
-/* A whole volume from the student's functions on the kit's silhouette. */
+/* A whole volume from the student's functions on the kit's silhouette, as
+ * the producer builds it for test mesh `which`. */
 typedef struct volume_t {
     vec4 *v;
     int sides, near, far;
 } volume_t;
 
-static void build_volume(const mesh_cpu_t *m, const vol_light_t *l, volume_t *vol) {
+static void build_volume(int which, const mesh_cpu_t *m, const vol_light_t *l, volume_t *vol) {
     vol_adjacency_t adj;
     char why[256];
     cr_assert(vol_adjacency_alloc(&adj, m) && vol_build_adjacency(m, &adj, why, (int)sizeof why));
     vol_segment_t *sil = malloc(sizeof *sil * (size_t)adj.edge_count);
     int ns = vol_find_silhouette(m, &adj, l, sil);
     int tris = m->index_count / 3;
-    vol->v = calloc((size_t)(VOL_VERTICES_PER_EDGE * ns + 6 * tris), sizeof(vec4));
-    vol->sides = extrude_to_infinity(m, sil, ns, l, vol->v);
+    wire_t in = {0}, out;
+    wire_add(&in, "mesh", WIRE_BYTES, &which, sizeof which);
+    wire_add(&in, "light", WIRE_BYTES, l, sizeof *l);
+    judge_produce("volume", &in, &out);
+    JUDGE_GET(&out, "sides", vol->sides);
+    JUDGE_GET(&out, "near", vol->near);
+    JUDGE_GET(&out, "far", vol->far);
+    const vec4 *v;
+    int n;
+    judge_get_array(&out, "vertices", sizeof(vec4), &v, &n);
     cr_assert_eq(vol->sides, VOL_VERTICES_PER_EDGE * ns, "extrude_to_infinity: %d edges give %d vertices, got %d", ns,
                  VOL_VERTICES_PER_EDGE * ns, vol->sides);
-    vol->near = near_cap(m, l, vol->v + vol->sides);
     cr_assert(vol->near >= 0 && vol->near <= 3 * tris && vol->near % 3 == 0, "near_cap returned %d", vol->near);
-    vol->far = far_cap(m, l, vol->v + vol->sides + vol->near);
     cr_assert(vol->far >= 0 && vol->far <= 3 * tris && vol->far % 3 == 0, "far_cap returned %d", vol->far);
+    cr_assert_eq(n, vol->sides + vol->near + vol->far, "the lab's process sent %d vertices", n);
+    vol->v = malloc(sizeof(vec4) * (size_t)(n > 0 ? n : 1));
+    memcpy(vol->v, v, sizeof(vec4) * (size_t)n);
     free(sil);
     vol_adjacency_free(&adj);
+    wire_free(&in), wire_free(&out);
 }
 
 /* ---- caps and extrusion ---------------------------------------------------------------- */
@@ -142,12 +138,12 @@ static void check_closed(const volume_t *vol, const char *what) {
 }
 
 Test(caps, volumes_are_closed) {
-    for (int which = 0; which < 3; which++) {
+    for (int which = 0; which < MESHES; which++) {
         mesh_cpu_t m;
-        make_mesh(which, &m);
+        mesh(which, &m);
         for (int li = 0; li < LIGHTS; li++) {
             volume_t vol;
-            build_volume(&m, &lights[li], &vol);
+            build_volume(which, &m, &lights[li], &vol);
             char what[64];
             snprintf(what, sizeof what, "%s, %s light %d", mesh_names[which],
                      lights[li].directional ? "directional" : "point", li);
@@ -160,12 +156,12 @@ Test(caps, volumes_are_closed) {
 
 Test(caps, near_and_far_caps) {
     mesh_cpu_t m;
-    make_mesh(2, &m);
+    mesh(MESH_BUNNY, &m);
     int tris = m.index_count / 3;
     for (int li = 0; li < LIGHTS; li++) {
         const vol_light_t *l = &lights[li];
         volume_t vol;
-        build_volume(&m, l, &vol);
+        build_volume(MESH_BUNNY, &m, l, &vol);
         int facing = 0;
         for (int t = 0; t < tris; t++) facing += vol_faces_light(&m, t, l);
         cr_expect_eq(vol.near, 3 * facing, "the near cap is the %d light-facing triangles (%d vertices), got %d",
@@ -186,25 +182,31 @@ Test(caps, near_and_far_caps) {
 
 Test(extrusion, homogeneous_w_zero) {
     vec3 v = {1.0f, 2.0f, 3.0f};
-    vol_light_t point = {false, {0.5f, 4.0f, 1.0f}}, dir = {true, {0.0f, 0.8f, 0.6f}};
-    vec4 p;
-    point_at_infinity(v, &point, p);
+    vol_light_t ls[2] = {{false, {0.5f, 4.0f, 1.0f}}, {true, {0.0f, 0.8f, 0.6f}}};
+    vec4 pts[2], p;
+    wire_t in = {0}, out;
+    wire_add(&in, "point", WIRE_BYTES, v, sizeof(vec3));
+    wire_add(&in, "lights", WIRE_BYTES, ls, sizeof ls);
+    judge_produce("infinity", &in, &out);
+    judge_get(&out, "points", pts, sizeof pts);
+    wire_free(&in), wire_free(&out);
+    glm_vec4_copy(pts[0], p);
     cr_expect(p[3] == 0.0f, "a point at infinity has w = 0, got %g", p[3]);
     vec3 away = {0.5f, -2.0f, 2.0f};
     float len = sqrtf(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     cr_expect(len > 0 && fabsf(glm_vec3_dot(p, away) / (len * glm_vec3_norm(away)) - 1.0f) < 1e-5f,
               "point light: (v - l, 0) points away from the light; got (%g, %g, %g)", p[0], p[1], p[2]);
-    point_at_infinity(v, &dir, p);
+    glm_vec4_copy(pts[1], p);
     len = sqrtf(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     cr_expect(p[3] == 0.0f && len > 0 && fabsf(p[1] / len + 0.8f) < 1e-5f && fabsf(p[2] / len + 0.6f) < 1e-5f,
               "directional light towards d: (-d, 0); got (%g, %g, %g, %g)", p[0], p[1], p[2], p[3]);
     /* The sides: two ends on the edge (w = 1), the rest at infinity along a - l / b - l. */
     mesh_cpu_t m;
-    make_mesh(0, &m);
+    mesh(MESH_BOX, &m);
     for (int li = 0; li < LIGHTS; li++) {
         const vol_light_t *l = &lights[li];
         volume_t vol;
-        build_volume(&m, l, &vol);
+        build_volume(MESH_BOX, &m, l, &vol);
         for (int q = 0; q < vol.sides / VOL_VERTICES_PER_EDGE; q++) {
             const vec4 *s = vol.v + VOL_VERTICES_PER_EDGE * q;
             int finite = 0, infinite = 0;
@@ -246,7 +248,13 @@ Test(extrusion, homogeneous_w_zero) {
 Test(projection, infinite_far_plane) {
     mat4 p, ref;
     float fovy = glm_rad(55.0f), aspect = 16.0f / 9.0f, n = 0.1f;
-    infinite_perspective(fovy, aspect, n, p);
+    wire_t in = {0}, out;
+    wire_add(&in, "fovy", WIRE_BYTES, &fovy, sizeof fovy);
+    wire_add(&in, "aspect", WIRE_BYTES, &aspect, sizeof aspect);
+    wire_add(&in, "near", WIRE_BYTES, &n, sizeof n);
+    judge_produce("projection", &in, &out);
+    JUDGE_GET(&out, "proj", p);
+    wire_free(&in), wire_free(&out);
     glm_perspective(fovy, aspect, n, 1e9f, ref);
     for (int c = 0; c < 4; c++)
         for (int r = 0; r < 4; r++)
@@ -277,9 +285,22 @@ static void check_zfail_draw(const draw_state_t *s, int i) {
               "draw %d: z-fail changes nothing where the depth test passes (GL_KEEP as the third operation)", i);
 }
 
+/* The draws of zfail_stencil(single_pass) as GL saw them. */
+static void record_pass(bool single_pass, gl_recorder_t *r) {
+    int single = single_pass;
+    wire_t in = {0}, out;
+    wire_add(&in, "single", WIRE_BYTES, &single, sizeof single);
+    judge_produce("zfail_pass", &in, &out);
+    const draw_state_t *calls;
+    judge_get_array(&out, "calls", sizeof(draw_state_t), &calls, &r->count);
+    cr_assert(r->count <= 8, "the pass drew %d times", r->count);
+    memcpy(r->calls, calls, sizeof(draw_state_t) * (size_t)r->count);
+    wire_free(&in), wire_free(&out);
+}
+
 Test(passes, zfail_two_pass) {
     gl_recorder_t r;
-    app_t *app = gl_record_pass(&lab_def, zfail_stencil, false, &r);
+    record_pass(false, &r);
     cr_assert(r.count == 2, "two-pass: draw the volumes twice (got %d)", r.count);
     int back = 0, front = 0;
     for (int i = 0; i < r.count; i++) {
@@ -303,18 +324,16 @@ Test(passes, zfail_two_pass) {
         }
     }
     cr_expect(back == 1 && front == 1, "one draw of back faces and one of front faces");
-    app_close(app);
 }
 
 Test(passes, zfail_single_pass) {
     gl_recorder_t r;
-    app_t *app = gl_record_pass(&lab_def, zfail_stencil, true, &r);
+    record_pass(true, &r);
     cr_assert(r.count == 1, "single pass: one draw (got %d)", r.count);
     check_zfail_draw(&r.calls[0], 0);
     cr_expect(!r.calls[0].cull, "single pass: no culling");
     cr_expect(r.calls[0].back_zfail == GL_INCR_WRAP && r.calls[0].front_zfail == GL_DECR_WRAP,
               "single pass: glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP) and GL_DECR_WRAP for front");
-    app_close(app);
 }
 
 /* ---- rendering ------------------------------------------------------------------------- */
@@ -327,7 +346,7 @@ static oracle_light_t light_of(app_t *app) {
 
 static double mask_agreement(const char *preset, const char *method, const char *name, double required) {
     const char *sets[] = {method, NULL};
-    app_t *app = test_open(&lab_def, W, H, preset, sets);
+    app_t *app = judge_open(W, H, preset, sets);
     mask_stats_t s = oracle_check_volume_mask(app, light_of(app), 1, required, name);
     app_close(app);
     return s.agreement;
@@ -355,9 +374,7 @@ static int near_points_in_shadow(app_t *app, int *eye_count, int only) {
 }
 
 static void zfail_beats_zpass(const char *preset, bool eye_inside) {
-    app_t *app = test_open(&lab_def, W, H, preset, NULL);
-    img_t img = {0};
-    test_render(app, "final", &img);
+    app_t *app = judge_open(W, H, preset, NULL);
     int eye, near = near_points_in_shadow(app, &eye, -1);
     if (eye_inside)
         cr_assert(eye > 0, "preset %s: the eye should be inside a volume", preset);
@@ -366,7 +383,6 @@ static void zfail_beats_zpass(const char *preset, bool eye_inside) {
                   "preset %s: the eye outside every volume, the near plane cutting one (eye %d, %d "
                   "near points in shadow)",
                   preset, eye, near);
-    img_free(&img);
     app_close(app);
     char name[96];
     snprintf(name, sizeof name, "render__%s_zfail", preset);
@@ -385,33 +401,32 @@ Test(render, zfail_with_the_near_plane_in_a_volume) { zfail_beats_zpass("near_pl
 /* The far wall, 60 units away, gets the knot's shadow only from volumes
  * that reach infinity, seen through a projection whose far plane is there. */
 Test(render, far_receiver_is_shadowed) {
-    app_t *app = test_open(&lab_def, W, H, "far_receiver", (const char *const[]){"method=zfail", NULL});
-    img_t mask = {0}, depth = {0}, truth = {0};
-    test_render(app, "shadow_mask", &mask);
-    cr_assert(app_read_depth(app, &depth));
+    app_t *app = judge_open(W, H, "far_receiver", (const char *const[]){"method=zfail", NULL});
+    img_t mask = {0}, points = {0}, truth = {0};
+    judge_render(app, "shadow_mask", &mask, NULL, NULL);
+    /* The visible points from eye rays: the judge's own projection stops
+     * short of infinity, rays do not. */
+    cr_assert(oracle_visible_points(app, W, H, &points));
     cr_assert(oracle_volume_counts(app, light_of(app), W, H, &truth, NULL));
     for (int i = 0; i < W * H; i++) truth.data[i] = truth.data[i] < 0 ? -1.0f : truth.data[i] == 0 ? 1.0f : 0.0f;
-    const app_camera_t *cam = app_camera(app);
     int far_shadow = 0, far_agree = 0, far_total = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
-            float d = *img_px(&depth, x, y), t = *img_px(&truth, x, y);
-            if (d >= 1.0f || t < 0) continue;
-            vec3 p;
-            rt_unproject(cam->inv_view_proj, x, y, d, W, H, p);
+            const float *p = img_px(&points, x, y);
+            float t = *img_px(&truth, x, y);
+            if (isnan(p[0]) || t < 0) continue;
             if (p[2] > -50.0f) continue; /* only the far wall */
             far_total++;
             far_shadow += t == 0.0f;
             far_agree += (img_px(&mask, x, y)[0] > 0.5f) == (t > 0.5f);
         }
-    cr_assert(far_total > 1000, "the far wall is not in view (%d pixels): with a finite far plane it is clipped",
-              far_total);
-    cr_assert(far_shadow > 200, "the preset should show a shadow on the far wall (%d pixels)", far_shadow);
+    cr_assert(far_total > 1000, "test setup: the far wall is not in view (%d pixels)", far_total);
+    cr_assert(far_shadow > 200, "test setup: the preset should show a shadow on the far wall (%d pixels)", far_shadow);
     cr_expect(far_agree >= 0.99 * far_total,
               "the far wall's shadows agree with ray casting on %d of %d pixels: volumes must reach infinity (w = 0) "
               "and the projection's far plane be at infinity",
               far_agree, far_total);
-    img_free(&mask), img_free(&depth), img_free(&truth);
+    img_free(&mask), img_free(&points), img_free(&truth);
     app_close(app);
 }
 
@@ -430,30 +445,50 @@ Test(render, mixed_mode_matches_ray_casting) {
  * and the light must get false (z-pass is safe and cheaper). */
 Test(mixed, picks_the_method_per_caster) {
     static const char *presets_checked[] = {"overview", "eye_in_shadow", "near_plane", "far_receiver"};
-    int needed = 0, spared = 0;
+    /* Every preset's cases in one request: the student's answers come back
+     * with them. */
+    zfail_case_t cases[4 * VOL_CASTERS];
+    int inside[4 * VOL_CASTERS];
+    float dist[4 * VOL_CASTERS];
     for (int pi = 0; pi < 4; pi++) {
-        app_t *app = test_open(&lab_def, W, H, presets_checked[pi], NULL);
-        test_render(app, "final", NULL);
+        app_t *app = judge_open(W, H, presets_checked[pi], NULL);
         vec3 near[4];
         lab07_near_rectangle(app, near);
         vol_light_t l;
         lab07_light(app, &l);
         for (int c = 0; c < VOL_CASTERS; c++) {
-            int eye, inside = near_points_in_shadow(app, &eye, c);
-            mesh_bounds_t b = lab07_caster_bounds(app, c);
-            bool answer = needs_zfail(&b, &l, app_camera(app)->eye, (const vec3 *)near);
-            if (inside > 0) {
+            zfail_case_t *k = &cases[pi * VOL_CASTERS + c];
+            int eye;
+            inside[pi * VOL_CASTERS + c] = near_points_in_shadow(app, &eye, c);
+            k->bounds = lab07_caster_bounds(app, c);
+            k->light = l;
+            glm_vec3_copy((float *)app_camera(app)->eye, k->eye);
+            memcpy(k->near, near, sizeof near);
+            vec3 centre;
+            glm_vec3_center(k->bounds.min, k->bounds.max, centre);
+            dist[pi * VOL_CASTERS + c] = glm_vec3_distance(centre, k->eye);
+        }
+        app_close(app);
+    }
+    wire_t in = {0}, out;
+    wire_add(&in, "cases", WIRE_BYTES, cases, sizeof cases);
+    judge_produce("needs_zfail", &in, &out);
+    judge_get(&out, "cases", cases, sizeof cases);
+    int needed = 0, spared = 0;
+    for (int pi = 0; pi < 4; pi++)
+        for (int c = 0; c < VOL_CASTERS; c++) {
+            int i = pi * VOL_CASTERS + c;
+            bool answer = cases[i].answer != 0;
+            /* Where near-plane points lie in the caster's volume, z-pass is wrong there. */
+            if (inside[i] > 0) {
                 needed++;
                 cr_expect(answer,
                           "preset %s: the near plane lies in the %s's volume (%d of 81 points), so z-pass is "
                           "wrong there: needs_zfail must be true",
-                          presets_checked[pi], vol_caster_names[c], inside);
+                          presets_checked[pi], vol_caster_names[c], inside[i]);
             }
             /* Clearly clear: far from the near plane's region. */
-            vec3 centre;
-            glm_vec3_center(b.min, b.max, centre);
-            float dist = glm_vec3_distance(centre, (float *)app_camera(app)->eye);
-            if (inside == 0 && dist > 6.0f && presets_checked[pi][0] == 'o') {
+            if (inside[i] == 0 && dist[i] > 6.0f && presets_checked[pi][0] == 'o') {
                 spared++;
                 cr_expect(!answer,
                           "preset %s: the %s is far from the near plane and its volume misses it: z-pass is "
@@ -461,8 +496,7 @@ Test(mixed, picks_the_method_per_caster) {
                           presets_checked[pi], vol_caster_names[c]);
             }
         }
-        app_close(app);
-    }
     cr_assert(needed > 0 && spared > 0, "the presets must include both answers (%d needing z-fail, %d not)", needed,
               spared);
+    wire_free(&in), wire_free(&out);
 }

@@ -175,6 +175,27 @@ bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int
     return ok;
 }
 
+bool oracle_visible_points(const app_t *app, int width, int height, img_t *out) {
+    mesh_cpu_t all;
+    if (!scene_world_mesh(app_scene(app), false, &all)) return false;
+    rt_scene_t *rt = rt_create(&all);
+    bool ok = rt && img_alloc(out, width, height, 3);
+    const app_camera_t *cam = app_camera(app);
+    for (int y = 0; ok && y < height; y++)
+        for (int x = 0; x < width; x++) {
+            vec3 near, dir;
+            rt_unproject(cam->inv_view_proj, x, y, 0.0f, width, height, near);
+            glm_vec3_sub(near, (float *)cam->eye, dir);
+            glm_vec3_normalize(dir);
+            float t = rt_intersect(rt, cam->eye, dir, 0.0f, INFINITY, NULL);
+            float *o = img_px(out, x, y);
+            for (int k = 0; k < 3; k++) o[k] = isfinite(t) ? cam->eye[k] + t * dir[k] : NAN;
+        }
+    rt_destroy(rt);
+    mesh_free(&all);
+    return ok;
+}
+
 void oracle_edge_band(const img_t *truth, int r, img_t *band) {
     img_alloc(band, truth->width, truth->height, 1);
     for (int y = 0; y < truth->height; y++)

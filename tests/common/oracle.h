@@ -53,6 +53,11 @@ bool oracle_facing_mask(const app_t *app, const img_t *depth, oracle_light_t lig
  * assumes 0). */
 bool oracle_volume_counts(const app_t *app, oracle_light_t light, int width, int height, img_t *out, int *eye_count);
 
+/* The visible point of every pixel (world position, 3 channels; NaN where
+ * the eye ray through the pixel's centre sees nothing), from ray casting
+ * the scene: independent of any projection's far plane. */
+bool oracle_visible_points(const app_t *app, int width, int height, img_t *out);
+
 /* The same count at single points: a counter over the scene's visible
  * casters (only the one with index `only` among them, in scene order, or
  * all with -1), built once and asked many times. */

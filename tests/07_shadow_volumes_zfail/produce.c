@@ -1,0 +1,86 @@
+/* Lab 07 — the producer of the graded tests (see tests/common/producer.h):
+ * what the student's code computes, handed to the judges as data. Renders
+ * are the common case; this lab adds whole volumes built with the student's
+ * functions on the kit's silhouettes, single points at infinity, the
+ * infinite projection, the z-fail pass state and the mixed-mode choice. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cases.h"
+#include "glstate.h"
+#include "lab.h"
+#include "producer.h"
+#include "shadelab/log.h"
+
+/* The volume of test mesh "mesh" for light "light": the sides from
+ * extrude_to_infinity() on the kit's silhouette, then near_cap() and
+ * far_cap(): "sides", "near", "far" (vertex counts), "vertices" (vec4). */
+static void volume_case(prod_t *p) {
+    int which = prod_in_int(p, "mesh");
+    vol_light_t l;
+    PROD_IN(p, "light", l);
+    mesh_cpu_t m;
+    if (which < 0 || which >= MESHES || !make_mesh(which, lab_def.world->root_dir, &m))
+        prod_fail(p, "test mesh %d could not be made: %s", which, log_last_error());
+    vol_adjacency_t adj;
+    char why[256];
+    if (!vol_adjacency_alloc(&adj, &m) || !vol_build_adjacency(&m, &adj, why, (int)sizeof why))
+        prod_fail(p, "the kit's adjacency: %s", why);
+    vol_segment_t *sil = malloc(sizeof *sil * (size_t)adj.edge_count);
+    int ns = vol_find_silhouette(&m, &adj, &l, sil), tris = m.index_count / 3;
+    int room = VOL_VERTICES_PER_EDGE * ns + 6 * tris;
+    vec4 *v = calloc((size_t)room, sizeof(vec4));
+    if (!sil || !v) prod_fail(p, "no memory");
+    int sides =
+        vol_checked_count(extrude_to_infinity(&m, sil, ns, &l, v), VOL_VERTICES_PER_EDGE * ns, "extrude_to_infinity()");
+    int near = vol_checked_count(near_cap(&m, &l, v + sides), 3 * tris, "near_cap()");
+    int far = vol_checked_count(far_cap(&m, &l, v + sides + near), 3 * tris, "far_cap()");
+    PROD_OUT(p, "sides", sides);
+    PROD_OUT(p, "near", near);
+    PROD_OUT(p, "far", far);
+    prod_out(p, "vertices", v, sizeof(vec4) * (size_t)(sides + near + far));
+}
+
+/* point_at_infinity() of "point" for each of "lights": "points" (vec4). */
+static void infinity_case(prod_t *p) {
+    vec3 v;
+    PROD_IN(p, "point", v);
+    int n;
+    const vol_light_t *ls = prod_in_array(p, "lights", sizeof(vol_light_t), &n);
+    vec4 out[16];
+    if (n > 16) prod_fail(p, "at most 16 lights");
+    for (int i = 0; i < n; i++) point_at_infinity(v, &ls[i], out[i]);
+    prod_out(p, "points", out, sizeof(vec4) * (size_t)n);
+}
+
+/* infinite_perspective("fovy", "aspect", "near"): "proj". */
+static void projection_case(prod_t *p) {
+    mat4 proj;
+    infinite_perspective(prod_in_float(p, "fovy"), prod_in_float(p, "aspect"), prod_in_float(p, "near"), proj);
+    PROD_OUT(p, "proj", proj);
+}
+
+/* zfail_stencil("single"), its draws recorded as GL saw them: "calls". */
+static void zfail_pass_case(prod_t *p) {
+    prod_open_plain(p, 64, 64);
+    gl_neutral_state();
+    gl_recorder_t r = {0};
+    zfail_stencil(prod_in_int(p, "single") != 0, gl_record, &r);
+    prod_out(p, "calls", r.calls, sizeof(draw_state_t) * (size_t)r.count);
+}
+
+/* needs_zfail() for each of "cases": the same back with their answers. */
+static void needs_zfail_case(prod_t *p) {
+    int n;
+    const zfail_case_t *in = prod_in_array(p, "cases", sizeof(zfail_case_t), &n);
+    zfail_case_t out[64];
+    if (n > 64) prod_fail(p, "at most 64 cases");
+    for (int i = 0; i < n; i++) {
+        out[i] = in[i];
+        out[i].answer = needs_zfail(&out[i].bounds, &out[i].light, out[i].eye, (const vec3 *)out[i].near);
+    }
+    prod_out(p, "cases", out, sizeof(zfail_case_t) * (size_t)n);
+}
+
+PRODUCER_CASES({"volume", volume_case}, {"infinity", infinity_case}, {"projection", projection_case},
+               {"zfail_pass", zfail_pass_case}, {"needs_zfail", needs_zfail_case});
