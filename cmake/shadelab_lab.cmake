@@ -64,7 +64,7 @@ function(shadelab_lab_variant lab variant variant_dir)
     target_link_libraries(${lab}${suffix} PRIVATE ${lab}${suffix}_student)
     set_target_properties(${lab}${suffix} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
-    if(SHADELAB_TESTS AND EXISTS "${CMAKE_SOURCE_DIR}/tests/${lab}/produce.c")
+    if(SHADELAB_TESTS)
         # The producer: the lab and the student's files, run by the judge in
         # the sandbox (tests/common/producer.h).
         # cases*.c: what both halves build alike (test meshes, references).
@@ -73,16 +73,6 @@ function(shadelab_lab_variant lab variant variant_dir)
         target_compile_definitions(produce_${lab}${suffix} PRIVATE ${defs} LAB_NO_MAIN)
         target_link_libraries(produce_${lab}${suffix} PRIVATE ${lab}${suffix}_student shadelab_producerlib)
         set_target_properties(produce_${lab}${suffix} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
-    elseif(SHADELAB_TESTS)
-        file(GLOB test_sources "${CMAKE_SOURCE_DIR}/tests/${lab}/*.c")
-        add_executable(test_${lab}${suffix} ${test_sources} "${lab_dir}/lab.c" "${lab_dir}/world.c")
-        target_compile_definitions(test_${lab}${suffix} PRIVATE ${defs} LAB_NO_MAIN
-            SHADELAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden/${lab}"
-            SHADELAB_TESTS_SHADER_DIR="${CMAKE_SOURCE_DIR}/tests/${lab}/shaders")
-        target_include_directories(test_${lab}${suffix} PRIVATE "${CMAKE_SOURCE_DIR}/tests/common")
-        target_link_libraries(test_${lab}${suffix} PRIVATE ${lab}${suffix}_student shadelab_testlib
-                              PkgConfig::CRITERION)
-        set_target_properties(test_${lab}${suffix} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
     endif()
 endfunction()
 
@@ -112,7 +102,7 @@ function(shadelab_add_lab lab)
         endif()
     endforeach()
     shadelab_lab_variant(${lab} student "${SHADELAB_STUDENT_ROOT}/${lab}")
-    if(SHADELAB_TESTS AND NOT SHADELAB_STAGE AND EXISTS "${CMAKE_SOURCE_DIR}/tests/${lab}/produce.c")
+    if(SHADELAB_TESTS AND NOT SHADELAB_STAGE)
         shadelab_add_judge(${lab})
     endif()
     # A handout has no solutions/: then only the student variant exists.

@@ -5,13 +5,7 @@
 add_library(shadelab_judgelib STATIC judge.c oracle.c wire.c glstate.c)
 target_include_directories(shadelab_judgelib PUBLIC .)
 target_link_libraries(shadelab_judgelib PUBLIC shadelab_common shadelab_sandbox PkgConfig::CRITERION)
-target_compile_definitions(shadelab_judgelib PUBLIC SHADELAB_JUDGE)
 
 add_library(shadelab_producerlib STATIC producer.c wire.c glstate.c)
 target_include_directories(shadelab_producerlib PUBLIC .)
 target_link_libraries(shadelab_producerlib PUBLIC shadelab_common)
-
-# Until every lab's tests are judge + producer: the old in-process tests.
-add_library(shadelab_testlib STATIC oracle.c probe.c glstate.c)
-target_include_directories(shadelab_testlib PUBLIC .)
-target_link_libraries(shadelab_testlib PUBLIC shadelab_common PkgConfig::CRITERION)

@@ -32,11 +32,5 @@ const char *gl_op_name(GLint op);
  * tests off, writes off, operations GL_KEEP, function GL_NEVER. */
 void gl_neutral_state(void);
 
-/* A stencil pass as the labs declare it (stencil_pass, zfail_stencil). */
-typedef void (*gl_pass_fn)(bool single_pass, vol_draw_fn draw_volumes, void *user);
-
-/* Opens `lab` headless for a context, sets the neutral state and runs the
- * pass with the recorder as its draw callback. Returns the app (close it). */
-app_t *gl_record_pass(const lab_def_t *lab, gl_pass_fn pass, bool single_pass, gl_recorder_t *out);
 
 #endif

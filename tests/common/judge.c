@@ -202,8 +202,8 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
     const char *log = getenv("SHADELAB_PRODUCER_LOG");
     FILE *lf = log && *log ? fopen(log, "a") : NULL;
     if (lf)
-        fprintf(lf, "%s %s %.3f cpu %.3f wall end %d\n", lab_world.name, case_name, r.cpu_seconds, r.wall_seconds,
-                (int)r.end),
+        fprintf(lf, "%s %s cpu %.3f wall %.3f limit %.3f %s\n", lab_world.name, case_name, r.cpu_seconds,
+                r.wall_seconds, limit, timed_out ? "timed-out" : "finished"),
             fclose(lf);
     if (!ran) return FAIL("the grader could not run the lab's process: %s", r.error);
 

@@ -11,23 +11,7 @@
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
 
-#ifdef SHADELAB_JUDGE
 #include "judge.h"
-#else
-app_t *test_open(const lab_def_t *lab, int width, int height, const char *camera, const char *const *sets) {
-    app_opts_t o = {.backend = CTX_HEADLESS, .width = width, .height = height, .camera = camera, .quiet = true};
-    for (int i = 0; sets && sets[i]; i++) o.sets[o.set_count++] = sets[i];
-    app_t *app = app_open(lab, &o);
-    cr_assert(app, "the lab did not start: %s", log_last_error());
-    return app;
-}
-
-void test_render(app_t *app, const char *view, img_t *out) {
-    int v = app_find_view(app, view);
-    cr_assert(v >= 0, "the lab has no view \"%s\"", view);
-    cr_assert(app_render(app, v, out), "rendering view %s failed: %s", view, log_last_error());
-}
-#endif
 
 bool oracle_shadow_mask(const app_t *app, const img_t *depth, oracle_light_t light, img_t *out) {
     mesh_cpu_t world;
@@ -297,11 +281,7 @@ mask_stats_t oracle_check_volume_mask(app_t *app, oracle_light_t light, int band
     img_t actual = {0}, counts = {0}, truth = {0}, edges = {0};
     int w, h;
     app_size(app, &w, &h);
-#ifdef SHADELAB_JUDGE
     judge_render(app, "shadow_mask", &actual, NULL, NULL);
-#else
-    test_render(app, "shadow_mask", &actual);
-#endif
     if (!oracle_volume_counts(app, light, w, h, &counts, NULL) || !img_alloc(&truth, w, h, 1)) return none;
     for (int i = 0; i < w * h; i++) truth.data[i] = counts.data[i] < 0 ? -1.0f : counts.data[i] == 0 ? 1.0f : 0.0f;
     oracle_edge_band(&truth, band, &edges);
@@ -310,7 +290,6 @@ mask_stats_t oracle_check_volume_mask(app_t *app, oracle_light_t light, int band
     return s;
 }
 
-#ifdef SHADELAB_JUDGE
 mask_stats_t oracle_check_mask_image(app_t *app, const img_t *mask, oracle_light_t light, int band_px, double required,
                                      const char *name) {
     img_t depth = {0}, truth = {0}, band = {0};
@@ -322,28 +301,12 @@ mask_stats_t oracle_check_mask_image(app_t *app, const img_t *mask, oracle_light
     img_free(&depth), img_free(&truth), img_free(&band);
     return s;
 }
-#endif
 
 mask_stats_t oracle_check_mask(app_t *app, oracle_light_t light, int band_px, double required, const char *name) {
-    img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
-#ifdef SHADELAB_JUDGE
-    /* The student's mask. */
+    img_t mask = {0};
     judge_render(app, "shadow_mask", &mask, NULL, NULL);
-    mask_stats_t judged = oracle_check_mask_image(app, &mask, light, band_px, required, name);
+    mask_stats_t s = oracle_check_mask_image(app, &mask, light, band_px, required, name);
     img_free(&mask);
-    (void)depth, (void)truth, (void)band;
-    return judged;
-#else
-    test_render(app, "shadow_mask", &mask);
-    cr_assert(app_read_depth(app, &depth));
-#endif
-    cr_assert(oracle_shadow_mask(app, &depth, light, &truth), "the ray-cast ground truth could not be computed");
-    oracle_edge_band(&truth, band_px, &band);
-    mask_stats_t s = oracle_compare_mask(&truth, &band, &mask, required, name);
-    img_free(&mask);
-    img_free(&depth);
-    img_free(&truth);
-    img_free(&band);
     return s;
 }
 
@@ -399,16 +362,3 @@ double oracle_golden(const char *golden_dir, const char *golden_name, const char
     img_free(&rgb);
     return fraction;
 }
-
-#ifndef SHADELAB_JUDGE
-/* The old in-process tests of labs 06 and 07 (until they are judge + producer). */
-#include "glstate.h"
-
-app_t *gl_record_pass(const lab_def_t *lab, gl_pass_fn pass, bool single_pass, gl_recorder_t *out) {
-    app_t *app = test_open(lab, 64, 64, NULL, NULL);
-    gl_neutral_state();
-    memset(out, 0, sizeof *out);
-    pass(single_pass, gl_record, out);
-    return app;
-}
-#endif

@@ -1,8 +1,10 @@
-/* oracle — ground truth and comparisons shared by the graded tests.
+/* oracle — ground truth and comparisons shared by the judges (judge.h).
  *
- * Oracles are computed independently of the lab's solution: shadow masks by
- * ray casting the lab's own world-space triangles (Embree), image checks by
- * comparing with references rendered from solutions/ (the second line). Every
+ * Oracles are computed by the judge, independently of the lab's solution and
+ * of the student's code: shadow masks and volume counts by ray casting the
+ * world's triangles (Embree) from the judge's own depth or eye rays, image
+ * checks by comparing with references rendered from solutions/ (the second
+ * line). What they check comes from the producer (judge_render). Every
  * failed comparison writes expected / actual / difference PNGs into
  * $SHADELAB_REPORT_DIR so the report can point at them. */
 #ifndef SHADELAB_ORACLE_H
@@ -13,14 +15,6 @@
 #include "shadelab/app.h"
 #include "shadelab/img.h"
 
-#ifndef SHADELAB_JUDGE
-/* Opens a lab headless (asserting that it opens), at a size, a camera preset
- * (NULL = default) and NULL-terminated --set assignments (may be NULL). */
-app_t *test_open(const lab_def_t *lab, int width, int height, const char *camera, const char *const *sets);
-
-/* Renders a view by name (asserting that it exists and renders). */
-void test_render(app_t *app, const char *view, img_t *out);
-#endif
 
 typedef struct oracle_light_t {
     bool directional;

@@ -31,7 +31,7 @@
 #define DRAIN_SECONDS 2.0        /* how long to keep reading after the binary exits */
 
 static const char usage[] =
-    "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below] [--title TEXT]\n"
+    "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below|zero] [--title TEXT]\n"
     "                      --lab NAME BINARY RUBRIC [--producer PATH [--producer-root DIR]] [--build-log FILE]\n"
     "                      [--lab ...]\n"
     "       shadelab_grade sandbox ... -- PROGRAM [ARGS...]   (see sandbox_cli.c)";
@@ -188,7 +188,7 @@ typedef struct {
 static struct {
     const char *out, *title;
     double timeout;
-    enum { EXPECT_NONE, EXPECT_FULL, EXPECT_BELOW } expect;
+    enum { EXPECT_NONE, EXPECT_FULL, EXPECT_BELOW, EXPECT_ZERO } expect;
     Lab *labs;
     size_t nlabs;
 } cfg = {NULL, "shadelab", 300, EXPECT_NONE, NULL, 0};
@@ -265,8 +265,10 @@ static void parse_args(int argc, char **argv) {
             cfg.expect = EXPECT_FULL;
         else if (!strcmp(a, "--expect") && !strcmp(v, "below"))
             cfg.expect = EXPECT_BELOW;
+        else if (!strcmp(a, "--expect") && !strcmp(v, "zero"))
+            cfg.expect = EXPECT_ZERO;
         else if (!strcmp(a, "--expect"))
-            die("--expect takes full or below, not \"%s\"", v);
+            die("--expect takes full, below or zero, not \"%s\"", v);
         else if (cfg.timeout = strtod(v, &end), end == v || *end || !(cfg.timeout > 0 && cfg.timeout <= 86400))
             die("--timeout takes a number of seconds (at most 86400), not \"%s\"", v);
     }
@@ -812,9 +814,10 @@ int main(int argc, char **argv) {
 
     for (size_t l = 0; l < cfg.nlabs; l++) {
         const Lab *lab = &cfg.labs[l];
-        const char *want = cfg.expect == EXPECT_FULL && lab->failed     ? "full marks"
-                           : cfg.expect == EXPECT_BELOW && !lab->failed ? "less than full marks"
-                                                                        : NULL;
+        const char *want = cfg.expect == EXPECT_FULL && lab->failed      ? "full marks"
+                           : cfg.expect == EXPECT_BELOW && !lab->failed  ? "less than full marks"
+                           : cfg.expect == EXPECT_ZERO && lab->score > 0 ? "no points"
+                                                                         : NULL;
         if (want) printf("expected %s, but %s scored %.10g / %.10g\n", want, lab->name, lab->score, lab->max);
         if (want) status = 1;
     }

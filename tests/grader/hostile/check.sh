@@ -78,11 +78,45 @@ else
     echo "  (no solutions/ in this tree: the fixtures that need the solution are skipped)"
 fi
 
+# Every function of every lab loops forever (made from the stubs, C and
+# GLSL alike): the whole submission is graded at once and scores nothing.
+# What bounds its cost is each lab's budget for time-outs: once it is spent,
+# the lab's further producers get a fraction of a second. So no lab may have
+# more than 4 time-outs at the full limit (the budget, and the runs already
+# going when it ran out). Its CPU time is printed for the record (README:
+# about 170 s here, 6 minutes at half a CPU).
+loops="$f/loops_everywhere"
+for lab_dir in "$ROOT"/labs/[0-9][0-9]_*; do
+    name="$(basename "$lab_dir")"
+    while read -r file; do
+        file="${file%%#*}"; file="$(echo "$file" | xargs)"; [ -n "$file" ] || continue
+        mkdir -p "$(dirname "$loops/$name/$file")"
+        case "$file" in
+            *.c) sed -E 's/^([a-z].*\) \{)$/\1\n    for (volatile unsigned long spin_ = 0;; spin_++) {\n    }/' \
+                     "$lab_dir/$file" > "$loops/$name/$file" ;;
+            *) sed -E 's/^([a-z].*\) \{)$/\1\n    float spin_ = 1.0;\n    while (spin_ > 0.0) spin_ += 1.0;/' \
+                   "$lab_dir/$file" > "$loops/$name/$file" ;;
+        esac
+    done < "$lab_dir/STUDENT_FILES"
+done
+TIMEFORMAT='%U %S'
+cpu=$( { time SHADELAB_PRODUCER_LOG="$OUT/loops_everywhere.runs" timeout 1800 "$ROOT/lab" grade --submission "$loops" \
+             --out "$OUT/loops_everywhere" > "$OUT/loops_everywhere.txt" 2>&1; } 2>&1 )
+last_done=$(date +%s)
+cpu=$(awk -v t="$cpu" 'BEGIN { split(t, a, " "); print a[1] + a[2] }')
+score=$(sed -n 's/^score: \([0-9.]*\) \/ .*/\1/p' "$OUT/loops_everywhere.txt" | tail -1)
+printf '  %-26s %6s (expected 0)  %5.0f s of CPU for all labs\n' loops_everywhere "${score:-none}" "$cpu"
+[ "$score" = 0 ] || fail "loops_everywhere scored ${score:-nothing} (see $OUT/loops_everywhere.txt)"
+full=$(awk '$NF == "timed-out" && $8 > 1.0 { n[$1]++ } END { for (l in n) if (n[l] > 4) print l, n[l] }' \
+           "$OUT/loops_everywhere.runs")
+[ -z "$full" ] || fail "loops_everywhere: labs with more than 4 time-outs at the full limit: $full"
+sha256sum "$OUT/loops_everywhere/results.json" >> "$OUT/results.sums"
+
 # Nothing a fixture started may still run: no process of a sandbox user, no producer.
 base="${SHADELAB_SANDBOX_UID_BASE:-2100000000}"
 left=$(ps -eo uid=,pid=,args= | awk -v b="$base" '$1 >= b && $1 < b + 256' | head -5)
 [ -z "$left" ] || fail "processes of graded code outlived the grading: $left"
-left=$(pgrep -fa "produce_$LAB" | head -5)
+left=$(pgrep -fa "produce_[0-9][0-9]_" | head -5)
 [ -z "$left" ] || fail "producers outlived the grading: $left"
 
 # 30 s after the grader returned, results.json is what it wrote.
