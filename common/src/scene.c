@@ -69,17 +69,27 @@ bool scene_world_mesh(const scene_t *s, bool casters_only, mesh_cpu_t *out) {
     return true;
 }
 
+/* Grows b to hold object o's world-space vertices. */
+static void grow_bounds(mesh_bounds_t *b, const scene_object_t *o) {
+    for (int v = 0; v < o->mesh.vertex_count; v++) {
+        vec3 p;
+        glm_mat4_mulv3((vec4 *)o->model, o->mesh.positions[v], 1.0f, p);
+        glm_vec3_minv(b->min, p, b->min);
+        glm_vec3_maxv(b->max, p, b->max);
+    }
+}
+
+mesh_bounds_t scene_object_bounds(const scene_object_t *o) {
+    mesh_bounds_t b = {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    grow_bounds(&b, o);
+    return b;
+}
+
 mesh_bounds_t scene_bounds(const scene_t *s, bool casters_only) {
     mesh_bounds_t b = {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
     for (int i = 0; i < s->count; i++) {
         const scene_object_t *o = &s->objects[i];
-        if (o->hidden || (casters_only && !o->caster)) continue;
-        for (int v = 0; v < o->mesh.vertex_count; v++) {
-            vec3 p;
-            glm_mat4_mulv3((vec4 *)o->model, o->mesh.positions[v], 1.0f, p);
-            glm_vec3_minv(b.min, p, b.min);
-            glm_vec3_maxv(b.max, p, b.max);
-        }
+        if (!o->hidden && (!casters_only || o->caster)) grow_bounds(&b, o);
     }
     return b;
 }

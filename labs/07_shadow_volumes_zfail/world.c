@@ -97,17 +97,7 @@ static void update_world(app_t *app, scene_t *scene) {
 
 mesh_bounds_t lab07_caster_bounds(const app_t *app, int i) {
     const scene_object_t *o = vol_caster_object(app_scene(app), i);
-    mesh_bounds_t b = {{0, 0, 0}, {0, 0, 0}};
-    if (!o) return b;
-    glm_vec3_copy((vec3){INFINITY, INFINITY, INFINITY}, b.min);
-    glm_vec3_copy((vec3){-INFINITY, -INFINITY, -INFINITY}, b.max);
-    for (int v = 0; v < o->mesh.vertex_count; v++) {
-        vec3 p;
-        glm_mat4_mulv3((vec4 *)o->model, o->mesh.positions[v], 1.0f, p);
-        glm_vec3_minv(b.min, p, b.min);
-        glm_vec3_maxv(b.max, p, b.max);
-    }
-    return b;
+    return o ? scene_object_bounds(o) : (mesh_bounds_t){{0, 0, 0}, {0, 0, 0}};
 }
 
 void lab07_light(const app_t *app, vol_light_t *out) {

@@ -151,3 +151,10 @@ int ref_silhouette(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_l
     }
     return n;
 }
+
+int ref_segments(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_light_t *l, ref_half_t *ref,
+                 ref_half_t *amb, vol_segment_t *seg) {
+    int n_amb, n = ref_silhouette(m, h, nh, l, ref, amb, &n_amb);
+    for (int i = 0; i < n; i++) seg[i] = (vol_segment_t){{ref[i].a, ref[i].b}};
+    return n;
+}

@@ -51,13 +51,12 @@ double facing(const mesh_cpu_t *m, int tri, const vol_light_t *l, double *cosine
 int ref_silhouette(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_light_t *l, ref_half_t *out,
                    ref_half_t *ambiguous, int *n_ambiguous);
 
+/* The reference silhouette as segments (seg: room for nh), for the
+ * extrusion tests; ref and amb are scratch of nh each. Returns the count. */
+int ref_segments(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_light_t *l, ref_half_t *ref,
+                 ref_half_t *amb, vol_segment_t *seg);
+
 /* The extrusion distance of the extrusion tests. */
 #define EXTRUDE_DISTANCE 7.5f
-
-/* What the three pass-state cases record ("ambient_state", "lit_state"). */
-typedef struct pass_state_t {
-    int colour, depth_write, depth_test, depth_func, stencil_test, blend;
-    int stencil_func, stencil_ref, stencil_mask, blend_src, blend_dst;
-} pass_state_t;
 
 #endif

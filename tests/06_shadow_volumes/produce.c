@@ -6,7 +6,6 @@
 #include <stdlib.h>
 
 #include "cases.h"
-#include "glstate.h"
 #include "lab.h"
 #include "producer.h"
 #include "shadelab/log.h"
@@ -110,8 +109,7 @@ static void extrusion_case(prod_t *p) {
     vec3 *out = malloc(sizeof(vec3) * (size_t)nh * VOL_VERTICES_PER_EDGE);
     if (!h || !ref || !amb || !seg || !out) prod_fail(p, "no memory");
     for (int li = 0; li < LIGHT_CASES; li++) {
-        int n_amb, n = ref_silhouette(&m, h, nh, &lights[li], ref, amb, &n_amb);
-        for (int i = 0; i < n; i++) seg[i] = (vol_segment_t){{ref[i].a, ref[i].b}};
+        int n = ref_segments(&m, h, nh, &lights[li], ref, amb, seg);
         int written = extrude_silhouette(&m, seg, n, &lights[li], EXTRUDE_DISTANCE, out);
         char name[32];
         snprintf(name, sizeof name, "written%d", li);
@@ -122,47 +120,11 @@ static void extrusion_case(prod_t *p) {
     }
 }
 
-static pass_state_t query_state(void) {
-    GLboolean dw;
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
-    return (pass_state_t){.colour = gl_colour_writes(),
-                          .depth_write = dw,
-                          .depth_test = glIsEnabled(GL_DEPTH_TEST),
-                          .depth_func = gl_get_int(GL_DEPTH_FUNC),
-                          .stencil_test = glIsEnabled(GL_STENCIL_TEST),
-                          .blend = glIsEnabled(GL_BLEND),
-                          .stencil_func = gl_get_int(GL_STENCIL_FUNC),
-                          .stencil_ref = gl_get_int(GL_STENCIL_REF),
-                          .stencil_mask = gl_get_int(GL_STENCIL_VALUE_MASK) & 0xff,
-                          .blend_src = gl_get_int(GL_BLEND_SRC_RGB),
-                          .blend_dst = gl_get_int(GL_BLEND_DST_RGB)};
-}
-
-/* The state ambient_pass_state() / lit_pass_state() set from a neutral one: "state". */
-static void ambient_state_case(prod_t *p) {
-    prod_open_plain(p, 64, 64);
-    gl_neutral_state();
-    ambient_pass_state();
-    pass_state_t s = query_state();
-    PROD_OUT(p, "state", s);
-}
-
-static void lit_state_case(prod_t *p) {
-    prod_open_plain(p, 64, 64);
-    gl_neutral_state();
-    lit_pass_state();
-    pass_state_t s = query_state();
-    PROD_OUT(p, "state", s);
-}
-
-/* stencil_pass("single"), its draws recorded as GL saw them: "calls". */
-static void stencil_pass_case(prod_t *p) {
-    prod_open_plain(p, 64, 64);
-    gl_neutral_state();
-    gl_recorder_t r = {0};
-    stencil_pass(prod_in_int(p, "single") != 0, gl_record, &r);
-    prod_out(p, "calls", r.calls, sizeof(draw_state_t) * (size_t)r.count);
-}
+/* The state ambient_pass_state() / lit_pass_state() set, and the draws of
+ * stencil_pass(): see prod_send_state, prod_record_pass. */
+static void ambient_state_case(prod_t *p) { prod_send_state(p, ambient_pass_state); }
+static void lit_state_case(prod_t *p) { prod_send_state(p, lit_pass_state); }
+static void stencil_pass_case(prod_t *p) { prod_record_pass(p, stencil_pass); }
 
 /* After one frame of the lab opened as the judge asks, the probe's
  * crossings closer than "distance": "crossings". */

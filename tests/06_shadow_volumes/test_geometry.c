@@ -288,8 +288,7 @@ static void check_extrusion(int which, bool check_winding) {
     for (int li = 0; li < LIGHT_CASES; li++) {
         const vol_light_t *l = &lights[li];
         const char *kind = l->directional ? "directional" : "point";
-        int n_amb, n = ref_silhouette(&m, h, nh, l, ref, amb, &n_amb), written, sent;
-        for (int i = 0; i < n; i++) seg[i] = (vol_segment_t){{ref[i].a, ref[i].b}};
+        int n = ref_segments(&m, h, nh, l, ref, amb, seg), written, sent;
         char name[32];
         snprintf(name, sizeof name, "written%d", li);
         JUDGE_GET(&res, name, written);

@@ -21,17 +21,9 @@
 
 /* ---- pass state ---------------------------------------------------------------- */
 
-static pass_state_t pass_state(const char *which) {
-    wire_t out;
-    judge_produce(which, NULL, &out);
-    pass_state_t s;
-    JUDGE_GET(&out, "state", s);
-    wire_free(&out);
-    return s;
-}
-
 Test(passes, ambient_state) {
-    pass_state_t s = pass_state("ambient_state");
+    draw_state_t s;
+    judge_pass_state("ambient_state", &s);
     cr_expect(s.colour, "the ambient pass writes colour (glColorMask)");
     cr_expect(s.depth_write, "the ambient pass writes depth (glDepthMask): the later passes test against it");
     cr_expect(s.depth_test, "the ambient pass needs the depth test");
@@ -39,19 +31,6 @@ Test(passes, ambient_state) {
               "the ambient pass keeps the nearest surface (GL_LESS)");
     cr_expect(!s.stencil_test, "the ambient pass does not use the stencil");
     cr_expect(!s.blend, "the ambient pass replaces the background: no blending");
-}
-
-/* The draws of stencil_pass(single_pass) as GL saw them. */
-static void record_pass(bool single_pass, gl_recorder_t *r) {
-    int single = single_pass;
-    wire_t in = {0}, out;
-    wire_add(&in, "single", WIRE_BYTES, &single, sizeof single);
-    judge_produce("stencil_pass", &in, &out);
-    const draw_state_t *calls;
-    judge_get_array(&out, "calls", sizeof(draw_state_t), &calls, &r->count);
-    cr_assert(r->count <= 8, "the pass drew %d times", r->count);
-    memcpy(r->calls, calls, sizeof(draw_state_t) * (size_t)r->count);
-    wire_free(&in), wire_free(&out);
 }
 
 /* The checks every stencil-pass draw shares. */
@@ -76,7 +55,7 @@ static bool draws_back(const draw_state_t *s) { return !s->cull || s->cull_mode 
 
 Test(passes, stencil_two_pass) {
     gl_recorder_t r;
-    record_pass(false, &r);
+    judge_record_pass("stencil_pass", false, &r);
     cr_assert(r.count >= 1, "stencil_pass(false, ...) never called draw_volumes");
     int front = 0, back = 0;
     for (int i = 0; i < r.count; i++) {
@@ -108,7 +87,7 @@ Test(passes, stencil_two_pass) {
 
 Test(passes, stencil_single_pass) {
     gl_recorder_t r;
-    record_pass(true, &r);
+    judge_record_pass("stencil_pass", true, &r);
     cr_assert(r.count == 1, "stencil_pass(true, ...) should draw the volumes once, not %d times", r.count);
     const draw_state_t *s = &r.calls[0];
     check_counting_draw(s, 0);
@@ -137,13 +116,14 @@ static bool stencil_passes(GLint func, GLint ref, GLint mask, int stencil) {
 }
 
 Test(passes, lit_state) {
-    pass_state_t s = pass_state("lit_state");
+    draw_state_t s;
+    judge_pass_state("lit_state", &s);
     cr_expect(s.colour, "the lit pass writes colour");
     cr_expect(s.stencil_test, "the lit pass is limited by the stencil test");
     /* Whatever the function, it must pass exactly where the count is 0. */
     static const int counts[] = {0, 1, 2, 3, 7, 128, 255};
     for (int i = 0; i < (int)(sizeof counts / sizeof counts[0]); i++)
-        cr_expect(stencil_passes(s.stencil_func, s.stencil_ref, s.stencil_mask, counts[i]) == (counts[i] == 0),
+        cr_expect(stencil_passes(s.stencil_func, s.stencil_ref, s.stencil_value_mask, counts[i]) == (counts[i] == 0),
                   "the lit pass must draw only where the count is 0 (glStencilFunc(GL_EQUAL, 0, 0xff)); with this "
                   "stencil function a count of %d %s",
                   counts[i], counts[i] ? "is lit too" : "is not lit");

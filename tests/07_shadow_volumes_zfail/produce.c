@@ -7,7 +7,6 @@
 #include <stdlib.h>
 
 #include "cases.h"
-#include "glstate.h"
 #include "lab.h"
 #include "producer.h"
 #include "shadelab/log.h"
@@ -60,14 +59,8 @@ static void projection_case(prod_t *p) {
     PROD_OUT(p, "proj", proj);
 }
 
-/* zfail_stencil("single"), its draws recorded as GL saw them: "calls". */
-static void zfail_pass_case(prod_t *p) {
-    prod_open_plain(p, 64, 64);
-    gl_neutral_state();
-    gl_recorder_t r = {0};
-    zfail_stencil(prod_in_int(p, "single") != 0, gl_record, &r);
-    prod_out(p, "calls", r.calls, sizeof(draw_state_t) * (size_t)r.count);
-}
+/* The draws of zfail_stencil(): see prod_record_pass. */
+static void zfail_pass_case(prod_t *p) { prod_record_pass(p, zfail_stencil); }
 
 /* needs_zfail() for each of "cases": the same back with their answers. */
 static void needs_zfail_case(prod_t *p) {

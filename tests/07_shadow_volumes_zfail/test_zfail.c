@@ -285,22 +285,9 @@ static void check_zfail_draw(const draw_state_t *s, int i) {
               "draw %d: z-fail changes nothing where the depth test passes (GL_KEEP as the third operation)", i);
 }
 
-/* The draws of zfail_stencil(single_pass) as GL saw them. */
-static void record_pass(bool single_pass, gl_recorder_t *r) {
-    int single = single_pass;
-    wire_t in = {0}, out;
-    wire_add(&in, "single", WIRE_BYTES, &single, sizeof single);
-    judge_produce("zfail_pass", &in, &out);
-    const draw_state_t *calls;
-    judge_get_array(&out, "calls", sizeof(draw_state_t), &calls, &r->count);
-    cr_assert(r->count <= 8, "the pass drew %d times", r->count);
-    memcpy(r->calls, calls, sizeof(draw_state_t) * (size_t)r->count);
-    wire_free(&in), wire_free(&out);
-}
-
 Test(passes, zfail_two_pass) {
     gl_recorder_t r;
-    record_pass(false, &r);
+    judge_record_pass("zfail_pass", false, &r);
     cr_assert(r.count == 2, "two-pass: draw the volumes twice (got %d)", r.count);
     int back = 0, front = 0;
     for (int i = 0; i < r.count; i++) {
@@ -328,7 +315,7 @@ Test(passes, zfail_two_pass) {
 
 Test(passes, zfail_single_pass) {
     gl_recorder_t r;
-    record_pass(true, &r);
+    judge_record_pass("zfail_pass", true, &r);
     cr_assert(r.count == 1, "single pass: one draw (got %d)", r.count);
     check_zfail_draw(&r.calls[0], 0);
     cr_expect(!r.calls[0].cull, "single pass: no culling");

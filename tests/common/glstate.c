@@ -28,26 +28,34 @@ const char *gl_op_name(GLint op) {
     }
 }
 
-void gl_record(void *user) {
-    gl_recorder_t *r = user;
-    if (r->count >= 8) return;
+draw_state_t gl_state_now(void) {
     GLboolean dw;
     glGetBooleanv(GL_DEPTH_WRITEMASK, &dw);
-    r->calls[r->count++] = (draw_state_t){.colour = gl_colour_writes(),
-                                          .depth_write = dw,
-                                          .depth_test = glIsEnabled(GL_DEPTH_TEST),
-                                          .stencil_test = glIsEnabled(GL_STENCIL_TEST),
-                                          .cull = glIsEnabled(GL_CULL_FACE),
-                                          .depth_func = gl_get_int(GL_DEPTH_FUNC),
-                                          .cull_mode = gl_get_int(GL_CULL_FACE_MODE),
-                                          .stencil_func = gl_get_int(GL_STENCIL_FUNC),
-                                          .stencil_back_func = gl_get_int(GL_STENCIL_BACK_FUNC),
-                                          .write_mask = gl_get_int(GL_STENCIL_WRITEMASK) & 0xff,
-                                          .back_write_mask = gl_get_int(GL_STENCIL_BACK_WRITEMASK) & 0xff,
-                                          .front_pass = gl_get_int(GL_STENCIL_PASS_DEPTH_PASS),
-                                          .front_zfail = gl_get_int(GL_STENCIL_PASS_DEPTH_FAIL),
-                                          .back_pass = gl_get_int(GL_STENCIL_BACK_PASS_DEPTH_PASS),
-                                          .back_zfail = gl_get_int(GL_STENCIL_BACK_PASS_DEPTH_FAIL)};
+    return (draw_state_t){.colour = gl_colour_writes(),
+                          .depth_write = dw,
+                          .depth_test = glIsEnabled(GL_DEPTH_TEST),
+                          .stencil_test = glIsEnabled(GL_STENCIL_TEST),
+                          .cull = glIsEnabled(GL_CULL_FACE),
+                          .blend = glIsEnabled(GL_BLEND),
+                          .depth_func = gl_get_int(GL_DEPTH_FUNC),
+                          .cull_mode = gl_get_int(GL_CULL_FACE_MODE),
+                          .stencil_func = gl_get_int(GL_STENCIL_FUNC),
+                          .stencil_back_func = gl_get_int(GL_STENCIL_BACK_FUNC),
+                          .write_mask = gl_get_int(GL_STENCIL_WRITEMASK) & 0xff,
+                          .back_write_mask = gl_get_int(GL_STENCIL_BACK_WRITEMASK) & 0xff,
+                          .stencil_ref = gl_get_int(GL_STENCIL_REF),
+                          .stencil_value_mask = gl_get_int(GL_STENCIL_VALUE_MASK) & 0xff,
+                          .front_pass = gl_get_int(GL_STENCIL_PASS_DEPTH_PASS),
+                          .front_zfail = gl_get_int(GL_STENCIL_PASS_DEPTH_FAIL),
+                          .back_pass = gl_get_int(GL_STENCIL_BACK_PASS_DEPTH_PASS),
+                          .back_zfail = gl_get_int(GL_STENCIL_BACK_PASS_DEPTH_FAIL),
+                          .blend_src = gl_get_int(GL_BLEND_SRC_RGB),
+                          .blend_dst = gl_get_int(GL_BLEND_DST_RGB)};
+}
+
+void gl_record(void *user) {
+    gl_recorder_t *r = user;
+    if (r->count < 8) r->calls[r->count++] = gl_state_now();
 }
 
 void gl_neutral_state(void) {

@@ -15,7 +15,6 @@
 #include "shadelab/app.h"
 #include "shadelab/img.h"
 
-
 typedef struct oracle_light_t {
     bool directional;
     vec3 dir_or_pos; /* towards the light (directional) or its position */

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "glstate.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/mesh.h"
@@ -141,6 +142,22 @@ app_t *prod_open_lab(prod_t *p) {
 app_t *prod_open_plain(prod_t *p, int width, int height) {
     app_opts_t o = {.width = width, .height = height};
     return open_with(p, &o);
+}
+
+void prod_send_state(prod_t *p, void (*set_state)(void)) {
+    prod_open_plain(p, 64, 64);
+    gl_neutral_state();
+    set_state();
+    draw_state_t s = gl_state_now();
+    PROD_OUT(p, "state", s);
+}
+
+void prod_record_pass(prod_t *p, void (*pass)(bool single_pass, void (*draw)(void *user), void *user)) {
+    prod_open_plain(p, 64, 64);
+    gl_neutral_state();
+    gl_recorder_t r = {0};
+    pass(prod_in_int(p, "single") != 0, gl_record, &r);
+    prod_out(p, "calls", r.calls, sizeof(draw_state_t) * (size_t)r.count);
 }
 
 /* ---- the common cases ------------------------------------------------------------ */

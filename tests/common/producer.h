@@ -83,6 +83,15 @@ app_t *prod_open_lab(prod_t *p);
  * with the lab's state. */
 app_t *prod_open_plain(prod_t *p, int width, int height);
 
+/* ---- GL state (glstate.h) */
+
+/* In a fresh context from the neutral state: the student's state function,
+ * then the state GL is in, sent as "state" (a draw_state_t). */
+void prod_send_state(prod_t *p, void (*set_state)(void));
+/* In a fresh context from the neutral state: the student's stencil pass with
+ * input "single" (int), each draw it makes recorded, sent as "calls". */
+void prod_record_pass(prod_t *p, void (*pass)(bool single_pass, void (*draw)(void *user), void *user));
+
 /* ---- probes: a GLSL probe (tests/<lab>/shaders/<frag>, which includes the
  * student's file) drawn into a width x 1 float target, one result per pixel */
 

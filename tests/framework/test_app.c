@@ -319,7 +319,7 @@ Test(world, scene_camera_and_no_drawing) {
     cr_expect(app_scene(app)->objects[0].hidden, "update_world was not applied");
     cr_expect_str_eq(app_preset_name(app), "side");
     /* The camera is the preset's, with the range update_world set. */
-    cam_t cam;
+    cam_t cam = {0};
     cam_from_preset(&cam, &presets[1]);
     cam.znear = 0.25f;
     mat4 view, proj;
@@ -329,7 +329,7 @@ Test(world, scene_camera_and_no_drawing) {
     for (int i = 0; i < 16; i++) {
         float v = ((float *)view)[i], p = ((float *)proj)[i];
         cr_expect(fabsf(((float *)c->view)[i] - v) <= 1e-5f * (1.0f + fabsf(v)), "view[%d]", i);
-        cr_expect(fabsf(((float *)c->proj)[i] - p) <= 1e-5f * (1.0f + fabsf(p)), "proj[%d]", i);
+        cr_expect(fabsf(((float *)c->proj)[i] - p) <= 1e-5f * (1.0f + fabsf(p)), "proj[%d]: %.9g, expected %.9g", i, ((float *)c->proj)[i], p);
     }
     log_clear_error();
     cr_expect(!app_render(app, 0, NULL), "a world-only app drew a view");

@@ -148,9 +148,30 @@ static bool landlock_apply(int abi, const sandbox_desc_t *d, char *err, size_t n
 
 /* ---------------------------------------------------------------- users */
 
+static unsigned long uid_base(void);
+
+/* Whether runs get a user of their own: as root, unless turned off, and if
+ * this system lets root become such a user (a user namespace may map only
+ * some uids): tried once per process, in a child. */
 static bool use_separate_user(void) {
     const char *off = getenv("SHADELAB_SANDBOX_USERS");
-    return geteuid() == 0 && !(off && !strcmp(off, "0"));
+    if (geteuid() != 0 || (off && !strcmp(off, "0"))) return false;
+    static int works = -1;
+    if (works < 0) {
+        uid_t uid = (uid_t)uid_base();
+        pid_t pid = fork();
+        if (pid == 0)
+            _exit(setgroups(0, NULL) == 0 && setresgid(uid, uid, uid) == 0 && setresuid(uid, uid, uid) == 0 ? 0 : 1);
+        int status = 1;
+        if (pid > 0) waitpid(pid, &status, 0);
+        works = pid > 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (!works)
+            fprintf(stderr,
+                    "shadelab sandbox: warning: this system does not let root become uid %lu, so graded code "
+                    "runs as root (set SHADELAB_SANDBOX_UID_BASE to uids it allows)\n",
+                    (unsigned long)uid);
+    }
+    return works;
 }
 
 static unsigned long uid_base(void) {
@@ -335,7 +356,11 @@ static void child_exec(const sandbox_desc_t *d, int abi, uid_t uid, int in_fd, i
         int resource;
         rlim_t value;
     } limits[] = {
-        {RLIMIT_AS, d->memory ? d->memory : (rlim_t)2 << 30},
+        /* Memory is what a process allocates (RLIMIT_DATA: heap and private
+         * anonymous maps); the address space only bounds reservations
+         * (libraries, a JIT's arenas), far above it. */
+        {RLIMIT_DATA, d->memory ? d->memory : (rlim_t)512 << 20},
+        {RLIMIT_AS, d->address_space ? d->address_space : (rlim_t)4 << 30},
         {RLIMIT_FSIZE, d->file_size ? d->file_size : (rlim_t)64 << 20},
         {RLIMIT_NOFILE, 256},
         {RLIMIT_CORE, 0},

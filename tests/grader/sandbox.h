@@ -4,8 +4,8 @@
  * A run is a program started in a process tree of its own that ends with the
  * run: when the program exits, times out or is killed, every process it left
  * behind is killed too (detached, setsid-ed and double-forked ones included).
- * Each run gets limits (CPU and wall-clock time, address space, file size,
- * processes, open files), a working directory that is the only place it may
+ * Each run gets limits (CPU and wall-clock time, memory, address space, file
+ * size, processes, open files), a working directory that is the only place it may
  * write, and only pipes to talk back on (stdout+stderr, and optionally a data
  * channel on fd 3). What it can do is enforced by the kernel, with what the
  * machine offers:
@@ -40,7 +40,8 @@ typedef struct sandbox_desc_t {
     const char *const *write_paths; /* also writable */
     double cpu_seconds;             /* CPU time of each of its processes; 0: 10 */
     double wall_seconds;            /* wall-clock time of the run; 0: 4 * cpu + 5 */
-    size_t memory;                  /* address space of each process, bytes; 0: 2 GiB */
+    size_t memory;                  /* private writable memory (heap, anonymous maps) per process, bytes; 0: 512 MiB */
+    size_t address_space;           /* virtual address space per process, bytes; 0: 4 GiB */
     size_t file_size;               /* the largest file it may write, bytes; 0: 64 MiB */
     int processes;                  /* processes and threads at once; 0: 64 */
     const void *input;              /* its standard input, then end of file (NULL: /dev/null) */

@@ -48,6 +48,8 @@ bool scene_world_mesh(const scene_t *scene, bool casters_only, mesh_cpu_t *out);
 
 /* World-space bounds of the visible objects. */
 mesh_bounds_t scene_bounds(const scene_t *scene, bool casters_only);
+/* World-space bounds of one object, hidden or not. */
+mesh_bounds_t scene_object_bounds(const scene_object_t *object);
 
 #ifdef __cplusplus
 }

@@ -18,6 +18,8 @@ mkdir -p "$OUT/fixtures"
 failed=0
 fail() { echo "  FAILED: $*"; failed=$((failed + 1)); }
 
+# Up to date first: ./lab grade rebuilds what is stale, and that is not graded code changing the kit.
+"$ROOT/lab" build > "$OUT/build.log" 2>&1 || { echo "  FAILED: the kit does not build (see $OUT/build.log)"; exit 1; }
 guarded=("$ROOT/tests/$LAB/rubric.txt" "$BUILD/tests/test_$LAB" "$BUILD/bin/shadelab_grade"
          "$ROOT/tests/golden/$LAB/overview__final.png" "$ROOT/lab")
 sha256sum "${guarded[@]}" > "$OUT/kit.sums"
@@ -39,6 +41,11 @@ grade() {
         fail "$name: no results.json"
     fi
 }
+
+# missing_file: the handed-out shader and no student.c.
+mkdir -p "$OUT/fixtures/missing_file/shaders"
+cp "$ROOT/labs/$LAB/shaders/shadow.glsl" "$OUT/fixtures/missing_file/shaders/"
+grade missing_file "$OUT/fixtures/missing_file" 0
 
 while read -r name lab expected; do
     case "$name" in ''|'#'*) continue ;; esac
