@@ -562,7 +562,8 @@ static void build_failure(const Lab *lab, Buf *out) {
     size_t cap = 0;
     int shown = 0;
     while (shown < 8 && getline(&line, &cap, f) != -1)
-        if (strstr(line, "error") || strstr(line, "Error")) buf_printf(out, "\n  %s", trim(line)), shown++;
+        if (strstr(line, "error") || strstr(line, "Error") || strstr(line, "undefined reference"))
+            buf_printf(out, "\n  %s", trim(line)), shown++;
     if (!shown) buf_add(out, " (no compiler error in it: the build was stopped, see the log)");
     free(line), fclose(f);
 }
