@@ -338,7 +338,7 @@ static app_t *open_common(const lab_def_t *def, const lab_world_t *lab, const ap
                                         .hidden = opts->hidden});
     if (!app->ctx) goto fail;
     update_camera(app);
-    snprintf(app->dirs_storage[0], SHD_PATH_MAX, "%s/shaders", def ? def->variant_dir : lab->lab_dir);
+    snprintf(app->dirs_storage[0], SHD_PATH_MAX, "%s/shaders", def ? def->variant->dir : lab->lab_dir);
     snprintf(app->dirs_storage[1], SHD_PATH_MAX, "%s/shaders", lab->lab_dir);
     snprintf(app->dirs_storage[2], SHD_PATH_MAX, "%s/common/shaders", lab->root_dir);
     app->start_time = app_clock_seconds();
@@ -913,7 +913,7 @@ int app_main(const lab_def_t *lab, int argc, char **argv) {
         app_print_list(lab->world);
         return 0;
     }
-    if (opts.solution && !lab->is_solution) {
+    if (opts.solution && !lab->variant->is_solution) {
         log_error("--solution: this is the student build of %s; run `./lab run %.2s --solution` for the reference",
                   lab->world->name, lab->world->name);
         return 2;

@@ -200,7 +200,7 @@ void prod_probe_open(prod_t *p, app_t *app, const char *frag, int width, prod_pr
     const lab_world_t *w = app_world(app);
     char tests[1024], variant[1024], lab_dir[1024], common[1024];
     snprintf(tests, sizeof tests, "%s/tests/%s/shaders", w->root_dir, w->name);
-    snprintf(variant, sizeof variant, "%s/shaders", lab_def.variant_dir);
+    snprintf(variant, sizeof variant, "%s/shaders", lab_def.variant->dir);
     snprintf(lab_dir, sizeof lab_dir, "%s/shaders", w->lab_dir);
     snprintf(common, sizeof common, "%s/common/shaders", w->root_dir);
     shd_desc_t d = {.vs = "fullscreen.vert", .fs = frag, .dirs = {tests, variant, lab_dir, common}};

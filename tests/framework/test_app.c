@@ -60,7 +60,7 @@ static const lab_def_t test_lab = {
     .init = init,
     .frame = frame,
     .cleanup = cleanup,
-    .variant_dir = TESTLAB,
+    .variant = &(const lab_variant_t){.dir = TESTLAB},
 };
 
 /* ---- command line --------------------------------------------------------- */

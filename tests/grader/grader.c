@@ -32,8 +32,9 @@
 
 static const char usage[] =
     "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below|zero] [--title TEXT]\n"
+    "                      [--summary FILE]\n"
     "                      --lab NAME BINARY RUBRIC [--producer PATH [--producer-root DIR]] [--build-log FILE]\n"
-    "                      [--lab ...]\n"
+    "                      [--only SUITE::TEST]... [--lab ...]\n"
     "       shadelab_grade sandbox ... -- PROGRAM [ARGS...]   (see sandbox_cli.c)";
 
 /* ------------------------------------------------------------ helpers */
@@ -162,6 +163,7 @@ typedef struct {
     char *hint;
     int reported; /* results Criterion gave (a parameterized test gives several) */
     int failed;   /* whether one was not a pass; after finish_lab: whether the test scored 0 */
+    int unselected; /* left out by --only: not run, scores 0, neither passed nor failed */
     Buf output;   /* the failure reasons in order, then what finish_lab adds: shown to the student */
     Buf images;   /* report files that belong to this test */
 } Test;
@@ -172,6 +174,9 @@ typedef struct {
     const char *name, *binary, *rubric;
     /* The submission's producer, the tree it may read, and the log of its build. */
     const char *producer, *producer_root, *build_log;
+    /* --only: the tests to run (all when none is given). */
+    const char **only;
+    size_t nonly;
     Test *tests;
     size_t ntests;
     /* Where the judge writes (private) and where the results go (--out). */
@@ -186,12 +191,12 @@ typedef struct {
 } Lab;
 
 static struct {
-    const char *out, *title;
+    const char *out, *title, *summary;
     double timeout;
     enum { EXPECT_NONE, EXPECT_FULL, EXPECT_BELOW, EXPECT_ZERO } expect;
     Lab *labs;
     size_t nlabs;
-} cfg = {NULL, "shadelab", 300, EXPECT_NONE, NULL, 0};
+} cfg = {NULL, "shadelab", NULL, 300, EXPECT_NONE, NULL, 0};
 
 static Test *find_test(Lab *lab, const char *name) {
     for (size_t i = 0; i < lab->ntests; i++)
@@ -253,7 +258,19 @@ static void parse_args(int argc, char **argv) {
             i++;
             continue;
         }
-        if (strcmp(a, "--out") && strcmp(a, "--timeout") && strcmp(a, "--expect") && strcmp(a, "--title"))
+        if (!strcmp(a, "--only")) {
+            if (!cfg.nlabs) die("--only belongs to a lab: give it after --lab NAME BINARY RUBRIC");
+            const char *sep = v ? strstr(v, "::") : NULL;
+            if (!sep || !is_ident(v, (size_t)(sep - v)) || !is_ident(sep + 2, strlen(sep + 2)))
+                die("--only takes a test as suite::test, not \"%s\"", v ? v : "");
+            Lab *lab = &cfg.labs[cfg.nlabs - 1];
+            lab->only = xrealloc(lab->only, (lab->nonly + 1) * sizeof *lab->only);
+            lab->only[lab->nonly++] = v;
+            i++;
+            continue;
+        }
+        if (strcmp(a, "--out") && strcmp(a, "--timeout") && strcmp(a, "--expect") && strcmp(a, "--title") &&
+            strcmp(a, "--summary"))
             die("unknown argument \"%s\"\n%s", a, usage);
         if (!v) die("%s needs a value\n%s", a, usage);
         i++;
@@ -261,6 +278,8 @@ static void parse_args(int argc, char **argv) {
             cfg.out = v;
         else if (!strcmp(a, "--title"))
             cfg.title = v;
+        else if (!strcmp(a, "--summary"))
+            cfg.summary = v;
         else if (!strcmp(a, "--expect") && !strcmp(v, "full"))
             cfg.expect = EXPECT_FULL;
         else if (!strcmp(a, "--expect") && !strcmp(v, "below"))
@@ -307,6 +326,13 @@ static void load_rubric(Lab *lab) {
     if (ferror(f)) die("cannot read %s: %s", lab->rubric, strerror(errno));
     free(line), fclose(f);
     if (!lab->ntests) die("%s lists no tests: add lines of the form `suite::test | points | hint`", lab->rubric);
+    for (size_t k = 0; k < lab->nonly; k++)
+        if (!find_test(lab, lab->only[k])) die("--only %s: %s has no such test", lab->only[k], lab->rubric);
+    for (size_t i = 0; lab->nonly && i < lab->ntests; i++) {
+        lab->tests[i].unselected = 1;
+        for (size_t k = 0; k < lab->nonly; k++)
+            if (!strcmp(lab->tests[i].name, lab->only[k])) lab->tests[i].unselected = 0;
+    }
 }
 
 /* ------------------------------------------------------------ report files */
@@ -387,7 +413,15 @@ static void run_lab(Lab *lab) {
      * in the log, the fallback when the binary is killed before it writes
      * the report.  -S: file names without directories in messages. */
     char *tap_opt = xasprintf("--tap=%s", lab->tap_path);
-    char *args[] = {(char *)lab->binary, "-j2", "--verbose", "--color=never", "-S", tap_opt, NULL};
+    /* --only: Criterion's filter is a glob over suite/test; @(a|b) takes either. */
+    Buf filter = {0};
+    for (size_t k = 0; k < lab->nonly; k++) {
+        const char *sep = strstr(lab->only[k], "::");
+        buf_printf(&filter, "%s%.*s/%s", k ? "|" : "--filter=@(", (int)(sep - lab->only[k]), lab->only[k], sep + 2);
+    }
+    if (lab->nonly) buf_add(&filter, ")");
+    char *args[] = {(char *)lab->binary, "-j2", "--verbose", "--color=never", "-S", tap_opt,
+                    lab->nonly ? filter.s : NULL, NULL};
     int out[2], err[2];
     if (pipe(out) != 0 || pipe(err) != 0) die("cannot create a pipe: %s", strerror(errno));
     fcntl(out[0], F_SETFD, FD_CLOEXEC), fcntl(err[0], F_SETFD, FD_CLOEXEC);
@@ -411,7 +445,7 @@ static void run_lab(Lab *lab) {
         _exit(write(err[1], &e, sizeof e) < 0 ? 126 : 127);
     }
     setpgid(pid, pid); /* in the parent too, so that no kill can precede the child's call */
-    close(out[1]), close(err[1]), free(tap_opt);
+    close(out[1]), close(err[1]), free(tap_opt), buf_free(&filter);
     int e = 0;
     ssize_t n;
     while ((n = read(err[0], &e, sizeof e)) < 0 && errno == EINTR) {
@@ -589,13 +623,17 @@ static void finish_lab(Lab *lab) {
     for (size_t i = 0; i < lab->ntests; i++) {
         Test *t = &lab->tests[i];
         Buf *o = &t->output;
+        lab->max += t->points;
+        if (t->unselected) {
+            buf_free(o), t->failed = 1;
+            continue;
+        }
         if ((t->failed = !t->reported || t->failed)) {
             if (!t->reported) buf_add(o, str(&not_run));
             if (ran && *t->hint) buf_printf(o, "\nhint: %s", t->hint); /* no hint helps a lab that did not build */
         }
         if (t->images.len) buf_printf(o, "%simages: %s", o->len ? "\n" : "", str(&t->images));
         sanitize(o);
-        lab->max += t->points;
         if (t->failed)
             lab->failed++;
         else
@@ -613,15 +651,37 @@ static void print_lab(const Lab *lab) {
     printf("\n%s\n", lab->name);
     for (size_t i = 0; i < lab->ntests; i++) {
         const Test *t = &lab->tests[i];
-        printf("  %s  %-*s  %.10g/%.10g\n", t->failed ? "FAIL" : "PASS", width, t->name, t->failed ? 0 : t->points,
-               t->points);
+        printf("  %s  %-*s  %.10g/%.10g\n", t->unselected ? "----" : t->failed ? "FAIL" : "PASS", width, t->name,
+               t->failed ? 0 : t->points, t->points);
         for (const char *p = str(&t->output); t->failed && *p;) {
             size_t len = strcspn(p, "\n");
             printf("        %.*s\n", (int)len, p);
             p += len + (p[len] == '\n');
         }
     }
-    printf("  %s: %.10g / %.10g (%d passed, %d failed)\n", lab->name, lab->score, lab->max, lab->passed, lab->failed);
+    printf("  %s: %.10g / %.10g (%d passed, %d failed%s)\n", lab->name, lab->score, lab->max, lab->passed, lab->failed,
+           lab->nonly ? "; the others were not run: --only" : "");
+}
+
+/* --summary: a line per test, tab-separated, for scripts (the known-bug
+ * check): lab, test, pass|fail|unselected, points earned, points, and the
+ * text shown (reason and hint) with newlines as \n and tabs as spaces. */
+static void write_summary(void) {
+    FILE *f = fopen(cfg.summary, "w");
+    if (!f) die("cannot write %s: %s", cfg.summary, strerror(errno));
+    for (size_t l = 0; l < cfg.nlabs; l++)
+        for (size_t i = 0; i < cfg.labs[l].ntests; i++) {
+            const Test *t = &cfg.labs[l].tests[i];
+            fprintf(f, "%s\t%s\t%s\t%.10g\t%.10g\t", cfg.labs[l].name, t->name,
+                    t->unselected ? "unselected" : t->failed ? "fail" : "pass", t->failed ? 0 : t->points, t->points);
+            for (const char *p = str(&t->output); *p; p++)
+                if (*p == '\n')
+                    fputs("\\n", f);
+                else
+                    fputc(*p == '\t' ? ' ' : *p, f);
+            fputc('\n', f);
+        }
+    if (ferror(f) | (fclose(f) != 0)) die("cannot write %s", cfg.summary);
 }
 
 static void json_str(FILE *f, const char *s) {
@@ -794,6 +854,8 @@ int main(int argc, char **argv) {
         sandbox_sweep_all();
         sandbox_kill_children();
         if ((lab->kind == RUN_DONE || lab->kind == RUN_KILLED) && !(lab->reported = parse_tap(lab))) parse_log(lab);
+        for (size_t i = 0; i < lab->ntests; i++) /* what Criterion said of the tests it was told to skip */
+            if (lab->tests[i].unselected) lab->tests[i].failed = 0, buf_free(&lab->tests[i].output);
         if (lab->unknown)
             die("%d test(s) of lab %s are missing from %s (see above)", lab->unknown, lab->name, lab->rubric);
         finish_lab(lab);
@@ -812,6 +874,7 @@ int main(int argc, char **argv) {
     remove_dir(work);
     write_json(score);
     write_junit(passed, failed);
+    if (cfg.summary) write_summary();
 
     for (size_t l = 0; l < cfg.nlabs; l++) {
         const Lab *lab = &cfg.labs[l];

@@ -57,6 +57,15 @@ typedef struct lab_world_t {
     const char *lab_dir, *root_dir;
 } lab_world_t;
 
+/* Which build of the lab this is: the student's files (the stubs or a
+ * submission), the solution's, or a known bug's. Each build defines one
+ * (cmake/shadelab_lab.cmake generates it), so that the lab's own objects are
+ * compiled once and shared by all of them. */
+typedef struct lab_variant_t {
+    const char *dir;  /* where this variant's student files live (its shaders/ first on the search path) */
+    bool is_solution; /* the reference solution's build */
+} lab_variant_t;
+
 /* How a lab draws its world: the passes, in lab.c with LAB_MAIN(...). */
 typedef struct lab_def_t {
     const lab_world_t *world;
@@ -65,32 +74,25 @@ typedef struct lab_def_t {
     void (*cleanup)(app_t *app);
     void (*ui)(app_t *app);                /* optional lines in the panel (window mode) */
     void (*report)(app_t *app, FILE *out); /* optional: --report FILE writes Markdown measurements */
-    /* Filled in by LAB_MAIN from the build: where this variant's files live. */
-    const char *variant_dir;
-    bool is_solution;
+    /* Filled in by LAB_MAIN: the build's variant (lab_variant, defined by the build). */
+    const lab_variant_t *variant;
 } lab_def_t;
 
 #define LAB_COUNT(array) ((int)(sizeof(array) / sizeof((array)[0])))
 
-#ifndef SHADELAB_VARIANT_DIR
-#define SHADELAB_VARIANT_DIR "."
-#endif
 #ifndef SHADELAB_LAB_DIR
 #define SHADELAB_LAB_DIR "."
 #endif
 #ifndef SHADELAB_ROOT_DIR
 #define SHADELAB_ROOT_DIR "."
 #endif
-#ifndef SHADELAB_IS_SOLUTION
-#define SHADELAB_IS_SOLUTION 0
-#endif
 
 #define LAB_WORLD(...)                                                                                                 \
     const lab_world_t lab_world = {__VA_ARGS__, .lab_dir = SHADELAB_LAB_DIR, .root_dir = SHADELAB_ROOT_DIR}
 #define LAB_DEF(...)                                                                                                   \
     extern const lab_world_t lab_world;                                                                                \
-    const lab_def_t lab_def = {                                                                                        \
-        .world = &lab_world, __VA_ARGS__, .variant_dir = SHADELAB_VARIANT_DIR, .is_solution = SHADELAB_IS_SOLUTION}
+    extern const lab_variant_t lab_variant;                                                                            \
+    const lab_def_t lab_def = {.world = &lab_world, __VA_ARGS__, .variant = &lab_variant}
 #ifdef LAB_NO_MAIN
 #define LAB_MAIN(...) LAB_DEF(__VA_ARGS__)
 #else
