@@ -259,10 +259,25 @@ static int slot_acquire(uid_t *uid, char *err, size_t n) {
     return set_error(err, n, "all %d sandbox slots are in use", MAX_SLOTS), -1;
 }
 
+/* Kills what is left under the users of the slots no run holds. A slot whose
+ * lock is held belongs to a run still going — another grader's, when several
+ * grade at once — whose supervisor sweeps it when the run ends. */
 int sandbox_sweep_all(void) {
     if (!use_separate_user()) return 0;
+    char dir[128];
+    snprintf(dir, sizeof dir, "/tmp/shadelab-sandbox-%lu", (unsigned long)geteuid());
     int found = 0;
-    for (int slot = 0; slot < MAX_SLOTS; slot++) found += kill_user((uid_t)(uid_base() + (unsigned long)slot));
+    for (int slot = 0; slot < MAX_SLOTS; slot++) {
+        char path[192];
+        snprintf(path, sizeof path, "%s/slot-%d", dir, slot);
+        int fd = open(path, O_RDWR | O_CLOEXEC | O_NOFOLLOW);
+        if (fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            close(fd);
+            continue;
+        }
+        found += kill_user((uid_t)(uid_base() + (unsigned long)slot));
+        if (fd >= 0) close(fd);
+    }
     return found;
 }
 

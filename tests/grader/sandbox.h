@@ -94,10 +94,11 @@ void sandbox_result_free(sandbox_result_t *r);
  * "used up its 3 s of CPU time", ... */
 void sandbox_describe_end(const sandbox_result_t *r, const sandbox_desc_t *desc, char *out, size_t size);
 
-/* Kills every process of every sandbox user (root only; else a no-op): for
- * callers that stopped a run's caller (a test killed on its timeout) before
- * its supervisor could clean up. Returns the number of users that had
- * processes. */
+/* Kills every process of every sandbox user whose slot no run holds (root
+ * only; else a no-op): for callers that stopped a run's caller (a test
+ * killed on its timeout) before its supervisor could clean up. Users of runs
+ * still going (another grader's) are left to their supervisors. Returns the
+ * number of users that had processes. */
 int sandbox_sweep_all(void);
 
 /* Kills every child of the calling process and their descendants, and reaps

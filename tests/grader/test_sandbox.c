@@ -14,6 +14,7 @@
 #include <string.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <criterion/criterion.h>
@@ -96,6 +97,23 @@ Test(sandbox, wall_limit) {
     sandbox_result_t r = run((sandbox_desc_t){.wall_seconds = 1}, "sleep", NULL, NULL);
     cr_expect(r.end == SANDBOX_WALL_LIMIT, "a sleeper ended with %d", r.end);
     cr_expect(r.wall_seconds < 3, "it ran %.1f s", r.wall_seconds);
+    sandbox_result_free(&r);
+}
+
+/* Graders run side by side (the known-bug suites): one grader's sweep after
+ * its lab must leave the runs of another alone. */
+Test(sandbox, sweep_leaves_running_runs_alone) {
+    if (geteuid() != 0) cr_skip_test("not root");
+    pid_t sweeper = fork();
+    if (sweeper == 0) {
+        usleep(500000);
+        sandbox_sweep_all();
+        _exit(0);
+    }
+    sandbox_result_t r = run((sandbox_desc_t){.wall_seconds = 1.5}, "sleep", NULL, NULL);
+    waitpid(sweeper, NULL, 0);
+    cr_expect(r.end == SANDBOX_WALL_LIMIT && r.wall_seconds > 1.4,
+              "a run was ended (%d) after %.2f s by another caller's sweep", r.end, r.wall_seconds);
     sandbox_result_free(&r);
 }
 
