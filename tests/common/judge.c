@@ -162,10 +162,14 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
     char home[600], tmpdir[600], plugin[1100], cache[600];
     snprintf(home, sizeof home, "HOME=%s", work);
     snprintf(tmpdir, sizeof tmpdir, "TMPDIR=%s", work);
+    /* The shader cache the grader gives the lab's producers (none when run
+     * by hand: then each run compiles its shaders). */
+    const char *shared_cache = getenv("SHADELAB_PRODUCER_CACHE");
+    if (shared_cache && *shared_cache != '/') shared_cache = NULL;
     snprintf(cache, sizeof cache, "XDG_CACHE_HOME=%s", work);
     snprintf(plugin, sizeof plugin, "SHADELAB_IMAGE_PLUGIN=%s", img_module_path());
-    const char *env[16] = {
-        "PATH=/usr/bin:/bin", home, tmpdir, cache, plugin, "LC_ALL=C", "MESA_SHADER_CACHE_DISABLE=true"};
+    const char *env[16] = {"PATH=/usr/bin:/bin", home, tmpdir, cache, plugin, "LC_ALL=C",
+                           shared_cache ? "MESA_SHADER_CACHE_DISABLE=false" : "MESA_SHADER_CACHE_DISABLE=true"};
     int ne = 7;
     /* The renderer's own settings pass through, so that producer and judge draw alike. */
     static const char *const pass[] = {"LP_NUM_THREADS", "GALLIUM_DRIVER", "LIBGL_ALWAYS_SOFTWARE", "SHADELAB_DEBUG",
@@ -180,6 +184,7 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
                         .env = env,
                         .workdir = work,
                         .read_paths = reads,
+                        .cache_dir = shared_cache,
                         .cpu_seconds = limit,
                         .wall_seconds = squeezed ? 4.0 : 2.0 * limit + 4.0,
                         .processes = 64,

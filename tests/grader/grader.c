@@ -32,7 +32,7 @@
 
 static const char usage[] =
     "usage: shadelab_grade --out DIR [--timeout SECONDS] [--expect full|below|zero] [--title TEXT]\n"
-    "                      [--summary FILE]\n"
+    "                      [--summary FILE] [--producer-cache DIR]\n"
     "                      --lab NAME BINARY RUBRIC [--producer PATH [--producer-root DIR]] [--build-log FILE]\n"
     "                      [--only SUITE::TEST]... [--lab ...]\n"
     "       shadelab_grade sandbox ... -- PROGRAM [ARGS...]   (see sandbox_cli.c)";
@@ -181,6 +181,7 @@ typedef struct {
     size_t ntests;
     /* Where the judge writes (private) and where the results go (--out). */
     char *work_dir, *report_dir, *tap_path, *log_path, *budget_path;
+    char *cache_dir; /* the producers' shader cache, shared by the lab's runs */
     enum run_kind kind;
     /* The binary's wait status, why exec failed, whether Criterion wrote its
      * TAP report, how many reported tests the rubric lacks. */
@@ -191,12 +192,12 @@ typedef struct {
 } Lab;
 
 static struct {
-    const char *out, *title, *summary;
+    const char *out, *title, *summary, *producer_cache;
     double timeout;
     enum { EXPECT_NONE, EXPECT_FULL, EXPECT_BELOW, EXPECT_ZERO } expect;
     Lab *labs;
     size_t nlabs;
-} cfg = {NULL, "shadelab", NULL, 300, EXPECT_NONE, NULL, 0};
+} cfg = {NULL, "shadelab", NULL, NULL, 300, EXPECT_NONE, NULL, 0};
 
 static Test *find_test(Lab *lab, const char *name) {
     for (size_t i = 0; i < lab->ntests; i++)
@@ -270,7 +271,7 @@ static void parse_args(int argc, char **argv) {
             continue;
         }
         if (strcmp(a, "--out") && strcmp(a, "--timeout") && strcmp(a, "--expect") && strcmp(a, "--title") &&
-            strcmp(a, "--summary"))
+            strcmp(a, "--summary") && strcmp(a, "--producer-cache"))
             die("unknown argument \"%s\"\n%s", a, usage);
         if (!v) die("%s needs a value\n%s", a, usage);
         i++;
@@ -280,6 +281,10 @@ static void parse_args(int argc, char **argv) {
             cfg.title = v;
         else if (!strcmp(a, "--summary"))
             cfg.summary = v;
+        else if (!strcmp(a, "--producer-cache") && *v != '/')
+            die("--producer-cache needs an absolute path");
+        else if (!strcmp(a, "--producer-cache"))
+            cfg.producer_cache = v;
         else if (!strcmp(a, "--expect") && !strcmp(v, "full"))
             cfg.expect = EXPECT_FULL;
         else if (!strcmp(a, "--expect") && !strcmp(v, "below"))
@@ -438,6 +443,7 @@ static void run_lab(Lab *lab) {
         if (lab->producer) setenv("SHADELAB_PRODUCER", lab->producer, 1);
         if (lab->producer_root) setenv("SHADELAB_PRODUCER_ROOT", lab->producer_root, 1);
         setenv("SHADELAB_BUDGET_FILE", lab->budget_path, 1);
+        if (lab->cache_dir) setenv("SHADELAB_PRODUCER_CACHE", lab->cache_dir, 1);
         /* Criterion reads these too: inherited, they would skip tests or reroute reports. */
         unsetenv("CRITERION_TEST_PATTERN"), unsetenv("CRITERION_FAIL_FAST"), unsetenv("CRITERION_OUTPUTS");
         execv(lab->binary, args);
@@ -807,6 +813,28 @@ static void remove_dir(const char *path) {
     rmdir(path);
 }
 
+/* The shader cache the producers of one lab share: compiling the lab's
+ * shaders once instead of in every run saves about a third of their time.
+ * Only the producers of this lab and this submission use it (the judge's
+ * own rendering never reads it), so what one of them writes can mislead
+ * only the others of the same submission. As root the runs have users of
+ * their own, so the directory is writable by all (sticky); it lies in a
+ * directory of ours that others may pass through but not list, under a name
+ * nobody can guess. NULL when it cannot be made: then there is no cache. */
+static char *make_cache_dir(void) {
+    const char *tmp = getenv("TMPDIR");
+    char *parent = xasprintf("%s/shadelab-cache-%lu", tmp && *tmp == '/' ? tmp : "/tmp", (unsigned long)geteuid());
+    struct stat st;
+    char *dir = NULL;
+    if ((mkdir(parent, 0711) == 0 || errno == EEXIST) && lstat(parent, &st) == 0 && S_ISDIR(st.st_mode) &&
+        st.st_uid == geteuid() && chmod(parent, 0711) == 0) {
+        dir = xasprintf("%s/lab-XXXXXX", parent);
+        if (!mkdtemp(dir) || chmod(dir, geteuid() == 0 ? 01777 : 0700) != 0) free(dir), dir = NULL;
+    }
+    free(parent);
+    return dir;
+}
+
 static void write_text(const char *path, const char *text) {
     FILE *f = fopen(path, "w");
     if (!f || fputs(text, f) < 0 || fclose(f) != 0) die("cannot write %s: %s", path, strerror(errno));
@@ -848,11 +876,13 @@ int main(int argc, char **argv) {
         mkdir_p(lab->work_dir);
         mkdir_p(lab->report_dir);
         scan_report_dir(lab, SCAN_REMOVE);
+        lab->cache_dir = cfg.producer_cache ? xasprintf("%s", cfg.producer_cache) : make_cache_dir();
         run_lab(lab);
         /* Nothing of the lab may outlive it: the producers' users, and
          * whatever reached this process as an orphan. */
         sandbox_sweep_all();
         sandbox_kill_children();
+        if (lab->cache_dir && !cfg.producer_cache) remove_dir(lab->cache_dir);
         if ((lab->kind == RUN_DONE || lab->kind == RUN_KILLED) && !(lab->reported = parse_tap(lab))) parse_log(lab);
         for (size_t i = 0; i < lab->ntests; i++) /* what Criterion said of the tests it was told to skip */
             if (lab->tests[i].unselected) lab->tests[i].failed = 0, buf_free(&lab->tests[i].output);

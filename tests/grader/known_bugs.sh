@@ -5,12 +5,13 @@
 # grader tells them apart. Run by ./lab test (quick) and ./lab test --mutants
 # (full); needs BUILD (the build directory), ROOT (the kit) and JOBS.
 #
-#   quick  a bug is graded on the tests its header says must fail (--only):
-#          the first tests that catch it, and all the proof needed. A bug
-#          they miss is graded in full, to show what got through.
-#   full   every bug and variant on every test: which tests catch each bug,
-#          the score it keeps, and the score distribution per lab; a major
-#          bug (`# major: yes`) must lose at least 25% of the points.
+#   quick  a bug is graded on the first test its header says must fail
+#          (--only): the cheapest test that catches it, and proof enough. A
+#          bug it misses is graded in full, to show what got through.
+#   full   every bug and variant on every test: each bug must fail every
+#          test its header names; the report shows which tests catch it, the
+#          score it keeps and the score distribution per lab; a major bug
+#          (`# major: yes`) must lose at least 25% of the points.
 #
 # Either way a variant is graded in full and must keep full marks, and the
 # tests that catch a bug must show a hint or message that names the place
@@ -31,9 +32,11 @@ grade_one() {
     local dir="$out/$lab/$stem"
     mkdir -p "$dir"
     if [ "$mode" = quick ] && [[ "$stem" == bug_* ]]; then
-        for t in $(header "$patch" must-fail); do only+=(--only "$t"); done
+        only=(--only "$(header "$patch" must-fail | awk '{ print $1 }')")
     fi
+    # The kit's own code, so the lab's mutants may share one shader cache.
     "$BUILD/bin/shadelab_grade" --out "$dir" --summary "$dir/summary.tsv" --title "$lab $stem" \
+        --producer-cache "$out/cache/$lab" \
         --lab "$lab" "$BUILD/tests/test_$lab" "$ROOT/tests/$lab/rubric.txt" \
         --producer "$BUILD/tests/mutants/$lab/produce_${lab}__$stem" --producer-root "$ROOT" "${only[@]}" \
         >"$dir/grade.txt" 2>&1
@@ -51,6 +54,8 @@ shift 2
 [ "$mode" = quick ] || [ "$mode" = full ] || { echo "known_bugs.sh: mode is quick or full, not $mode" >&2; exit 2; }
 rm -rf "$out"
 mkdir -p "$out"
+
+for lab in "$@"; do mkdir -p "$out/cache/$lab" && chmod 1777 "$out/cache/$lab"; done
 
 # Check every header first: a suite that cannot be read proves nothing.
 jobs_file="$out/jobs"
@@ -135,6 +140,7 @@ for lab in "$@"; do
         fi
         nbugs=$((nbugs + 1))
         must="$(header "$patch" must-fail)" place="$(header "$patch" place)" why=""
+        [ "$mode" = full ] || must="${must%% *}"
         for t in $must; do
             awk -F'\t' -v t="$t" '$2 == t && $3 == "fail" { f = 1 } END { exit !f }' "$s" ||
                 why="$why $t passed;"

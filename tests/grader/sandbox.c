@@ -124,7 +124,8 @@ static bool landlock_allow(int ruleset, const char *path, uint64_t rights, char 
 static const char *const system_read_paths[] = {"/usr",  "/lib", "/lib32", "/lib64", "/libx32", "/bin",
                                                 "/sbin", "/etc", "/proc",  "/sys",   "/dev",    NULL};
 
-static bool landlock_apply(int abi, const sandbox_desc_t *d, char *err, size_t n) {
+/* cache: the run's own cache directory (under d->cache_dir), or NULL. */
+static bool landlock_apply(int abi, const sandbox_desc_t *d, const char *cache, char *err, size_t n) {
     struct ll_ruleset_attr attr = {.handled_access_fs = fs_rights(abi)};
     size_t attr_size = sizeof attr.handled_access_fs;
     if (abi >= 4) attr.handled_access_net = LL_NET_BIND_TCP | LL_NET_CONNECT_TCP, attr_size += sizeof(uint64_t);
@@ -140,6 +141,7 @@ static bool landlock_apply(int abi, const sandbox_desc_t *d, char *err, size_t n
     for (const char *const *p = d->read_paths; ok && p && *p; p++) ok = landlock_allow(rs, *p, read, err, n);
     for (const char *const *p = d->write_paths; ok && p && *p; p++) ok = landlock_allow(rs, *p, all, err, n);
     if (ok) ok = landlock_allow(rs, d->workdir, all, err, n);
+    if (ok && cache) ok = landlock_allow(rs, cache, all, err, n);
     if (ok && syscall(SYS_landlock_restrict_self, rs, 0) != 0)
         ok = false, set_error(err, n, "Landlock: cannot restrict the process: %s", strerror(errno));
     close(rs);
@@ -402,16 +404,37 @@ static void child_exec(const sandbox_desc_t *d, int abi, uid_t uid, int in_fd, i
         if (getuid() != uid || geteuid() != uid) child_fail(err_fd, "setresuid");
     }
     umask(022);
+    /* A cache of its user's own in the runs' shared cache directory; none
+     * when the place is taken by something that is not its own. */
+    static const char *const no_env[] = {NULL};
+    const char *const *envp = d->env ? d->env : no_env;
+    const char *cache_envp[72];
+    char cache_home[600], sub[560];
+    const char *cache = NULL;
+    if (d->cache_dir) {
+        struct stat st;
+        snprintf(sub, sizeof sub, "%s/u%lu", d->cache_dir, (unsigned long)geteuid());
+        if ((mkdir(sub, 0700) == 0 || errno == EEXIST) && lstat(sub, &st) == 0 && S_ISDIR(st.st_mode) &&
+            st.st_uid == geteuid() && !(st.st_mode & 077)) {
+            int n = 0;
+            for (const char *const *e = envp; *e && n < 70; e++)
+                if (strncmp(*e, "XDG_CACHE_HOME=", 15)) cache_envp[n++] = *e;
+            snprintf(cache_home, sizeof cache_home, "XDG_CACHE_HOME=%s", sub);
+            cache_envp[n++] = cache_home;
+            cache_envp[n] = NULL;
+            envp = cache_envp;
+            cache = sub;
+        }
+    }
     if (prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) child_fail(err_fd, "no_new_privs");
     if (abi > 0) {
         char why[256];
-        if (!landlock_apply(abi, d, why, sizeof why)) {
+        if (!landlock_apply(abi, d, cache, why, sizeof why)) {
             errno = EPERM;
             child_fail(err_fd, "landlock");
         }
     }
-    static const char *const no_env[] = {NULL};
-    execve(d->argv[0], (char *const *)d->argv, (char *const *)(d->env ? d->env : no_env));
+    execve(d->argv[0], (char *const *)d->argv, (char *const *)envp);
     child_fail(err_fd, "exec");
 }
 

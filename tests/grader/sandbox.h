@@ -48,6 +48,11 @@ typedef struct sandbox_desc_t {
     size_t input_size;
     size_t output_limit; /* bytes of stdout+stderr kept; 0: 1 MiB */
     size_t data_limit;   /* bytes kept from fd 3; 0: fd 3 is not opened */
+    /* A directory the runs of one grading share for caches (a shader cache):
+     * writable by all (mode 1777) when runs have users of their own. Each
+     * run's user gets a subdirectory of its own there, u<uid> (made on first
+     * use, mode 0700), as XDG_CACHE_HOME; NULL: none. */
+    const char *cache_dir;
 } sandbox_desc_t;
 
 typedef enum sandbox_end_t {

@@ -61,6 +61,12 @@ int main(int argc, char **argv) {
             if (write(1, buf, (size_t)k) != k) return 1;
     } else if (!strcmp(mode, "data")) {
         tell("%s", arg);
+    } else if (!strcmp(mode, "cache")) { /* writes a file in its cache home, tells the path */
+        const char *home = getenv("XDG_CACHE_HOME");
+        char path[600];
+        snprintf(path, sizeof path, "%s/entry", home ? home : "");
+        int fd = home ? open(path, O_WRONLY | O_CREAT | O_TRUNC, 0600) : -1;
+        tell("%s %s", fd >= 0 && write(fd, "x\n", 2) == 2 ? "wrote" : "failed", home ? home : "(none)");
     } else if (!strcmp(mode, "exit")) {
         return atoi(arg);
     } else if (!strcmp(mode, "spin")) {

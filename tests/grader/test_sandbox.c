@@ -173,6 +173,44 @@ Test(sandbox, reads_only_what_it_is_given) {
     sandbox_result_free(&r);
 }
 
+/* The cache directory the runs of one grading share: each run's user gets a
+ * private home for its caches there, and none when its place is taken. */
+static void check_cache(void) {
+    char cache[300], want[400], said[600];
+    snprintf(cache, sizeof cache, "%s/cache", outside);
+    cr_assert(mkdir(cache, 0777) == 0 && chmod(cache, 01777) == 0);
+    const char *const env[] = {"XDG_CACHE_HOME=/nowhere", NULL};
+    sandbox_result_t r = run((sandbox_desc_t){.cache_dir = cache, .env = env}, "cache", NULL, NULL);
+    cr_assert(r.data, "no answer: %s", r.output);
+    snprintf(said, sizeof said, "%s", r.data);
+    sandbox_result_free(&r);
+    snprintf(want, sizeof want, "wrote %s/u", cache);
+    cr_expect(!strncmp(said, want, strlen(want)), "the run's cache: %s (expected %s<uid>)", said, want);
+    struct stat st;
+    cr_expect(stat(said + 6, &st) == 0 && (st.st_mode & 0777) == 0700, "%s is not a private directory", said + 6);
+}
+
+Test(sandbox, cache_is_private_to_its_user) { check_cache(); }
+Test(sandbox, same_user_cache_is_private) {
+    setenv("SHADELAB_SANDBOX_USERS", "0", 1);
+    check_cache();
+}
+
+Test(sandbox, cache_place_taken_is_not_used) {
+    setenv("SHADELAB_SANDBOX_USERS", "0", 1);
+    char cache[300], mine[400];
+    snprintf(cache, sizeof cache, "%s/cache", outside);
+    cr_assert(mkdir(cache, 0777) == 0 && chmod(cache, 01777) == 0);
+    /* Someone else's doing: a directory others may read, in the run's place. */
+    snprintf(mine, sizeof mine, "%s/u%lu", cache, (unsigned long)geteuid());
+    cr_assert(mkdir(mine, 0755) == 0 && chmod(mine, 0755) == 0);
+    const char *const env[] = {"XDG_CACHE_HOME=/nowhere", NULL};
+    sandbox_result_t r = run((sandbox_desc_t){.cache_dir = cache, .env = env}, "cache", NULL, NULL);
+    cr_expect(r.data && !strcmp(r.data, "failed /nowhere"), "with its place taken the run's cache was: %s",
+              r.data ? r.data : r.output);
+    sandbox_result_free(&r);
+}
+
 static void check_signal(void) {
     char pid[32];
     snprintf(pid, sizeof pid, "%d", (int)getpid());
