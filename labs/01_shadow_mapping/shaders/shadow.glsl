@@ -17,7 +17,7 @@ vec3 shadow_coord(vec3 world_pos) {
 }
 
 // 1.0 when the light reaches world_pos, 0.0 when something is nearer to the
-// light. Points outside the map's [0, 1] range count as lit.
+// light. Points outside the map (s, t or depth outside [0, 1]) count as lit.
 float shadow_lit(vec3 world_pos) {
     // TODO(lab): compare the point's depth with the stored depth (plus u_bias).
     return 1.0;
