@@ -7,6 +7,7 @@ typedef struct depth_state_t {
     int offset_fill, cull; /* glIsEnabled(GL_POLYGON_OFFSET_FILL), glIsEnabled(GL_CULL_FACE) */
     float factor, units;   /* GL_POLYGON_OFFSET_FACTOR, GL_POLYGON_OFFSET_UNITS */
     int cull_mode;         /* GL_CULL_FACE_MODE */
+    int front_face;        /* GL_FRONT_FACE: which winding GL_CULL_FACE_MODE's "front" means */
 } depth_state_t;
 
 #endif

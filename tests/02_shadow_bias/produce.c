@@ -28,13 +28,15 @@ static void depth_state_case(prod_t *p) {
     depth_state_t out[16];
     for (int i = 0; i < n; i++) {
         depth_pass_state(&settings[i]);
-        GLint mode = 0;
+        GLint mode = 0, front = 0;
         glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &out[i].factor);
         glGetFloatv(GL_POLYGON_OFFSET_UNITS, &out[i].units);
         glGetIntegerv(GL_CULL_FACE_MODE, &mode);
+        glGetIntegerv(GL_FRONT_FACE, &front);
         out[i].offset_fill = glIsEnabled(GL_POLYGON_OFFSET_FILL);
         out[i].cull = glIsEnabled(GL_CULL_FACE);
         out[i].cull_mode = mode;
+        out[i].front_face = front;
     }
     prod_out(p, "states", out, sizeof(depth_state_t) * (size_t)n);
 }

@@ -124,8 +124,8 @@ static void check_leaks(float elevation, int size_item, const char *name) {
     if (worst_fraction > MAX_LEAK) oracle_compare_mask(&t.truth, &t.band, &t.mask, 2.0, name);
     cr_expect(worst_fraction <= MAX_LEAK,
               "light at %g°, %s map: light leaks in under %s: %.2f%% (at most %.1f%% allowed). See "
-              "%s_difference.png (green). Too much bias or normal offset lifts shadows off their casters "
-              "(peter-panning); so do polygon offset and front-face culling on thin objects",
+              "%s_difference.png (green). Too much bias or normal offset in recommended_bias lifts shadows off "
+              "their casters (peter-panning); so do polygon offset and front-face culling on thin objects",
               elevation, size_item == 1 ? "1024" : "2048", worst, 100.0 * worst_fraction, 100.0 * MAX_LEAK, name);
     free_truth(&t);
     app_close(app);

@@ -11,7 +11,8 @@ uniform float u_texel_world;    // world width of one shadow-map texel (shadow_t
 // surface with unit normal n lit from unit direction l (towards the light):
 //     clamp(u_bias_slope * tan(theta), 0, u_bias_slope_max) + u_bias_constant
 // with theta the angle between n and l. Where the light grazes or is behind
-// the surface (n.l <= 0), tan(theta) is unbounded: the clamp gives slope_max.
+// the surface (n.l <= 0), tan(theta) is unbounded: the clamp gives slope_max
+// (and with u_bias_slope = 0 there is no slope term at all: it stays 0).
 float shadow_bias(vec3 n, vec3 l) {
     // TODO(lab)
     return 0.0;
