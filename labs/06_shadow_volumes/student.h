@@ -16,8 +16,9 @@
  * that share it, into adj->edges (room for adj->capacity edges; set
  * adj->edge_count). edge.tri[0] must run through the edge from edge.v[0] to
  * edge.v[1]. A mesh that is not closed — an edge used by one triangle only,
- * or by more than two — is refused: return false and write into `why` (at
- * most why_size bytes) how many such edges there are. */
+ * or by more than two — is refused: return false and write into `why` how
+ * many such edges there are, in digits (at most why_size bytes, the
+ * terminating NUL included: cut a longer message). */
 bool build_adjacency(const mesh_cpu_t *mesh, vol_adjacency_t *adj, char *why, int why_size);
 
 /* (2a) Whether triangle `triangle` faces the light (REFERENCE: n·(l − v0) > 0
@@ -40,7 +41,8 @@ int extrude_silhouette(const mesh_cpu_t *mesh, const vol_segment_t *edges, int c
 
 /* (4) The z-pass passes: the GL state of each. The lab draws the scene after
  * ambient_pass_state() and after lit_pass_state(); stencil_pass() sets its
- * state and calls draw_volumes(user) itself — once or twice.
+ * state and calls draw_volumes(user) itself — once or twice. Each sets all
+ * of the state listed here for its pass, whatever state GL was left in.
  *
  *   ambient:  colour and depth written, depth test on, no stencil, no blending.
  *   stencil:  colour and depth writes off, depth test on; front faces of the

@@ -31,29 +31,37 @@ bool make_mesh(int which, const char *root, mesh_cpu_t *m) {
     return mesh_weld(m, 1e-5f);
 }
 
+/* A closed box with a fin on the first edge of each of the triangles
+ * `on`: each of those edges gets a third triangle, and each fin two edges
+ * of its own with one triangle. */
+static bool box_with_fins(mesh_cpu_t *m, const int *on, int fins) {
+    mesh_cpu_t box;
+    if (!mesh_box(&box, &(mesh_box_desc_t){.welded = true})) return false;
+    bool ok = mesh_alloc(m, box.vertex_count + fins, box.index_count + 3 * fins);
+    if (ok) {
+        memcpy(m->positions, box.positions, sizeof(vec3) * (size_t)box.vertex_count);
+        memcpy(m->indices, box.indices, sizeof(uint32_t) * (size_t)box.index_count);
+        for (int f = 0; f < fins; f++) {
+            uint32_t tip = (uint32_t)(box.vertex_count + f), *t = m->indices + box.index_count + 3 * f;
+            glm_vec3_copy((vec3){3.0f, 3.0f + (float)f, 3.0f}, m->positions[tip]);
+            t[0] = box.indices[3 * on[f]];
+            t[1] = box.indices[3 * on[f] + 1];
+            t[2] = tip;
+        }
+    }
+    mesh_free(&box);
+    return ok;
+}
+
 bool make_bad_mesh(int which, mesh_cpu_t *m) {
     if (which == 0) {
         if (!mesh_box(m, &(mesh_box_desc_t){.welded = true})) return false;
         m->index_count -= 6; /* the last face gone: a hole with 4 edges */
         return true;
     }
-    if (which == 1) {
-        /* A closed box with a fin on one edge: that edge has three
-         * triangles, the fin's two other edges one each. */
-        mesh_cpu_t box;
-        if (!mesh_box(&box, &(mesh_box_desc_t){.welded = true})) return false;
-        bool ok = mesh_alloc(m, box.vertex_count + 1, box.index_count + 3);
-        if (ok) {
-            memcpy(m->positions, box.positions, sizeof(vec3) * (size_t)box.vertex_count);
-            memcpy(m->indices, box.indices, sizeof(uint32_t) * (size_t)box.index_count);
-            glm_vec3_copy((vec3){3.0f, 3.0f, 3.0f}, m->positions[box.vertex_count]);
-            m->indices[box.index_count] = box.indices[0];
-            m->indices[box.index_count + 1] = box.indices[1];
-            m->indices[box.index_count + 2] = (uint32_t)box.vertex_count;
-        }
-        mesh_free(&box);
-        return ok;
-    }
+    /* Fins on one edge, or on three edges of three different faces. */
+    if (which == 1) return box_with_fins(m, (const int[]){0}, 1);
+    if (which == 3) return box_with_fins(m, (const int[]){0, 4, 8}, 3);
     /* Two closed tetrahedra sharing one edge: four triangles on it, which
      * pair off if half-edges are matched greedily. */
     if (!mesh_alloc(m, 6, 24)) return false;
@@ -69,10 +77,20 @@ bool make_bad_mesh(int which, mesh_cpu_t *m) {
     return true;
 }
 
-#define LIGHT_CASES 5
 const vol_light_t lights[LIGHT_CASES] = {
-    {false, {2.3f, 3.1f, 1.7f}},   {false, {-1.9f, 0.4f, -2.6f}},  {false, {0.2f, -3.0f, 0.9f}},
-    {true, {0.36f, 0.80f, 0.48f}}, {true, {-0.62f, 0.20f, 0.76f}},
+    {false, {2.3f, 3.1f, 1.7f}},
+    {false, {-1.9f, 0.4f, -2.6f}},
+    {false, {0.2f, -3.0f, 0.9f}},
+    {true, {0.36f, 0.80f, 0.48f}},                    /* unit as written */
+    {true, {-0.61938093f, 0.19980030f, 0.75924114f}}, /* (-0.62, 0.20, 0.76), normalized in double */
+};
+
+const float extrude_distances[EXTRUDE_DISTANCES] = {7.5f, 2.25f, 31.0f};
+
+const char *const start_names[START_COUNT] = {
+    "starting from all tests, writes and blending off",
+    "starting from everything on (colour and depth writes, depth test GL_GREATER, stencil test GL_NOTEQUAL "
+    "with GL_INVERT, blending (GL_ZERO, GL_ONE), culling GL_FRONT_AND_BACK)",
 };
 
 int cmp_half(const void *x, const void *y) {

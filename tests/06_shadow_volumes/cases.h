@@ -8,6 +8,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "glstate.h"
 #include "shadelab/gl.h"
 #include "shadelab/volume.h"
 
@@ -18,12 +19,23 @@ extern const char *const mesh_names[MESH_COUNT];
  * MESH_BIG_KNOT is the 100k-triangle knot of the lab's --bench. */
 bool make_mesh(int which, const char *root, mesh_cpu_t *m);
 
-/* The three meshes that are not closed, for the refusal test: a box without
- * one face (4 open edges), a box with a fin on one edge (2 open, 1 shared
- * by three triangles), two tetrahedra sharing an edge (1 shared by four). */
-#define BAD_MESHES 3
+/* The meshes that are not closed, for the refusal test: a box without one
+ * face (4 open edges), a box with a fin on one edge (2 open, 1 shared by
+ * three triangles), two tetrahedra sharing an edge (1 shared by four), and a
+ * box with fins on three edges (6 open, 3 shared by three triangles: counts
+ * that a message does not name by accident). */
+#define BAD_MESHES 4
 bool make_bad_mesh(int which, mesh_cpu_t *m);
 
+/* The refusal test also gives build_adjacency a `why` of SMALL_WHY_SIZE
+ * bytes (for bad mesh 0) inside a buffer of SMALL_WHY_BUFFER bytes filled
+ * with SMALL_WHY_FILL: only the first SMALL_WHY_SIZE may change. */
+#define SMALL_WHY_SIZE   12
+#define SMALL_WHY_BUFFER 512
+#define SMALL_WHY_FILL   0xA5
+
+/* Three point lights (one below the meshes) and two directional ones; the
+ * directional vectors are unit, as vol_light_t asks. */
 #define LIGHT_CASES 5
 extern const vol_light_t lights[LIGHT_CASES];
 
@@ -56,7 +68,38 @@ int ref_silhouette(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_l
 int ref_segments(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_light_t *l, ref_half_t *ref,
                  ref_half_t *amb, vol_segment_t *seg);
 
-/* The extrusion distance of the extrusion tests. */
-#define EXTRUDE_DISTANCE 7.5f
+/* The extrusion distances of the extrusion tests: none of them the lab's
+ * default, so a hard-coded "far enough" shows. */
+#define EXTRUDE_DISTANCES 3
+extern const float extrude_distances[EXTRUDE_DISTANCES];
+
+/* ---- GL state of the passes --------------------------------------------------- */
+
+/* Each pass function runs once from each of these start states (produce.c),
+ * so that state a pass forgets to set shows whichever way it was left:
+ *   START_NEUTRAL   tests, blending and culling off, all writes off, depth
+ *                   GL_ALWAYS, stencil GL_NEVER and GL_KEEP;
+ *   START_OPPOSITE  all of them on: colour and depth writes, the depth test
+ *                   with GL_GREATER, the stencil test with GL_NOTEQUAL 0 and
+ *                   GL_INVERT everywhere, blending with (GL_ZERO, GL_ONE),
+ *                   culling of both sides.
+ * Neither changes what the contract does not name (front face GL_CCW,
+ * stencil write mask 0xff, blend equation GL_FUNC_ADD). */
+enum { START_NEUTRAL, START_OPPOSITE, START_COUNT };
+extern const char *const start_names[START_COUNT];
+
+/* The state of a pass, or of one draw of the stencil pass, as GL holds it:
+ * tests/common/glstate's record and what the judges need besides it to
+ * judge the state by its effect. */
+typedef struct pass_record_t {
+    draw_state_t gl;
+    GLint front_face;                /* GL_CCW or GL_CW: which winding GL calls front */
+    GLint front_sfail, back_sfail;   /* the stencil operations where the stencil test fails */
+    GLint back_ref, back_value_mask; /* glStencilFuncSeparate(GL_BACK, ...) */
+    GLint blend_equation;            /* GL_BLEND_EQUATION_RGB */
+    int colour_mask;                 /* bits 1, 2, 4, 8: red, green, blue, alpha written */
+} pass_record_t;
+
+#define PASS_MAX_DRAWS 8
 
 #endif

@@ -4,6 +4,7 @@
  * (cases.c), the GL state of the three passes, and the probe's crossings. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cases.h"
 #include "lab.h"
@@ -32,7 +33,9 @@ static void adjacency_case(prod_t *p) {
     prod_out(p, "edges", adj.edges, sizeof(vol_edge_t) * (size_t)n);
 }
 
-/* build_adjacency() on the meshes that are not closed: "ok" (one int each), "why0".. */
+/* build_adjacency() on the meshes that are not closed: "ok" (one int each),
+ * "why0".. (a 512-byte `why`), and "small": bad mesh 0 again with a `why`
+ * of SMALL_WHY_SIZE bytes, the whole buffer around it as it came back. */
 static void refusal_case(prod_t *p) {
     int ok[BAD_MESHES];
     for (int i = 0; i < BAD_MESHES; i++) {
@@ -44,6 +47,17 @@ static void refusal_case(prod_t *p) {
         why[sizeof why - 1] = '\0';
         snprintf(name, sizeof name, "why%d", i);
         prod_out_text(p, name, why);
+        if (i == 0) {
+            /* Larger than any message, so a write past why_size lands in the
+             * buffer, where the judge sees it, not past it. */
+            unsigned char small[SMALL_WHY_BUFFER];
+            memset(small, SMALL_WHY_FILL, sizeof small);
+            adj.edge_count = 0;
+            build_adjacency(&m, &adj, (char *)small, SMALL_WHY_SIZE);
+            prod_out(p, "small", small, sizeof small);
+        }
+        vol_adjacency_free(&adj);
+        mesh_free(&m);
     }
     prod_out(p, "ok", ok, sizeof ok);
 }
@@ -76,8 +90,27 @@ static void faces_light_case(prod_t *p) {
     prod_out(p, "facing", out, sizeof(int) * (size_t)n);
 }
 
-/* find_silhouette() on test mesh "mesh" with the reference adjacency, for
- * each light of cases.c: "count<i>", "segments<i>". */
+/* The reference adjacency as find_silhouette() may get it from any
+ * build_adjacency(): every other edge written the other way round (v and
+ * tri swapped, so tri[0] still runs v[0] -> v[1]) and the edges in a fixed
+ * pseudo-random order. */
+static void scramble_adjacency(vol_adjacency_t *adj) {
+    for (int e = 1; e < adj->edge_count; e += 2) {
+        vol_edge_t *x = &adj->edges[e];
+        *x = (vol_edge_t){{x->v[1], x->v[0]}, {x->tri[1], x->tri[0]}};
+    }
+    uint32_t seed = 0x2545f491u;
+    for (int e = adj->edge_count - 1; e > 0; e--) {
+        seed = seed * 1664525u + 1013904223u;
+        int k = (int)((seed >> 8) % (uint32_t)(e + 1));
+        vol_edge_t t = adj->edges[e];
+        adj->edges[e] = adj->edges[k];
+        adj->edges[k] = t;
+    }
+}
+
+/* find_silhouette() on test mesh "mesh" with the reference adjacency
+ * (scrambled), for each light of cases.c: "count<i>", "segments<i>". */
 static void silhouettes_case(prod_t *p) {
     mesh_cpu_t m;
     mesh_for(p, &m);
@@ -86,6 +119,7 @@ static void silhouettes_case(prod_t *p) {
     vol_adjacency_t adj;
     if (!h || !vol_adjacency_alloc(&adj, &m)) prod_fail(p, "no memory");
     ref_adjacency(&m, h, nh, &adj);
+    scramble_adjacency(&adj);
     vol_segment_t *got = malloc(sizeof *got * (size_t)adj.edge_count);
     for (int li = 0; li < LIGHT_CASES; li++) {
         int n = find_silhouette(&m, &adj, &lights[li], got);
@@ -98,7 +132,7 @@ static void silhouettes_case(prod_t *p) {
 }
 
 /* extrude_silhouette() of the reference silhouette of test mesh "mesh",
- * for each light of cases.c: "written<i>", "vertices<i>". */
+ * for each distance and light of cases.c: "written<d>_<i>", "vertices<d>_<i>". */
 static void extrusion_case(prod_t *p) {
     mesh_cpu_t m;
     mesh_for(p, &m);
@@ -109,22 +143,101 @@ static void extrusion_case(prod_t *p) {
     vec3 *out = malloc(sizeof(vec3) * (size_t)nh * VOL_VERTICES_PER_EDGE);
     if (!h || !ref || !amb || !seg || !out) prod_fail(p, "no memory");
     for (int li = 0; li < LIGHT_CASES; li++) {
-        int n = ref_segments(&m, h, nh, &lights[li], ref, amb, seg);
-        int written = extrude_silhouette(&m, seg, n, &lights[li], EXTRUDE_DISTANCE, out);
-        char name[32];
-        snprintf(name, sizeof name, "written%d", li);
-        PROD_OUT(p, name, written);
-        int max = VOL_VERTICES_PER_EDGE * n;
-        snprintf(name, sizeof name, "vertices%d", li);
-        prod_out(p, name, out, sizeof(vec3) * (size_t)(written < 0 ? 0 : written > max ? max : written));
+        int n = ref_segments(&m, h, nh, &lights[li], ref, amb, seg), max = VOL_VERTICES_PER_EDGE * n;
+        for (int di = 0; di < EXTRUDE_DISTANCES; di++) {
+            int written = extrude_silhouette(&m, seg, n, &lights[li], extrude_distances[di], out);
+            char name[32];
+            snprintf(name, sizeof name, "written%d_%d", di, li);
+            PROD_OUT(p, name, written);
+            snprintf(name, sizeof name, "vertices%d_%d", di, li);
+            prod_out(p, name, out, sizeof(vec3) * (size_t)(written < 0 ? 0 : written > max ? max : written));
+        }
     }
 }
 
-/* The state ambient_pass_state() / lit_pass_state() set, and the draws of
- * stencil_pass(): see prod_send_state, prod_record_pass. */
-static void ambient_state_case(prod_t *p) { prod_send_state(p, ambient_pass_state); }
-static void lit_state_case(prod_t *p) { prod_send_state(p, lit_pass_state); }
-static void stencil_pass_case(prod_t *p) { prod_record_pass(p, stencil_pass); }
+/* ---- the passes' GL state ------------------------------------------------------ */
+
+static pass_record_t record_now(void) {
+    GLboolean c[4];
+    glGetBooleanv(GL_COLOR_WRITEMASK, c);
+    return (pass_record_t){.gl = gl_state_now(),
+                           .front_face = gl_get_int(GL_FRONT_FACE),
+                           .front_sfail = gl_get_int(GL_STENCIL_FAIL),
+                           .back_sfail = gl_get_int(GL_STENCIL_BACK_FAIL),
+                           .back_ref = gl_get_int(GL_STENCIL_BACK_REF),
+                           .back_value_mask = gl_get_int(GL_STENCIL_BACK_VALUE_MASK) & 0xff,
+                           .blend_equation = gl_get_int(GL_BLEND_EQUATION_RGB),
+                           .colour_mask = (c[0] ? 1 : 0) | (c[1] ? 2 : 0) | (c[2] ? 4 : 0) | (c[3] ? 8 : 0)};
+}
+
+/* One of the start states of cases.h. What the contract does not name goes
+ * back to GL's defaults, so one start does not leak into the next. */
+static void start_state(int start) {
+    gl_neutral_state();
+    glFrontFace(GL_CCW);
+    glStencilMask(0xff);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glCullFace(GL_BACK);
+    if (start != START_OPPOSITE) return;
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
+    glStencilOp(GL_INVERT, GL_INVERT, GL_INVERT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ZERO, GL_ONE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT_AND_BACK);
+}
+
+/* ambient_pass_state() / lit_pass_state() from each start: "state<s>". */
+static void send_states(prod_t *p, void (*set_state)(void)) {
+    prod_open_plain(p, 64, 64);
+    for (int s = 0; s < START_COUNT; s++) {
+        start_state(s);
+        set_state();
+        pass_record_t r = record_now();
+        char name[16];
+        snprintf(name, sizeof name, "state%d", s);
+        PROD_OUT(p, name, r);
+    }
+}
+
+typedef struct draw_log_t {
+    pass_record_t calls[PASS_MAX_DRAWS];
+    int count, attempts;
+} draw_log_t;
+
+/* The vol_draw_fn the student's stencil pass gets: records the state of
+ * each draw instead of drawing. */
+static void record_draw(void *user) {
+    draw_log_t *log = user;
+    if (log->count < PASS_MAX_DRAWS) log->calls[log->count++] = record_now();
+    log->attempts++;
+}
+
+/* stencil_pass("single") from each start: "calls<s>" (the state of each
+ * draw, PASS_MAX_DRAWS at most) and "draws<s>" (how many it made). */
+static void stencil_pass_case(prod_t *p) {
+    prod_open_plain(p, 64, 64);
+    bool single = prod_in_int(p, "single") != 0;
+    for (int s = 0; s < START_COUNT; s++) {
+        start_state(s);
+        draw_log_t log = {0};
+        stencil_pass(single, record_draw, &log);
+        char name[16];
+        snprintf(name, sizeof name, "calls%d", s);
+        prod_out(p, name, log.calls, sizeof(pass_record_t) * (size_t)log.count);
+        snprintf(name, sizeof name, "draws%d", s);
+        PROD_OUT(p, name, log.attempts);
+    }
+}
+
+static void ambient_state_case(prod_t *p) { send_states(p, ambient_pass_state); }
+static void lit_state_case(prod_t *p) { send_states(p, lit_pass_state); }
 
 /* After one frame of the lab opened as the judge asks, the probe's
  * crossings closer than "distance": "crossings". */

@@ -34,9 +34,10 @@ static void check_adjacency(int which, double cpu_seconds) {
     JUDGE_GET(&out, "ok", ok);
     JUDGE_GET(&out, "edge_count", edge_count);
     judge_get_array(&out, "edges", sizeof(vol_edge_t), &edges, &n);
-    cr_assert(ok, "%s is closed, but build_adjacency refused it: %s", name, judge_get_text(&out, "why"));
+    cr_assert(ok, "%s is closed, but build_adjacency() refused it: %s", name, judge_get_text(&out, "why"));
     int tris = m.index_count / 3;
-    cr_assert_eq(edge_count, 3 * tris / 2, "%s: %d triangles, so %d edges (each shared by two); got %d", name, tris,
+    cr_assert_eq(edge_count, 3 * tris / 2,
+                 "build_adjacency(), %s: %d triangles, so %d edges (each shared by two); got %d", name, tris,
                  3 * tris / 2, edge_count);
     cr_assert_eq(n, edge_count, "%s: the adjacency holds %d edges but says %d", name, n, edge_count);
     /* Each edge once, with the two triangles that share it, tri[0] running v[0] -> v[1]. */
@@ -108,7 +109,8 @@ Test(refusal, open_and_non_manifold_meshes) {
         long total, open, crowded;
     } bad[BAD_MESHES] = {{"a box without one face", 4, 4, 0},
                          {"a box with a fin on one edge", 3, 2, 1},
-                         {"two tetrahedra sharing an edge", 1, 0, 1}};
+                         {"two tetrahedra sharing an edge", 1, 0, 1},
+                         {"a box with fins on three edges", 9, 6, 3}};
     wire_t out;
     judge_produce("refusal", NULL, &out);
     int ok[BAD_MESHES];
@@ -118,15 +120,31 @@ Test(refusal, open_and_non_manifold_meshes) {
         snprintf(name, sizeof name, "why%d", i);
         const char *why = judge_get_text(&out, name);
         cr_expect(!ok[i],
-                  "%s is not closed (%ld edges with one triangle, %ld with more than two): build_adjacency must "
+                  "%s is not closed (%ld edges with one triangle, %ld with more than two): build_adjacency() must "
                   "return false",
                   bad[i].what, bad[i].open, bad[i].crowded);
-        cr_expect(why[0] != '\0', "%s: refused without a message in `why`", bad[i].what);
+        cr_expect(why[0] != '\0', "build_adjacency(), %s: refused without a message in `why`", bad[i].what);
         cr_expect(names_count(why, bad[i].total, bad[i].open, bad[i].crowded),
-                  "%s: the message should say how many edges are bad (%ld: %ld open, %ld shared by more than two); "
-                  "it says \"%s\"",
+                  "build_adjacency(), %s: the message should say how many edges are bad (%ld: %ld open, %ld shared "
+                  "by more than two); it says \"%s\"",
                   bad[i].what, bad[i].total, bad[i].open, bad[i].crowded, why);
     }
+    /* The same refusal with a `why` of SMALL_WHY_SIZE bytes: the message is
+     * cut to fit, terminated, and nothing after it is touched. */
+    unsigned char small[SMALL_WHY_BUFFER];
+    judge_get(&out, "small", small, sizeof small);
+    int first_touched = -1;
+    for (int k = SMALL_WHY_SIZE; k < SMALL_WHY_BUFFER && first_touched < 0; k++)
+        if (small[k] != SMALL_WHY_FILL) first_touched = k;
+    cr_expect(first_touched < 0,
+              "build_adjacency(), %s, with why_size = %d: byte %d of `why` was written; at most why_size bytes "
+              "(the terminating NUL included) may be, a longer message must be cut",
+              bad[0].what, SMALL_WHY_SIZE, first_touched);
+    cr_expect(memchr(small, '\0', SMALL_WHY_SIZE) != NULL,
+              "build_adjacency(), %s, with why_size = %d: the first %d bytes of `why` hold no terminating NUL (the "
+              "message cut to fit must still be a string)",
+              bad[0].what, SMALL_WHY_SIZE, SMALL_WHY_SIZE);
+    wire_free(&out);
 }
 
 /* The lab itself refuses a --model that is not closed, naming the caster. */
@@ -185,7 +203,7 @@ Test(silhouette, faces_light) {
         wire_free(&in), wire_free(&out);
     }
     for (int i = 0; i < N; i++)
-        cr_expect_eq(got[i] != 0, cases[i].expect, "%s: faces_light should be %s", cases[i].what,
+        cr_expect_eq(got[i] != 0, cases[i].expect, "%s: faces_light() should be %s", cases[i].what,
                      cases[i].expect ? "true" : "false");
     mesh_free(&m);
 }
@@ -204,6 +222,7 @@ static void check_silhouettes(int which) {
     int nh;
     ref_half_t *h = half_edges(&m, &nh);
     ref_half_t *ref = malloc(sizeof *ref * (size_t)nh), *amb = malloc(sizeof *amb * (size_t)nh);
+    bool *found = malloc(sizeof *found * (size_t)nh);
     wire_t in = {0}, out;
     wire_add(&in, "mesh", WIRE_BYTES, &which, sizeof which);
     judge_produce("silhouettes", &in, &out);
@@ -217,29 +236,37 @@ static void check_silhouettes(int which) {
         snprintf(name, sizeof name, "segments%d", li);
         const vol_segment_t *got;
         judge_get_array(&out, name, sizeof(vol_segment_t), &got, &n_sent);
-        cr_assert(n_got >= 0 && n_got <= nh / 2 && n_got == n_sent, "%s, light %d: find_silhouette returned %d",
-                  mesh_names[which], li, n_got);
-        /* Every edge found is a silhouette edge, in the light-facing triangle's direction. */
+        cr_assert(n_got >= 0 && n_got <= nh / 2 && n_got == n_sent,
+                  "find_silhouette(), %s, light %d: returned %d (the adjacency has %d edges)", mesh_names[which], li,
+                  n_got, nh / 2);
+        /* Every edge found is a silhouette edge, in the light-facing
+         * triangle's direction, and found once. */
         int matched = 0;
+        memset(found, 0, sizeof *found * (size_t)nh);
         for (int i = 0; i < n_got; i++) {
             uint32_t a = got[i].v[0], b = got[i].v[1];
             if (is_ambiguous(amb, n_amb, a, b)) continue;
-            bool in_ref = false;
-            for (int k = 0; k < n_ref && !in_ref; k++) in_ref = ref[k].a == a && ref[k].b == b;
-            if (!in_ref) {
+            int at = -1;
+            for (int k = 0; k < n_ref && at < 0; k++)
+                if (ref[k].a == a && ref[k].b == b) at = k;
+            if (at < 0) {
                 bool reversed = false;
                 for (int k = 0; k < n_ref && !reversed; k++) reversed = ref[k].a == b && ref[k].b == a;
-                cr_assert(false, "%s, %s light %d: edge %u -> %u is %s", mesh_names[which],
+                cr_assert(false, "find_silhouette(), %s, %s light %d: edge %u -> %u is %s", mesh_names[which],
                           l->directional ? "directional" : "point", li, a, b,
                           reversed ? "a silhouette edge, but written the wrong way round: write it as the "
                                      "light-facing triangle runs through it"
                                    : "not a silhouette edge (both its triangles face the light, or neither)");
             }
+            cr_assert(!found[at], "find_silhouette(), %s, %s light %d: edge %u -> %u is listed twice",
+                      mesh_names[which], l->directional ? "directional" : "point", li, a, b);
+            found[at] = true;
             matched++;
         }
-        cr_assert_eq(matched, n_ref, "%s, %s light %d: %d silhouette edges expected, %d found", mesh_names[which],
-                     l->directional ? "directional" : "point", li, n_ref, matched);
+        cr_assert_eq(matched, n_ref, "find_silhouette(), %s, %s light %d: %d silhouette edges expected, %d found",
+                     mesh_names[which], l->directional ? "directional" : "point", li, n_ref, matched);
     }
+    free(found);
     free(ref), free(amb), free(h);
     wire_free(&in), wire_free(&out);
     mesh_free(&m);
@@ -265,6 +292,13 @@ static int corner(const float *v, const vec3 *c, float tol) {
     return -1;
 }
 
+/* How far v is from the nearest of the quad's corners c. */
+static float nearest_corner(const float *v, const vec3 *c) {
+    float best = INFINITY;
+    for (int k = 0; k < 4; k++) best = fminf(best, glm_vec3_distance((float *)v, (float *)c[k]));
+    return best;
+}
+
 static void tri_normal(const float *a, const float *b, const float *c, vec3 n) {
     vec3 e1, e2;
     glm_vec3_sub((float *)b, (float *)a, e1);
@@ -272,8 +306,14 @@ static void tri_normal(const float *a, const float *b, const float *c, vec3 n) {
     glm_vec3_cross(e1, e2, n);
 }
 
-/* Runs the student's extrusion on the reference silhouette. check_winding:
- * also whether each quad faces out of the volume. */
+/* Corner tolerance: float error is about 1e-6 of the distance; any of the
+ * mistakes (no normalize, a fixed distance, the midpoint's direction) is
+ * off by far more than 1e-4 of it. */
+static float corner_tolerance(float distance) { return 1e-4f * distance + 1e-5f; }
+
+/* Runs the student's extrusion on the reference silhouette, at every
+ * distance of cases.c. check_winding: also whether each quad faces out of
+ * the volume. */
 static void check_extrusion(int which, bool check_winding) {
     mesh_cpu_t m;
     mesh(which, &m);
@@ -281,88 +321,100 @@ static void check_extrusion(int which, bool check_winding) {
     ref_half_t *h = half_edges(&m, &nh);
     ref_half_t *ref = malloc(sizeof *ref * (size_t)nh), *amb = malloc(sizeof *amb * (size_t)nh);
     vol_segment_t *seg = malloc(sizeof *seg * (size_t)nh);
-    const float distance = EXTRUDE_DISTANCE, tol = 1e-3f * distance;
     wire_t in = {0}, res;
     wire_add(&in, "mesh", WIRE_BYTES, &which, sizeof which);
     judge_produce("extrusion", &in, &res);
-    for (int li = 0; li < LIGHT_CASES; li++) {
-        const vol_light_t *l = &lights[li];
-        const char *kind = l->directional ? "directional" : "point";
-        int n = ref_segments(&m, h, nh, l, ref, amb, seg), written, sent;
-        char name[32];
-        snprintf(name, sizeof name, "written%d", li);
-        JUDGE_GET(&res, name, written);
-        snprintf(name, sizeof name, "vertices%d", li);
-        const vec3 *out;
-        judge_get_array(&res, name, sizeof(vec3), &out, &sent);
-        cr_assert_eq(written, VOL_VERTICES_PER_EDGE * n, "%s, %s light %d: %d edges should give %d vertices, got %d",
-                     mesh_names[which], kind, li, n, VOL_VERTICES_PER_EDGE * n, written);
-        cr_assert_eq(sent, written, "%s: the lab's process sent %d vertices of %d", mesh_names[which], sent, written);
-        for (int i = 0; i < n; i++) {
-            vec3 c[4];
-            glm_vec3_copy(m.positions[seg[i].v[0]], c[0]);
-            glm_vec3_copy(m.positions[seg[i].v[1]], c[1]);
-            for (int k = 0; k < 2; k++) {
-                vec3 away;
-                if (l->directional)
-                    glm_vec3_negate_to((float *)l->vector, away);
-                else
-                    glm_vec3_sub(c[k], (float *)l->vector, away);
-                glm_vec3_normalize(away);
-                glm_vec3_copy(c[k], c[2 + k]);
-                glm_vec3_muladds(away, distance, c[2 + k]);
-            }
-            const vec3 *q = out + VOL_VERTICES_PER_EDGE * i;
-            if (check_winding) {
-                /* Orientation only (positions are the other test's): both ends
-                 * of the edge must be among the vertices. */
-                bool has_a = false, has_b = false;
-                for (int k = 0; k < 6; k++) has_a |= near3(q[k], c[0], tol), has_b |= near3(q[k], c[1], tol);
-                cr_assert(has_a && has_b, "%s, edge %d: the quad does not start at the silhouette edge",
-                          mesh_names[which], i);
-            } else {
-                int use[4] = {0}, ids[6];
-                for (int k = 0; k < 6; k++) {
-                    ids[k] = corner(q[k], c, tol);
-                    cr_assert(ids[k] >= 0,
-                              "%s, %s light %d, edge %d: vertex %d (%.3f %.3f %.3f) is neither an end of the edge "
-                              "nor an end moved %g away from the light",
-                              mesh_names[which], kind, li, i, k, q[k][0], q[k][1], q[k][2], distance);
-                    use[ids[k]]++;
+    for (int li = 0; li < LIGHT_CASES; li++)
+        for (int di = 0; di < EXTRUDE_DISTANCES; di++) {
+            const vol_light_t *l = &lights[li];
+            const char *kind = l->directional ? "directional" : "point";
+            const float distance = extrude_distances[di], tol = corner_tolerance(distance);
+            int n = ref_segments(&m, h, nh, l, ref, amb, seg), written, sent;
+            char name[32];
+            snprintf(name, sizeof name, "written%d_%d", di, li);
+            JUDGE_GET(&res, name, written);
+            snprintf(name, sizeof name, "vertices%d_%d", di, li);
+            const vec3 *out;
+            judge_get_array(&res, name, sizeof(vec3), &out, &sent);
+            cr_assert_eq(written, VOL_VERTICES_PER_EDGE * n,
+                         "extrude_silhouette(), %s, %s light %d: %d edges should give %d vertices, got %d",
+                         mesh_names[which], kind, li, n, VOL_VERTICES_PER_EDGE * n, written);
+            cr_assert_eq(sent, written, "%s: the lab's process sent %d vertices of %d", mesh_names[which], sent,
+                         written);
+            for (int i = 0; i < n; i++) {
+                vec3 c[4];
+                glm_vec3_copy(m.positions[seg[i].v[0]], c[0]);
+                glm_vec3_copy(m.positions[seg[i].v[1]], c[1]);
+                for (int k = 0; k < 2; k++) {
+                    vec3 away;
+                    if (l->directional)
+                        glm_vec3_negate_to((float *)l->vector, away);
+                    else
+                        glm_vec3_sub(c[k], (float *)l->vector, away);
+                    glm_vec3_normalize(away);
+                    glm_vec3_copy(c[k], c[2 + k]);
+                    glm_vec3_muladds(away, distance, c[2 + k]);
                 }
-                for (int t = 0; t < 2; t++)
-                    cr_assert(ids[3 * t] != ids[3 * t + 1] && ids[3 * t + 1] != ids[3 * t + 2] &&
-                                  ids[3 * t] != ids[3 * t + 2],
-                              "%s, edge %d: triangle %d of the quad is degenerate", mesh_names[which], i, t);
-                cr_assert(use[0] && use[1] && use[2] && use[3],
-                          "%s, edge %d: the two triangles miss a corner of the quad", mesh_names[which], i);
-                /* The corners both triangles use must be a diagonal (a, b') or (b, a'). */
-                bool diag_ab2 = use[0] == 2 && use[3] == 2, diag_ba2 = use[1] == 2 && use[2] == 2;
-                cr_assert(diag_ab2 || diag_ba2, "%s, edge %d: the triangles overlap instead of tiling the quad",
+                const vec3 *q = out + VOL_VERTICES_PER_EDGE * i;
+                if (check_winding) {
+                    /* Orientation only (positions are the other test's): both ends
+                     * of the edge must be among the vertices. */
+                    bool has_a = false, has_b = false;
+                    for (int k = 0; k < 6; k++) has_a |= near3(q[k], c[0], tol), has_b |= near3(q[k], c[1], tol);
+                    cr_assert(has_a && has_b,
+                              "extrude_silhouette(), %s, edge %d: the quad does not start at the "
+                              "silhouette edge",
+                              mesh_names[which], i);
+                } else {
+                    int use[4] = {0}, ids[6];
+                    for (int k = 0; k < 6; k++) {
+                        ids[k] = corner(q[k], c, tol);
+                        cr_assert(ids[k] >= 0,
+                                  "extrude_silhouette(), %s, %s light %d, distance %g, edge %d: vertex %d (%.4f %.4f "
+                                  "%.4f) is neither an end of the edge nor an end moved %g away from the light (the "
+                                  "nearest such point is %.4f away)",
+                                  mesh_names[which], kind, li, distance, i, k, q[k][0], q[k][1], q[k][2], distance,
+                                  nearest_corner(q[k], c));
+                        use[ids[k]]++;
+                    }
+                    for (int t = 0; t < 2; t++)
+                        cr_assert(ids[3 * t] != ids[3 * t + 1] && ids[3 * t + 1] != ids[3 * t + 2] &&
+                                      ids[3 * t] != ids[3 * t + 2],
+                                  "extrude_silhouette(), %s, edge %d: triangle %d of the quad is degenerate",
+                                  mesh_names[which], i, t);
+                    cr_assert(use[0] && use[1] && use[2] && use[3],
+                              "extrude_silhouette(), %s, edge %d: the two triangles miss a corner of the quad",
+                              mesh_names[which], i);
+                    /* The corners both triangles use must be a diagonal (a, b') or (b, a'). */
+                    bool diag_ab2 = use[0] == 2 && use[3] == 2, diag_ba2 = use[1] == 2 && use[2] == 2;
+                    cr_assert(diag_ab2 || diag_ba2,
+                              "extrude_silhouette(), %s, edge %d: the triangles overlap instead of tiling the quad",
+                              mesh_names[which], i);
+                }
+                vec3 n0, n1;
+                tri_normal(q[0], q[1], q[2], n0);
+                tri_normal(q[3], q[4], q[5], n1);
+                cr_assert(glm_vec3_dot(n0, n1) > 0.0f,
+                          "extrude_silhouette(), %s, edge %d: the quad's two triangles are wound opposite ways",
                           mesh_names[which], i);
+                if (!check_winding) continue;
+                /* The occluder's side: the light-facing triangle's third vertex. */
+                int tri = ref[i].tri;
+                uint32_t third = 0;
+                for (int k = 0; k < 3; k++) {
+                    uint32_t v = m.indices[3 * tri + k];
+                    if (v != seg[i].v[0] && v != seg[i].v[1]) third = v;
+                }
+                vec3 mid, inward;
+                glm_vec3_lerp(c[0], c[1], 0.5f, mid);
+                glm_vec3_sub(m.positions[third], mid, inward);
+                cr_assert(glm_vec3_dot(n0, inward) < 0.0f,
+                          "extrude_silhouette(), %s, %s light %d, edge %d (%u -> %u): the quad faces into the volume "
+                          "(towards the caster); it must continue the light-facing triangle's winding, i.e. run "
+                          "through the edge b -> a",
+                          mesh_names[which], kind, li, i, seg[i].v[0], seg[i].v[1]);
             }
-            vec3 n0, n1;
-            tri_normal(q[0], q[1], q[2], n0);
-            tri_normal(q[3], q[4], q[5], n1);
-            cr_assert(glm_vec3_dot(n0, n1) > 0.0f, "%s, edge %d: the quad's two triangles are wound opposite ways",
-                      mesh_names[which], i);
-            if (!check_winding) continue;
-            /* The occluder's side: the light-facing triangle's third vertex. */
-            int tri = ref[i].tri;
-            uint32_t third = 0;
-            for (int k = 0; k < 3; k++) {
-                uint32_t v = m.indices[3 * tri + k];
-                if (v != seg[i].v[0] && v != seg[i].v[1]) third = v;
-            }
-            vec3 mid, inward;
-            glm_vec3_lerp(c[0], c[1], 0.5f, mid);
-            glm_vec3_sub(m.positions[third], mid, inward);
-            cr_assert(glm_vec3_dot(n0, inward) < 0.0f,
-                      "%s, %s light %d, edge %d (%u -> %u): the quad faces into the volume (towards the caster); "
-                      "it must continue the light-facing triangle's winding, i.e. run through the edge b -> a",
-                      mesh_names[which], kind, li, i, seg[i].v[0], seg[i].v[1]);
         }
-    }
     free(ref), free(amb), free(seg), free(h);
     wire_free(&in), wire_free(&res);
     mesh_free(&m);
