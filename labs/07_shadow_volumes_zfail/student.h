@@ -41,7 +41,10 @@ void infinite_perspective(float fovy, float aspect, float znear, mat4 out);
 /* (3) The z-fail stencil pass: colour and depth writes off, depth test on;
  * where the depth test FAILS (the face is behind the visible surface) back
  * faces add 1 and front faces subtract 1. Two draws with culling
- * (single_pass false) or one with separate, wrapping front/back operations. */
+ * (single_pass false) or one with separate, wrapping front/back operations.
+ * It may be called in any GL state, so it sets all the state it relies on,
+ * and it adds to the counts already in the stencil buffer (in mixed mode the
+ * z-pass casters' counts are there): it does not clear it. */
 void zfail_stencil(bool single_pass, vol_draw_fn draw_volumes, void *user);
 
 /* (4) Mixed mode: whether z-pass could be wrong for this caster's volume —

@@ -3,6 +3,7 @@
  * where z-pass fails (eye in a volume, near plane cutting one), a far
  * receiver, and the mixed-mode choice against ray-cast answers. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -245,82 +246,317 @@ Test(extrusion, homogeneous_w_zero) {
 
 /* ---- projection ---------------------------------------------------------------------- */
 
+/* Several (fovy in degrees, aspect, near), none of them all the lab's
+ * defaults, so that a number taken from the worked example shows. */
+static const float projections[][3] = {
+    {55.0f, 16.0f / 9.0f, 0.1f}, {30.0f, 0.75f, 0.37f}, {90.0f, 1.0f, 1.5f}, {70.0f, 2.35f, 0.013f}};
+#define PROJECTIONS ((int)(sizeof projections / sizeof projections[0]))
+
 Test(projection, infinite_far_plane) {
-    mat4 p, ref;
-    float fovy = glm_rad(55.0f), aspect = 16.0f / 9.0f, n = 0.1f;
-    wire_t in = {0}, out;
-    wire_add(&in, "fovy", WIRE_BYTES, &fovy, sizeof fovy);
-    wire_add(&in, "aspect", WIRE_BYTES, &aspect, sizeof aspect);
-    wire_add(&in, "near", WIRE_BYTES, &n, sizeof n);
-    judge_produce("projection", &in, &out);
-    JUDGE_GET(&out, "proj", p);
-    wire_free(&in), wire_free(&out);
-    glm_perspective(fovy, aspect, n, 1e9f, ref);
-    for (int c = 0; c < 4; c++)
-        for (int r = 0; r < 4; r++)
-            cr_expect(fabsf(p[c][r] - ref[c][r]) < 1e-4f * (1.0f + fabsf(ref[c][r])),
-                      "element [column %d][row %d] is %g; the limit of the perspective matrix as far -> infinity has "
-                      "%g (REFERENCE: third row (0, 0, -1, -2n), fourth (0, 0, -1, 0))",
-                      c, r, p[c][r], ref[c][r]);
-    /* The near plane maps to depth -1, points at infinity to +1 (never beyond). */
-    vec4 near = {0.0f, 0.0f, -n, 1.0f}, inf = {0.3f, -0.2f, -1.0f, 0.0f}, cn, ci;
-    glm_mat4_mulv(p, near, cn);
-    glm_mat4_mulv(p, inf, ci);
-    cr_expect(fabsf(cn[2] / cn[3] + 1.0f) < 1e-4f, "a point on the near plane must map to ndc z = -1, got %g",
-              cn[2] / cn[3]);
-    cr_expect(ci[3] > 0.0f && fabsf(ci[2] / ci[3] - 1.0f) < 1e-5f,
-              "a point at infinity in front of the eye must map to ndc z = 1 (on the far plane, not beyond), got %g",
-              ci[3] != 0 ? ci[2] / ci[3] : INFINITY);
+    float in[PROJECTIONS][3];
+    for (int i = 0; i < PROJECTIONS; i++)
+        in[i][0] = glm_rad(projections[i][0]), in[i][1] = projections[i][1], in[i][2] = projections[i][2];
+    wire_t win = {0}, out;
+    wire_add(&win, "cases", WIRE_BYTES, in, sizeof in);
+    judge_produce("projection", &win, &out);
+    mat4 got[PROJECTIONS];
+    judge_get(&out, "proj", got, sizeof got);
+    wire_free(&win), wire_free(&out);
+    for (int i = 0; i < PROJECTIONS; i++) {
+        float fovy = in[i][0], aspect = in[i][1], n = in[i][2];
+        mat4 ref;
+        float(*p)[4] = got[i];
+        glm_perspective(fovy, aspect, n, 1e9f, ref);
+        int wrong = 0;
+        for (int c = 0; c < 4; c++)
+            for (int r = 0; r < 4; r++)
+                if (!(fabsf(p[c][r] - ref[c][r]) < 1e-4f * (1.0f + fabsf(ref[c][r]))) && wrong++ == 0)
+                    cr_expect(false,
+                              "infinite_perspective(fovy %g deg, aspect %g, near %g): element [column %d][row %d] is "
+                              "%g; the limit of the perspective matrix as far -> infinity has %g (REFERENCE: third "
+                              "row (0, 0, -1, -2n), fourth (0, 0, -1, 0))",
+                              projections[i][0], aspect, n, c, r, p[c][r], ref[c][r]);
+        /* The near plane maps to depth -1, points at infinity to +1 (never beyond). */
+        vec4 near = {0.0f, 0.0f, -n, 1.0f}, inf = {0.3f, -0.2f, -1.0f, 0.0f}, cn, ci;
+        glm_mat4_mulv(p, near, cn);
+        glm_mat4_mulv(p, inf, ci);
+        cr_expect(cn[3] != 0 && fabsf(cn[2] / cn[3] + 1.0f) < 1e-4f,
+                  "infinite_perspective(fovy %g deg, aspect %g, near %g): a point on the near plane must map to ndc "
+                  "z = -1, got %g",
+                  projections[i][0], aspect, n, cn[3] != 0 ? cn[2] / cn[3] : INFINITY);
+        cr_expect(ci[3] > 0.0f && fabsf(ci[2] / ci[3] - 1.0f) < 1e-5f,
+                  "infinite_perspective(fovy %g deg, aspect %g, near %g): a point at infinity in front of the eye "
+                  "must map to ndc z = 1 (on the far plane, not beyond), got %g",
+                  projections[i][0], aspect, n, ci[3] != 0 ? ci[2] / ci[3] : INFINITY);
+    }
 }
 
 /* ---- pass state ------------------------------------------------------------------------ */
 
-static void check_zfail_draw(const draw_state_t *s, int i) {
-    cr_expect(!s->colour && !s->depth_write, "draw %d: colour and depth writes off while counting", i);
-    cr_expect(s->depth_test && (s->depth_func == GL_LESS || s->depth_func == GL_LEQUAL),
-              "draw %d: depth test on (GL_LESS): z-fail counts where it fails, behind the surface", i);
-    cr_expect(s->stencil_test && s->stencil_func == GL_ALWAYS && s->stencil_back_func == GL_ALWAYS,
-              "draw %d: the stencil test on, GL_ALWAYS", i);
-    cr_expect(s->front_pass == GL_KEEP && s->back_pass == GL_KEEP,
-              "draw %d: z-fail changes nothing where the depth test passes (GL_KEEP as the third operation)", i);
+/* zfail_stencil() ran from each start state of cases.h; its draws are
+ * judged by what GL would do with them, so any encoding of the same effect
+ * passes (GL_LEQUAL for GL_LESS, GL_GEQUAL with the counting moved to the
+ * depth-pass slot, glFrontFace(GL_CW) with the face names swapped, wrapping
+ * operations in either order ...). */
+
+/* GL's stencil test: (ref & mask) FUNC (stencil & mask), ref clamped to the 8 bits. */
+static bool stencil_passes(GLint func, GLint ref, GLint mask, int stencil) {
+    int r = (ref < 0 ? 0 : ref > 255 ? 255 : ref) & mask, s = stencil & mask;
+    switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return r < s;
+    case GL_LEQUAL: return r <= s;
+    case GL_GREATER: return r > s;
+    case GL_GEQUAL: return r >= s;
+    case GL_EQUAL: return r == s;
+    case GL_NOTEQUAL: return r != s;
+    default: return true; /* GL_ALWAYS */
+    }
+}
+
+/* An 8-bit stencil operation as GL does it. */
+static int stencil_op(GLint op, int s, GLint ref) {
+    switch (op) {
+    case GL_ZERO: return 0;
+    case GL_REPLACE: return ref < 0 ? 0 : ref > 255 ? 255 : ref;
+    case GL_INCR: return s < 255 ? s + 1 : 255;
+    case GL_DECR: return s > 0 ? s - 1 : 0;
+    case GL_INCR_WRAP: return (s + 1) & 0xff;
+    case GL_DECR_WRAP: return (s + 255) & 0xff;
+    case GL_INVERT: return ~s & 0xff;
+    default: return s; /* GL_KEEP */
+    }
+}
+
+/* The stencil state GL applies to one side of the volumes. */
+typedef struct side_state_t {
+    bool drawn; /* not culled */
+    GLint func, ref, mask, sfail, zfail, zpass, write_mask;
+} side_state_t;
+
+/* The state for the volume faces wound counter-clockwise on screen (ccw:
+ * the volumes' front faces) or clockwise: which of GL's front and back
+ * states that is follows glFrontFace. */
+static side_state_t side_state(const pass_record_t *r, bool ccw) {
+    const draw_state_t *g = &r->gl;
+    bool gl_front = ccw == (r->front_face != GL_CW);
+    bool culled = g->cull && (g->cull_mode == GL_FRONT_AND_BACK || g->cull_mode == (gl_front ? GL_FRONT : GL_BACK));
+    if (gl_front)
+        return (side_state_t){!culled,          g->stencil_func, g->stencil_ref, g->stencil_value_mask,
+                              r->front_sfail, g->front_zfail,  g->front_pass,  g->write_mask};
+    return (side_state_t){!culled,         g->stencil_back_func, r->back_ref, r->back_value_mask,
+                          r->back_sfail, g->back_zfail,        g->back_pass, g->back_write_mask};
+}
+
+/* Whether the depth test lets through a volume fragment behind the visible
+ * surface (behind) or in front of it. */
+static bool depth_lets_through(const draw_state_t *g, bool behind) {
+    if (!g->depth_test) return true;
+    switch (g->depth_func) {
+    case GL_ALWAYS:
+    case GL_NOTEQUAL: return true;
+    case GL_LESS:
+    case GL_LEQUAL: return !behind;
+    case GL_GREATER:
+    case GL_GEQUAL: return behind;
+    default: return false; /* GL_NEVER, GL_EQUAL: a volume face is never exactly on the surface */
+    }
+}
+
+/* One fragment of a side through the stencil: the new value. */
+static int stencil_fragment(const pass_record_t *r, const side_state_t *f, int s, bool behind) {
+    if (!r->gl.stencil_test) return s;
+    int v = !stencil_passes(f->func, f->ref, f->mask, s) ? stencil_op(f->sfail, s, f->ref)
+            : depth_lets_through(&r->gl, behind)         ? stencil_op(f->zpass, s, f->ref)
+                                                         : stencil_op(f->zfail, s, f->ref);
+    return ((s & ~f->write_mask) | (v & f->write_mask)) & 0xff;
+}
+
+/* The volume faces in front of and behind the visible surface at one pixel,
+ * the stencil there before the pass, and the order in which one draw's
+ * fragments of the two sides arrive. Behind the surface there are at least
+ * as many back faces as front ones (the ray leaves every volume that holds
+ * the point); in front, anything (the eye may be inside volumes). */
+typedef struct zfail_pixel_t {
+    int front, back, hidden_front, hidden_back, before;
+    int order; /* 0 back faces first, 1 front faces first, 2 alternating from a back face */
+} zfail_pixel_t;
+
+static const char *const order_names[3] = {"back faces first", "front faces first", "back and front alternating"};
+
+/* The stencil after the recorded draws at a pixel like c. */
+static int simulate_pixel(const pass_record_t *calls, int count, const zfail_pixel_t *c) {
+    int s = c->before;
+    for (int i = 0; i < count; i++) {
+        const pass_record_t *r = &calls[i];
+        side_state_t front = side_state(r, true), back = side_state(r, false);
+        int nf = front.drawn ? c->front + c->hidden_front : 0, nb = back.drawn ? c->back + c->hidden_back : 0;
+        int fi = 0, bi = 0;
+        while (fi < nf || bi < nb) {
+            bool take_back = bi < nb && (fi >= nf || c->order == 0 || (c->order == 2 && bi <= fi));
+            if (take_back) {
+                s = stencil_fragment(r, &back, s, bi >= c->back);
+                bi++;
+            } else {
+                s = stencil_fragment(r, &front, s, fi >= c->front);
+                fi++;
+            }
+        }
+    }
+    return s;
+}
+
+/* The first pixel case whose final stencil is not the count before plus
+ * the number of volumes that hold the visible point; false if none. */
+static bool wrong_pixel(const pass_record_t *calls, int count, zfail_pixel_t *bad, int *got) {
+    for (int before = 0; before <= 2; before += 2)
+        for (int f = 0; f <= 2; f++)
+            for (int b = 0; b <= 2; b++)
+                for (int hb = 0; hb <= 2; hb++)
+                    for (int hf = 0; hf <= hb; hf++)
+                        for (int order = 0; order < 3; order++) {
+                            zfail_pixel_t c = {f, b, hf, hb, before, order};
+                            int s = simulate_pixel(calls, count, &c);
+                            if (s != before + hb - hf) {
+                                *bad = c, *got = s;
+                                return true;
+                            }
+                        }
+    return false;
+}
+
+static const char *onoff(bool b) { return b ? "on" : "off"; }
+
+/* What a draw does to each side of the volumes, for messages. */
+static void describe_draw(const pass_record_t *r, char *out, size_t size) {
+    char sides[2][96];
+    for (int k = 0; k < 2; k++) {
+        side_state_t f = side_state(r, k == 0);
+        if (!f.drawn)
+            snprintf(sides[k], sizeof sides[k], "culled");
+        else
+            snprintf(sides[k], sizeof sides[k], "depth pass %s, depth fail %s, write mask 0x%x", gl_op_name(f.zpass),
+                     gl_op_name(f.zfail), f.write_mask);
+    }
+    snprintf(out, size, "front faces: %s; back faces: %s; depth test %s (0x%x), stencil test %s", sides[0], sides[1],
+             onoff(r->gl.depth_test), r->gl.depth_func, onoff(r->gl.stencil_test));
+}
+
+/* The checks every draw of the pass shares. */
+static void check_zfail_draw(const char *who, const pass_record_t *r, int i) {
+    const draw_state_t *s = &r->gl;
+    cr_expect(!(r->colour_mask & 7), "%s, draw %d: colour writes must be off while counting (the volumes would paint "
+              "over the image)", who, i);
+    cr_expect(!s->depth_write, "%s, draw %d: depth writes must be off while counting (the volumes' faces would "
+              "replace the visible surface's depth)", who, i);
+    cr_expect(s->depth_test && depth_lets_through(s, true) != depth_lets_through(s, false),
+              "%s, draw %d: the depth test must be on and tell the volume faces behind the visible surface from "
+              "those in front of it (depth test %s, function 0x%x)",
+              who, i, onoff(s->depth_test), s->depth_func);
+    cr_expect(s->stencil_test, "%s, draw %d: the stencil test must be enabled, or the stencil is not written", who, i);
+    for (int side = 0; side < 2; side++) {
+        side_state_t f = side_state(r, side == 0);
+        if (!f.drawn) continue;
+        int fails = -1;
+        for (int v = 0; v < 256 && fails < 0; v++)
+            if (!stencil_passes(f.func, f.ref, f.mask, v)) fails = v;
+        cr_expect(fails < 0,
+                  "%s, draw %d: every fragment of the volumes' %s faces must count, but the stencil function fails "
+                  "where the stencil holds %d",
+                  who, i, side ? "back" : "front", fails);
+    }
+    cr_expect(r->stencil_seen == STENCIL_BEFORE,
+              "%s, draw %d: the stencil held %d before the pass and %d when the volumes were drawn: zfail_stencil() "
+              "adds to the counts already there (mixed mode's z-pass casters share the buffer), it does not clear "
+              "them",
+              who, i, STENCIL_BEFORE, r->stencil_seen);
+}
+
+/* Whether the count the draws leave is right at every pixel case. */
+static void check_counts_simulated(const char *who, const pass_record_t *calls, int n) {
+    zfail_pixel_t c;
+    int got;
+    if (!wrong_pixel(calls, n, &c, &got)) return;
+    char draws[1024] = "";
+    size_t used = 0;
+    for (int i = 0; i < n && used < sizeof draws; i++) {
+        char one[400];
+        describe_draw(&calls[i], one, sizeof one);
+        used += (size_t)snprintf(draws + used, sizeof draws - used, "; draw %d: %s", i, one);
+    }
+    cr_expect(false,
+              "%s: at a pixel with %d front and %d back faces of the volumes behind the visible surface (%d and %d in "
+              "front of it; %s), starting from %d the stencil ends at %d, not %d: z-fail counts where the depth test "
+              "fails, back faces +1 and front faces -1, and nothing in front of the surface (8 bits: a saturating "
+              "GL_DECR stops at 0; only the wrapping operations undo each other in any order)%s",
+              who, c.hidden_front, c.hidden_back, c.front, c.back, order_names[c.order], c.before, got,
+              c.before + c.hidden_back - c.hidden_front, draws);
+}
+
+/* The pass's draws from one start, as the producer recorded them. */
+static int zfail_draws(const wire_t *out, int start, const pass_record_t **calls) {
+    char name[16];
+    int n, attempts;
+    snprintf(name, sizeof name, "calls%d", start);
+    judge_get_array(out, name, sizeof(pass_record_t), calls, &n);
+    snprintf(name, sizeof name, "draws%d", start);
+    JUDGE_GET(out, name, attempts);
+    cr_assert(attempts <= PASS_MAX_DRAWS, "zfail_stencil() called draw_volumes %d times", attempts);
+    return n;
+}
+
+static void produce_zfail_pass(bool single, wire_t *out) {
+    int s = single;
+    wire_t in = {0};
+    wire_add(&in, "single", WIRE_BYTES, &s, sizeof s);
+    judge_produce("zfail_pass", &in, out);
+    wire_free(&in);
 }
 
 Test(passes, zfail_two_pass) {
-    gl_recorder_t r;
-    judge_record_pass("zfail_pass", false, &r);
-    cr_assert(r.count == 2, "two-pass: draw the volumes twice (got %d)", r.count);
-    int back = 0, front = 0;
-    for (int i = 0; i < r.count; i++) {
-        const draw_state_t *s = &r.calls[i];
-        check_zfail_draw(s, i);
-        cr_expect(s->cull, "two-pass: each draw culls one side");
-        if (s->cull_mode == GL_FRONT) {
-            back++;
-            cr_expect(s->back_zfail == GL_INCR || s->back_zfail == GL_INCR_WRAP,
-                      "draw %d: back faces behind the surface add 1 (depth-fail GL_INCR)", i);
-            if (i == 1)
-                cr_expect(s->back_zfail == GL_INCR_WRAP, "back faces second with a saturating op: do them first");
-        } else {
-            front++;
-            cr_expect(s->front_zfail == GL_DECR || s->front_zfail == GL_DECR_WRAP,
-                      "draw %d: front faces behind the surface subtract 1 (depth-fail GL_DECR)", i);
-            if (i == 0)
-                cr_expect(
-                    s->front_zfail == GL_DECR_WRAP,
-                    "front faces first with saturating GL_DECR: the count would stop at 0; draw back faces first");
+    wire_t out;
+    produce_zfail_pass(false, &out);
+    for (int start = 0; start < START_COUNT; start++) {
+        char who[256];
+        snprintf(who, sizeof who, "zfail_stencil(false, ...) %s", start_names[start]);
+        const pass_record_t *calls;
+        int n = zfail_draws(&out, start, &calls);
+        cr_assert(n >= 1, "%s: never called draw_volumes", who);
+        int front = 0, back = 0;
+        for (int i = 0; i < n; i++) {
+            check_zfail_draw(who, &calls[i], i);
+            bool f = side_state(&calls[i], true).drawn, b = side_state(&calls[i], false).drawn;
+            front += f, back += b;
+            cr_expect(f != b,
+                      "%s, draw %d: two-pass: each draw rasterises one side of the volumes and culls the other "
+                      "(face culling %s, mode 0x%x: %s)",
+                      who, i, onoff(calls[i].gl.cull), calls[i].gl.cull_mode, f ? "both sides drawn" : "nothing drawn");
         }
+        cr_expect(n == 2 && front == 1 && back == 1,
+                  "%s: two-pass: two draws, the volumes' back faces in one and their front faces in the other (got "
+                  "%d draws: %d with front, %d with back faces)",
+                  who, n, front, back);
+        check_counts_simulated(who, calls, n);
     }
-    cr_expect(back == 1 && front == 1, "one draw of back faces and one of front faces");
+    wire_free(&out);
 }
 
 Test(passes, zfail_single_pass) {
-    gl_recorder_t r;
-    judge_record_pass("zfail_pass", true, &r);
-    cr_assert(r.count == 1, "single pass: one draw (got %d)", r.count);
-    check_zfail_draw(&r.calls[0], 0);
-    cr_expect(!r.calls[0].cull, "single pass: no culling");
-    cr_expect(r.calls[0].back_zfail == GL_INCR_WRAP && r.calls[0].front_zfail == GL_DECR_WRAP,
-              "single pass: glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP) and GL_DECR_WRAP for front");
+    wire_t out;
+    produce_zfail_pass(true, &out);
+    for (int start = 0; start < START_COUNT; start++) {
+        char who[256];
+        snprintf(who, sizeof who, "zfail_stencil(true, ...) %s", start_names[start]);
+        const pass_record_t *calls;
+        int n = zfail_draws(&out, start, &calls);
+        cr_assert(n == 1, "%s: single pass draws the volumes once, not %d times", who, n);
+        check_zfail_draw(who, &calls[0], 0);
+        cr_expect(side_state(&calls[0], true).drawn && side_state(&calls[0], false).drawn,
+                  "%s: single pass: both sides of the volumes in one draw, so no face culling (culling %s, mode 0x%x)",
+                  who, onoff(calls[0].gl.cull), calls[0].gl.cull_mode);
+        check_counts_simulated(who, calls, n);
+    }
+    wire_free(&out);
 }
 
 /* ---- rendering ------------------------------------------------------------------------- */
@@ -331,8 +567,9 @@ static oracle_light_t light_of(app_t *app) {
     return oracle_light(l.directional, l.vector);
 }
 
-static double mask_agreement(const char *preset, const char *method, const char *name, double required) {
-    const char *sets[] = {method, NULL};
+/* The shadow mask of preset with the parameter assignments sets (NULL-ended)
+ * against ray casting: the fraction of pixels that agree. */
+static double mask_agreement(const char *preset, const char *const *sets, const char *name, double required) {
     app_t *app = judge_open(W, H, preset, sets);
     mask_stats_t s = oracle_check_volume_mask(app, light_of(app), 1, required, name);
     app_close(app);
@@ -360,7 +597,10 @@ static int near_points_in_shadow(app_t *app, int *eye_count, int only) {
     return inside;
 }
 
-static void zfail_beats_zpass(const char *preset, bool eye_inside) {
+/* With the eye inside a volume (eye_inside) or the near plane cutting one,
+ * z-fail with the stencil counted as `stencil` (two_pass, single_pass)
+ * agrees with ray casting, where z-pass does not. */
+static void zfail_beats_zpass(const char *preset, bool eye_inside, const char *stencil) {
     app_t *app = judge_open(W, H, preset, NULL);
     int eye, near = near_points_in_shadow(app, &eye, -1);
     if (eye_inside)
@@ -373,17 +613,24 @@ static void zfail_beats_zpass(const char *preset, bool eye_inside) {
     app_close(app);
     char name[96];
     snprintf(name, sizeof name, "render__%s_zfail", preset);
-    double zfail = mask_agreement(preset, "method=zfail", name, 0.995);
-    cr_expect(zfail >= 0.995, "%s, z-fail: the shadow mask agrees with ray casting on %.2f%% of pixels (needs 99.5%%)",
-              preset, 100 * zfail);
+    double zfail = mask_agreement(preset, (const char *const[]){"method=zfail", stencil, NULL}, name, 0.995);
+    cr_expect(zfail >= 0.995,
+              "%s, z-fail (%s): the shadow mask agrees with ray casting on %.2f%% of pixels (needs 99.5%%): check "
+              "point_at_infinity(), extrude_to_infinity(), near_cap()/far_cap(), infinite_perspective() and "
+              "zfail_stencil(%s)",
+              preset, stencil, 100 * zfail, strstr(stencil, "single") ? "true" : "false");
     snprintf(name, sizeof name, "render__%s_zpass", preset);
-    double zpass = mask_agreement(preset, "method=zpass", name, 0.0);
+    double zpass = mask_agreement(preset, (const char *const[]){"method=zpass", NULL}, name, 0.0);
     cr_expect(zpass < 0.97, "%s: z-pass should be visibly wrong here (it agrees on %.2f%%): the test's premise", preset,
               100 * zpass);
 }
 
-Test(render, zfail_with_the_eye_in_shadow) { zfail_beats_zpass("eye_in_shadow", true); }
-Test(render, zfail_with_the_near_plane_in_a_volume) { zfail_beats_zpass("near_plane", false); }
+/* The two ways of counting, one preset each: every render draws the volumes
+ * of both kinds of pass. */
+Test(render, zfail_with_the_eye_in_shadow) { zfail_beats_zpass("eye_in_shadow", true, "stencil=two_pass"); }
+Test(render, zfail_with_the_near_plane_in_a_volume) {
+    zfail_beats_zpass("near_plane", false, "stencil=single_pass");
+}
 
 /* The far wall, 60 units away, gets the knot's shadow only from volumes
  * that reach infinity, seen through a projection whose far plane is there. */
@@ -410,33 +657,230 @@ Test(render, far_receiver_is_shadowed) {
     cr_assert(far_total > 1000, "test setup: the far wall is not in view (%d pixels)", far_total);
     cr_assert(far_shadow > 200, "test setup: the preset should show a shadow on the far wall (%d pixels)", far_shadow);
     cr_expect(far_agree >= 0.99 * far_total,
-              "the far wall's shadows agree with ray casting on %d of %d pixels: volumes must reach infinity (w = 0) "
-              "and the projection's far plane be at infinity",
+              "the far wall's shadows agree with ray casting on %d of %d pixels: volumes must reach infinity (w = 0: "
+              "point_at_infinity(), far_cap()) and the projection's far plane be at infinity (infinite_perspective())",
               far_agree, far_total);
     img_free(&mask), img_free(&points), img_free(&truth);
     app_close(app);
 }
 
 Test(render, mixed_mode_matches_ray_casting) {
-    double a = mask_agreement("eye_in_shadow", "method=mixed", "render__eye_in_shadow_mixed", 0.995);
-    cr_expect(a >= 0.995, "mixed mode, eye in shadow: %.2f%% agree (needs 99.5%%)", 100 * a);
-    a = mask_agreement("overview", "method=mixed", "render__overview_mixed", 0.995);
-    cr_expect(a >= 0.995, "mixed mode, overview: %.2f%% agree (needs 99.5%%)", 100 * a);
+    const char *const mixed[] = {"method=mixed", NULL};
+    double a = mask_agreement("eye_in_shadow", mixed, "render__eye_in_shadow_mixed", 0.995);
+    cr_expect(a >= 0.995,
+              "mixed mode, eye in shadow: %.2f%% agree (needs 99.5%%): needs_zfail() must pick z-fail for the casters "
+              "whose volumes hold near-plane points, and zfail_stencil() add to the z-pass counts",
+              100 * a);
+    a = mask_agreement("overview", mixed, "render__overview_mixed", 0.995);
+    cr_expect(a >= 0.995,
+              "mixed mode, overview: %.2f%% agree (needs 99.5%%): z-pass and z-fail counts share one stencil buffer "
+              "(zfail_stencil() adds to it), and needs_zfail() decides per caster",
+              100 * a);
 }
 
 /* ---- mixed mode --------------------------------------------------------------------------- */
 
-/* For each preset and caster: where near-plane points lie in that caster's
- * volume, z-pass is wrong and needs_zfail must say true; a caster whose box,
- * grown by half a unit, is still clear of the region between the near plane
- * and the light must get false (z-pass is safe and cheaper). */
+/* needs_zfail() is judged on two sets of cases, sent in one request:
+ *   - each preset's casters, with the lab's light, against the ray-cast
+ *     counts at 81 points of the near rectangle;
+ *   - synthetic boxes, point and directional lights, eyes in and beside the
+ *     boxes' shadows, near planes from 0.05 to 1.5 units, where the truth
+ *     is computed for any caster that fills its box: true is required where
+ *     the segment from a near-rectangle point to the light (a ray along d
+ *     for a directional light) crosses the box (shrunk by 1e-3), false
+ *     where the box's bounding sphere, grown by half a unit, lies wholly
+ *     outside one of the planes of the region between the near rectangle
+ *     and the light. Between the two the answer is free: a conservative
+ *     test may say true. */
+
+#define SYNTHETIC 96
+
+static float rnd(uint32_t *seed, float lo, float hi) {
+    *seed = *seed * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (float)(*seed >> 8) / 16777216.0f;
+}
+
+static void random_unit(uint32_t *seed, vec3 out) {
+    do {
+        for (int k = 0; k < 3; k++) out[k] = rnd(seed, -1.0f, 1.0f);
+    } while (glm_vec3_norm2(out) > 1.0f || glm_vec3_norm2(out) < 0.01f);
+    glm_vec3_normalize(out);
+}
+
+/* The near rectangle of an eye looking along forward (not vertical), in
+ * the order of student.h: bottom-left, bottom-right, top-right, top-left. */
+static void near_rectangle(const vec3 eye, const vec3 forward, float fovy, float aspect, float n, vec3 out[4]) {
+    vec3 f, right, up, centre;
+    glm_vec3_normalize_to((float *)forward, f);
+    glm_vec3_cross(f, (vec3){0.0f, 1.0f, 0.0f}, right);
+    glm_vec3_normalize(right);
+    glm_vec3_cross(right, f, up);
+    glm_vec3_scale(f, n, centre);
+    glm_vec3_add(centre, (float *)eye, centre);
+    float h = n * tanf(0.5f * fovy), w = h * aspect;
+    static const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int i = 0; i < 4; i++)
+        for (int k = 0; k < 3; k++) out[i][k] = centre[k] + corners[i][0] * w * right[k] + corners[i][1] * h * up[k];
+}
+
+/* Whether the segment from p to the light (the ray along d) crosses box b
+ * shrunk by `shrink` on every side: slab test. */
+static bool shadowed_by_box(const vec3 p, const vol_light_t *l, const mesh_bounds_t *b, float shrink) {
+    float t0 = 0.0f, t1 = l->directional ? 1e6f : 1.0f;
+    for (int k = 0; k < 3; k++) {
+        float lo = b->min[k] + shrink, hi = b->max[k] - shrink;
+        float d = l->directional ? l->vector[k] : l->vector[k] - p[k];
+        if (fabsf(d) < 1e-12f) {
+            if (p[k] < lo || p[k] > hi) return false;
+            continue;
+        }
+        float ta = (lo - p[k]) / d, tb = (hi - p[k]) / d;
+        if (ta > tb) {
+            float t = ta;
+            ta = tb, tb = t;
+        }
+        t0 = ta > t0 ? ta : t0;
+        t1 = tb < t1 ? tb : t1;
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+/* How many of 9 x 9 points of the near rectangle are in the shadow of a
+ * caster that fills the case's box. */
+static int near_points_behind_box(const zfail_case_t *k) {
+    int inside = 0;
+    for (int j = 0; j <= 8; j++)
+        for (int i = 0; i <= 8; i++) {
+            vec3 a, b, p;
+            glm_vec3_lerp((float *)k->near[0], (float *)k->near[1], (float)i / 8, a);
+            glm_vec3_lerp((float *)k->near[3], (float *)k->near[2], (float)i / 8, b);
+            glm_vec3_lerp(a, b, (float)j / 8, p);
+            inside += shadowed_by_box(p, &k->light, &k->bounds, 1e-3f);
+        }
+    return inside;
+}
+
+/* Whether the box's bounding sphere grown by margin lies wholly outside one
+ * of the planes of the region between the near rectangle and the light: the
+ * rectangle's own plane and one through each edge, towards the light. */
+static bool clear_of_region(const zfail_case_t *k, float margin) {
+    vec3 centre, inside = {0}, e1, e2, n;
+    glm_vec3_center((float *)k->bounds.min, (float *)k->bounds.max, centre);
+    float radius = 0.5f * glm_vec3_distance((float *)k->bounds.min, (float *)k->bounds.max) + margin;
+    for (int i = 0; i < 4; i++) glm_vec3_muladds((float *)k->near[i], 0.25f, inside);
+    if (k->light.directional)
+        glm_vec3_add(inside, (float *)k->light.vector, inside);
+    else
+        glm_vec3_lerp(inside, (float *)k->light.vector, 0.5f, inside);
+    for (int i = -1; i < 4; i++) {
+        const float *a = k->near[i < 0 ? 0 : i];
+        if (i < 0) {
+            glm_vec3_sub((float *)k->near[1], (float *)k->near[0], e1);
+            glm_vec3_sub((float *)k->near[3], (float *)k->near[0], e2);
+        } else {
+            glm_vec3_sub((float *)k->near[(i + 1) % 4], (float *)a, e1);
+            if (k->light.directional)
+                glm_vec3_copy((float *)k->light.vector, e2);
+            else
+                glm_vec3_sub((float *)k->light.vector, (float *)a, e2);
+        }
+        glm_vec3_cross(e1, e2, n);
+        float len = glm_vec3_norm(n);
+        if (len < 1e-6f) continue;
+        glm_vec3_scale(n, 1.0f / len, n);
+        vec3 d;
+        glm_vec3_sub(inside, (float *)a, d);
+        if (glm_vec3_dot(d, n) > 0.0f) glm_vec3_negate(n);
+        glm_vec3_sub(centre, (float *)a, d);
+        if (glm_vec3_dot(d, n) > radius) return true;
+    }
+    return false;
+}
+
+static void synthetic_case(zfail_case_t *k, const vec3 centre, const vec3 half, const vol_light_t *l, const vec3 eye,
+                           const vec3 forward, float fovy_deg, float n) {
+    *k = (zfail_case_t){.light = *l};
+    glm_vec3_sub((float *)centre, (float *)half, k->bounds.min);
+    glm_vec3_add((float *)centre, (float *)half, k->bounds.max);
+    glm_vec3_copy((float *)eye, k->eye);
+    near_rectangle(eye, forward, glm_rad(fovy_deg), 16.0f / 9.0f, n, k->near);
+}
+
+/* SYNTHETIC cases: two chosen ones, then pseudo-random ones (a fixed seed). */
+static void synthetic_cases(zfail_case_t *out) {
+    /* The near rectangle right under a box lit from above, the eye beside
+     * the box's shadow: only a large near plane reaches into it. */
+    synthetic_case(&out[0], (vec3){0.0f, 4.5f, 0.0f}, (vec3){0.5f, 0.5f, 0.5f}, &(vol_light_t){false, {0, 10, 0}},
+                   (vec3){1.5f, 1.0f, 0.0f}, (vec3){-1.0f, 0.0f, 0.0f}, 60.0f, 1.5f);
+    /* The lab's default directional light (azimuth 20, elevation 35), the eye
+     * three units behind a box, away from the light. */
+    vol_light_t sun = {true, {cosf(glm_rad(35)) * sinf(glm_rad(20)), sinf(glm_rad(35)), cosf(glm_rad(35)) * cosf(glm_rad(20))}};
+    vec3 c = {0.5f, 1.0f, -0.5f}, eye;
+    glm_vec3_scale(sun.vector, -3.0f, eye);
+    glm_vec3_add(eye, c, eye);
+    synthetic_case(&out[1], c, (vec3){0.5f, 0.3f, 0.7f}, &sun, eye, (vec3){0.3f, -0.2f, -1.0f}, 55.0f, 0.1f);
+    static const float nears[3] = {0.05f, 0.5f, 1.5f};
+    uint32_t seed = 0x07c0ffeeu;
+    for (int i = 2; i < SYNTHETIC; i++) {
+        vec3 centre = {rnd(&seed, -4, 4), rnd(&seed, 0.5f, 3), rnd(&seed, -4, 4)};
+        vec3 half = {rnd(&seed, 0.1f, 1), rnd(&seed, 0.1f, 1), rnd(&seed, 0.1f, 1)}, away, side, eye, forward;
+        vol_light_t l = {i % 2 == 1, {0}};
+        if (l.directional) {
+            float az = rnd(&seed, 0, 2 * GLM_PIf), el = glm_rad(rnd(&seed, 10, 80));
+            glm_vec3_copy((vec3){cosf(el) * cosf(az), sinf(el), cosf(el) * sinf(az)}, l.vector);
+            glm_vec3_negate_to(l.vector, away);
+        } else {
+            vec3 u;
+            random_unit(&seed, u);
+            u[1] = fabsf(u[1]) + 0.2f;
+            glm_vec3_normalize(u);
+            glm_vec3_scale(u, rnd(&seed, 2, 8), u);
+            glm_vec3_add(centre, u, l.vector);
+            glm_vec3_normalize_to(u, away);
+            glm_vec3_negate(away);
+        }
+        /* The eye in the box's shadow or beside it. */
+        float r = glm_vec3_norm(half);
+        random_unit(&seed, side);
+        glm_vec3_muladds(away, -glm_vec3_dot(side, away), side);
+        glm_vec3_normalize(side);
+        glm_vec3_copy(centre, eye);
+        glm_vec3_muladds(away, r + rnd(&seed, 0.2f, 3), eye);
+        /* One case in four well beside the shadow, looking away from the box:
+         * mostly ones that must be false. */
+        bool beside = i % 4 >= 2 && (i / 4) % 2 == 1;
+        glm_vec3_muladds(side, beside ? r + rnd(&seed, 1.5f, 5) : r * rnd(&seed, 0, 1.6f), eye);
+        /* Looking at the box, across the shadow or anywhere, never straight up or down. */
+        int look = beside ? 2 : (i / 2) % 3, tries = 0;
+        do {
+            if (++tries > 8) look = 2; /* that way is too steep: any other */
+            if (look == 0)
+                glm_vec3_sub(centre, eye, forward);
+            else if (look == 1)
+                glm_vec3_copy(side, forward);
+            else
+                random_unit(&seed, forward);
+            vec3 jitter;
+            random_unit(&seed, jitter);
+            glm_vec3_normalize(forward);
+            glm_vec3_muladds(jitter, 0.3f, forward);
+            glm_vec3_normalize(forward);
+            vec3 to_box;
+            glm_vec3_sub(centre, eye, to_box);
+            if (beside && glm_vec3_dot(forward, to_box) > 0.0f) glm_vec3_negate(forward);
+        } while (fabsf(forward[1]) > 0.9f);
+        synthetic_case(&out[i], centre, half, &l, eye, forward, rnd(&seed, 40, 90), nears[(i / 6) % 3]);
+    }
+}
+
 Test(mixed, picks_the_method_per_caster) {
     static const char *presets_checked[] = {"overview", "eye_in_shadow", "near_plane", "far_receiver"};
-    /* Every preset's cases in one request: the student's answers come back
-     * with them. */
-    zfail_case_t cases[4 * VOL_CASTERS];
-    int inside[4 * VOL_CASTERS];
-    float dist[4 * VOL_CASTERS];
+    enum { PRESET_CASES = 4 * VOL_CASTERS, CASES = PRESET_CASES + SYNTHETIC };
+    /* Every case in one request: the student's answers come back with them. */
+    static zfail_case_t cases[CASES];
+    int inside[CASES];
+    float dist[PRESET_CASES];
     for (int pi = 0; pi < 4; pi++) {
         app_t *app = judge_open(W, H, presets_checked[pi], NULL);
         vec3 near[4];
@@ -457,33 +901,73 @@ Test(mixed, picks_the_method_per_caster) {
         }
         app_close(app);
     }
+    synthetic_cases(cases + PRESET_CASES);
+    for (int i = PRESET_CASES; i < CASES; i++) inside[i] = near_points_behind_box(&cases[i]);
     wire_t in = {0}, out;
     wire_add(&in, "cases", WIRE_BYTES, cases, sizeof cases);
     judge_produce("needs_zfail", &in, &out);
-    judge_get(&out, "cases", cases, sizeof cases);
-    int needed = 0, spared = 0;
+    static zfail_case_t answered[CASES];
+    judge_get(&out, "cases", answered, sizeof answered);
+    wire_free(&in), wire_free(&out);
+    int needed = 0, spared = 0, wrong_true = 0, wrong_false = 0;
     for (int pi = 0; pi < 4; pi++)
         for (int c = 0; c < VOL_CASTERS; c++) {
             int i = pi * VOL_CASTERS + c;
-            bool answer = cases[i].answer != 0;
+            bool answer = answered[i].answer != 0;
             /* Where near-plane points lie in the caster's volume, z-pass is wrong there. */
             if (inside[i] > 0) {
                 needed++;
                 cr_expect(answer,
-                          "preset %s: the near plane lies in the %s's volume (%d of 81 points), so z-pass is "
-                          "wrong there: needs_zfail must be true",
+                          "needs_zfail(), preset %s: the near plane lies in the %s's volume (%d of 81 points), so "
+                          "z-pass is wrong there: needs_zfail must be true",
                           presets_checked[pi], vol_caster_names[c], inside[i]);
             }
             /* Clearly clear: far from the near plane's region. */
             if (inside[i] == 0 && dist[i] > 6.0f && presets_checked[pi][0] == 'o') {
                 spared++;
                 cr_expect(!answer,
-                          "preset %s: the %s is far from the near plane and its volume misses it: z-pass is "
-                          "safe, needs_zfail should be false",
+                          "needs_zfail(), preset %s: the %s is far from the near plane and its volume misses it: "
+                          "z-pass is safe, needs_zfail should be false",
                           presets_checked[pi], vol_caster_names[c]);
             }
         }
     cr_assert(needed > 0 && spared > 0, "the presets must include both answers (%d needing z-fail, %d not)", needed,
               spared);
-    wire_free(&in), wire_free(&out);
+    int must[2][2] = {{0}}; /* [directional][must be true] */
+    for (int i = PRESET_CASES; i < CASES; i++) {
+        const zfail_case_t *k = &cases[i];
+        bool answer = answered[i].answer != 0, clear = clear_of_region(k, 0.5f);
+        cr_assert(!(inside[i] > 0 && clear), "test setup: synthetic case %d is both shadowed and clear", i);
+        if (inside[i] == 0 && !clear) continue;
+        must[k->light.directional][inside[i] > 0]++;
+        if (inside[i] > 0 && !answer && wrong_false++ == 0)
+            cr_expect(false,
+                      "needs_zfail(): a box (%g, %g, %g)-(%g, %g, %g), a %s light (%g, %g, %g), the eye at (%g, %g, %g) "
+                      "with its near rectangle around (%g, %g, %g): %d of 81 near-plane points are in the shadow of "
+                      "a caster that fills the box, so z-pass may be wrong and needs_zfail must be true (the region "
+                      "between the whole near rectangle and the light, %s)",
+                      k->bounds.min[0], k->bounds.min[1], k->bounds.min[2], k->bounds.max[0], k->bounds.max[1],
+                      k->bounds.max[2], k->light.directional ? "directional" : "point", k->light.vector[0],
+                      k->light.vector[1], k->light.vector[2], k->eye[0], k->eye[1], k->eye[2],
+                      0.5f * (k->near[0][0] + k->near[2][0]), 0.5f * (k->near[0][1] + k->near[2][1]),
+                      0.5f * (k->near[0][2] + k->near[2][2]), inside[i],
+                      k->light.directional ? "a prism towards the light, along d" : "a pyramid to the light");
+        if (clear && answer && wrong_true++ == 0)
+            cr_expect(false,
+                      "needs_zfail(): a box (%g, %g, %g)-(%g, %g, %g), a %s light (%g, %g, %g), the eye at (%g, %g, %g): "
+                      "the box lies well outside one plane of the region between the near rectangle and the light, "
+                      "so z-pass is safe and needs_zfail should be false",
+                      k->bounds.min[0], k->bounds.min[1], k->bounds.min[2], k->bounds.max[0], k->bounds.max[1],
+                      k->bounds.max[2], k->light.directional ? "directional" : "point", k->light.vector[0],
+                      k->light.vector[1], k->light.vector[2], k->eye[0], k->eye[1], k->eye[2]);
+    }
+    cr_expect(wrong_false + wrong_true == 0, "needs_zfail(): %d synthetic cases answered false where z-fail is needed, "
+              "%d true where z-pass is clearly safe", wrong_false, wrong_true);
+    if (getenv("DEBUG_NEEDS_ZFAIL"))
+        fprintf(stderr, "synthetic: point %d true %d false, directional %d true %d false\n", must[0][1], must[0][0],
+                must[1][1], must[1][0]);
+    cr_assert(must[0][1] >= 5 && must[1][1] >= 5 && must[0][0] >= 5 && must[1][0] >= 5,
+              "test setup: the synthetic cases must include both answers for both lights (point %d true, %d false; "
+              "directional %d true, %d false)",
+              must[0][1], must[0][0], must[1][1], must[1][0]);
 }
