@@ -89,7 +89,7 @@ done
 # Two graders at a time (each runs two tests at a time): the machine stays busy
 # while one of them waits on a producer's start.
 export BUILD ROOT
-xargs -P "$JOBS" -L1 sh -c 'exec "$0" --one "$1" "$2" "$3" "$4"' "$0" <<<"$(sed "s|\$| $mode $out|" "$jobs_file")"
+xargs -r -P "$JOBS" -L1 sh -c 'exec "$0" --one "$1" "$2" "$3" "$4"' "$0" <<<"$(sed "s|\$| $mode $out|" "$jobs_file")"
 
 # A bug that its must-fail tests missed is graded in full, to show what got through.
 missed=()
@@ -100,7 +100,7 @@ while read -r lab stem; do
     missed+=("$lab $stem")
 done <"$jobs_file"
 if [ ${#missed[@]} -gt 0 ]; then
-    printf '%s\n' "${missed[@]}" | sed "s|\$| full $out|" | xargs -P "$JOBS" -L1 sh -c 'exec "$0" --one "$1" "$2" "$3" "$4"' "$0"
+    printf '%s\n' "${missed[@]}" | sed "s|\$| full $out|" | xargs -r -P "$JOBS" -L1 sh -c 'exec "$0" --one "$1" "$2" "$3" "$4"' "$0"
 fi
 
 # ---- the report
