@@ -32,7 +32,7 @@ static const cam_preset_t presets[] = {
     {"look_px", "towards the +X wall", {3.5f, 1.5f, 0.0f}, -90.0f, 0.0f, 4.5f, 70.0f},
     {"look_nx", "towards the -X wall", {-3.5f, 1.5f, 0.0f}, 90.0f, 0.0f, 4.5f, 70.0f},
     {"look_py", "up at the ceiling", {0.3f, 3.9f, 0.4f}, 225.0f, -60.0f, 3.0f, 80.0f},
-    {"look_ny", "down at the floor", {0.0f, 0.0f, 0.2f}, 0.0f, 80.0f, 3.4f, 80.0f},
+    {"look_ny", "down at the floor", {0.8f, 0.0f, 0.2f}, 200.0f, 75.0f, 3.2f, 80.0f},
     {"look_pz", "towards the +Z wall", {0.0f, 1.5f, 3.5f}, 180.0f, 0.0f, 4.5f, 70.0f},
     {"look_nz", "towards the -Z wall", {0.0f, 1.5f, -3.5f}, 0.0f, 0.0f, 4.5f, 70.0f},
 };

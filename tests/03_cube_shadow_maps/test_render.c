@@ -1,8 +1,6 @@
 /* Lab 03 — graded render tests: the shadow mask against the ray-cast truth
  * for a point light, for the default light and one close to a corner of the
- * room. The floor below the light (face -Y) is seen from the overview: the
- * look_ny preset's eye lies inside the lamp, so its image is mostly the
- * lamp's own surface and shows little of the cube map. */
+ * room. The floor below the light (face -Y) is seen from the overview. */
 #include <stdio.h>
 
 #include <criterion/criterion.h>
