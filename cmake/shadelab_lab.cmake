@@ -100,20 +100,34 @@ const lab_variant_t lab_variant = {.dir = \"${variant_dir}\", .is_solution = ${i
     endif()
 endfunction()
 
-# The C files among a variant's student files, from DIR; a file DIR lacks is
-# the handed-out stub's (a submission without it gets the stub).
-function(shadelab_student_sources lab dir out)
+# A lab's student files (labs/LAB/STUDENT_FILES) as names, and as paths:
+# DIR's copy of each, or the handed-out stub's where DIR lacks it (a
+# submission without a file gets the stub).
+function(shadelab_student_files lab dir names_out paths_out)
     set(lab_dir "${CMAKE_SOURCE_DIR}/labs/${lab}")
     file(STRINGS "${lab_dir}/STUDENT_FILES" files REGEX "^[^#]")
-    set(sources "")
+    set(names "")
+    set(paths "")
     foreach(f IN LISTS files)
         string(STRIP "${f}" f)
-        if(f MATCHES "\\.c$")
-            if(EXISTS "${dir}/${f}")
-                list(APPEND sources "${dir}/${f}")
-            else()
-                list(APPEND sources "${lab_dir}/${f}")
-            endif()
+        list(APPEND names "${f}")
+        if(EXISTS "${dir}/${f}")
+            list(APPEND paths "${dir}/${f}")
+        else()
+            list(APPEND paths "${lab_dir}/${f}")
+        endif()
+    endforeach()
+    set(${names_out} "${names}" PARENT_SCOPE)
+    set(${paths_out} "${paths}" PARENT_SCOPE)
+endfunction()
+
+# The C files among a variant's student files, from DIR (as above).
+function(shadelab_student_sources lab dir out)
+    shadelab_student_files(${lab} "${dir}" names paths)
+    set(sources "")
+    foreach(p IN LISTS paths)
+        if(p MATCHES "\\.c$")
+            list(APPEND sources "${p}")
         endif()
     endforeach()
     set(${out} "${sources}" PARENT_SCOPE)

@@ -27,28 +27,12 @@ static struct {
     shd_t scene_prog, depth_prog;
     shadow_map_t map;
     unsigned nearest_sampler, compare_sampler;
-    vec2 poisson[32];
+    vec2 poisson[LAB05_POISSON];
     light_t light;
 } state;
 
 const shadow_map_t *lab05_shadow_map(void) { return &state.map; }
 unsigned lab05_compare_sampler(void) { return state.compare_sampler; }
-
-/* A fixed Poisson disk: rejection sampling with a minimum distance. */
-static void make_poisson(void) {
-    unsigned seed = 12345u;
-    int n = 0;
-    for (int tries = 0; n < 32 && tries < 100000; tries++) {
-        seed = seed * 1664525u + 1013904223u;
-        float x = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
-        seed = seed * 1664525u + 1013904223u;
-        float y = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
-        if (x * x + y * y > 1.0f) continue;
-        bool ok = true;
-        for (int k = 0; k < n && ok; k++) ok = glm_vec2_distance(state.poisson[k], (vec2){x, y}) > 0.28f;
-        if (ok) glm_vec2_copy((vec2){x, y}, state.poisson[n++]);
-    }
-}
 
 /* ---- passes ------------------------------------------------------------- */
 
@@ -78,7 +62,7 @@ void lab05_bind_filter(app_t *app, const shd_t *s) {
     shd_set_int(s, "u_kernel", par_i(p, "kernel"));
     shd_set_float(s, "u_radius", par_f(p, "radius"));
     shd_set_int(s, "u_poisson_count", par_i(p, "poisson_count"));
-    glUniform2fv(glGetUniformLocation(s->id, "u_poisson"), 32, (const float *)state.poisson);
+    glUniform2fv(glGetUniformLocation(s->id, "u_poisson"), LAB05_POISSON, (const float *)state.poisson);
     shd_set_float(s, "u_poisson_radius", par_f(p, "poisson_radius"));
     shd_set_float(s, "u_depth_range", m->zfar - m->znear);
     shd_set_vec2(s, "u_map_world", (vec2){2.0f / fabsf(m->proj[0][0]), 2.0f / fabsf(m->proj[1][1])});
@@ -181,7 +165,7 @@ static void kernel_view(app_t *app) {
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
     if (!app_build_scene(app, &state.scene)) return false;
-    make_poisson();
+    lab05_poisson_disk(state.poisson);
     glGenSamplers(1, &state.nearest_sampler);
     glSamplerParameteri(state.nearest_sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glSamplerParameteri(state.nearest_sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

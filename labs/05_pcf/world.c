@@ -3,6 +3,8 @@
  * it draws it (lab.c). The graded tests' judges link this file alone. */
 #include "world.h"
 
+#include <string.h>
+
 #include "shadelab/shadow.h"
 
 static const par_def_t params[] = {
@@ -84,3 +86,20 @@ LAB_WORLD(.name = "05_pcf", .title = "Lab 05 - Percentage-closer filtering",
           .summary = "PCF: N x N, hardware 2x2 and Poisson kernels, and PCSS's variable penumbra.", .params = params,
           .param_count = LAB_COUNT(params), .views = views, .view_count = LAB_COUNT(views), .presets = presets,
           .preset_count = LAB_COUNT(presets), .build_scene = build_scene);
+
+void lab05_poisson_disk(vec2 disk[LAB05_POISSON]) {
+    memset(disk, 0, sizeof(vec2) * LAB05_POISSON);
+    unsigned seed = 12345u;
+    int n = 0;
+    for (int tries = 0; n < LAB05_POISSON && tries < 100000; tries++) {
+        seed = seed * 1664525u + 1013904223u;
+        float x = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
+        seed = seed * 1664525u + 1013904223u;
+        float y = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
+        if (x * x + y * y > 1.0f) continue;
+        bool ok = true;
+        for (int k = 0; k < n && ok; k++) ok = glm_vec2_distance(disk[k], (vec2){x, y}) > 0.28f;
+        if (ok) glm_vec2_copy((vec2){x, y}, disk[n++]);
+    }
+    /* 100000 tries always fill it: the seed is fixed (checked by the tests). */
+}

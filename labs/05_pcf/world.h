@@ -19,4 +19,10 @@ int lab05_light_camera(const app_t *app, mat4 view, mat4 proj);
 #define LAB05_PLATES 3
 extern const float lab05_plate_height[LAB05_PLATES], lab05_plate_x[LAB05_PLATES];
 
+/* The lab's fixed Poisson disk of LAB05_POISSON points in the unit disk
+ * (rejection sampling with a minimum distance from a fixed seed): what
+ * u_poisson holds. */
+#define LAB05_POISSON 32
+void lab05_poisson_disk(vec2 disk[LAB05_POISSON]);
+
 #endif

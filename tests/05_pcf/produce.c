@@ -115,21 +115,12 @@ static void filters_case(prod_t *p) {
         shd_set_vec3(&probe.prog, "u_start", job->start);
         shd_set_vec3(&probe.prog, "u_step", job->step);
         shd_set_int(&probe.prog, "u_method", job->method);
-        fbo_bind(&probe.fbo);
-        glViewport(0, 0, probe.width, 1);
-        glDisable(GL_DEPTH_TEST);
-        mesh_draw_fullscreen();
-        img_t out = {0};
-        if (!tex_read(&probe.target, 0, &out)) prod_fail(p, "filters: reading the results failed");
-        memcpy(results[at], out.data, sizeof *results * (size_t)job->count);
-        img_free(&out);
+        prod_probe_draw(p, &probe, job->count, &results[at]);
     }
     prod_out(p, "results", results, sizeof *results * (size_t)total);
     free(results);
     glDeleteTextures(1, &blocking);
-    shd_destroy(&probe.prog);
-    fbo_destroy(&probe.fbo);
-    tex_destroy(&probe.target);
+    prod_probe_close(&probe);
 }
 
 PRODUCER_CASES({"sampler", sampler_case}, {"filters", filters_case});

@@ -507,24 +507,6 @@ Test(pcf, hardware_one_lookup_with_u_bias, .timeout = 60) {
 
 /* ---- Poisson disk ---------------------------------------------------------------------- */
 
-/* The lab's disk (lab.c): rejection sampling in the unit disk with a
- * minimum distance, from a fixed seed. */
-static void lab_poisson_disk(vec2 disk[32]) {
-    unsigned seed = 12345u;
-    int n = 0;
-    for (int tries = 0; n < 32 && tries < 100000; tries++) {
-        seed = seed * 1664525u + 1013904223u;
-        float x = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
-        seed = seed * 1664525u + 1013904223u;
-        float y = (float)(seed >> 8) / 16777216.0f * 2.0f - 1.0f;
-        if (x * x + y * y > 1.0f) continue;
-        bool ok = true;
-        for (int k = 0; k < n && ok; k++) ok = glm_vec2_distance(disk[k], (vec2){x, y}) > 0.28f;
-        if (ok) glm_vec2_copy((vec2){x, y}, disk[n++]);
-    }
-    cr_assert(n == 32, "test setup: the Poisson disk has %d points", n);
-}
-
 /* Whether some rotation of the disk gives `v` at s: the pixel's angle is a
  * hash the judge cannot reproduce bit for bit, so every angle of a fine
  * sweep is tried. */
@@ -601,8 +583,13 @@ Test(pcf, poisson_radius_and_count, .timeout = 90) {
     }
     static float got[C * L * N];
     run_jobs(o.app, jobs, C * L, got);
-    vec2 disk[32];
-    lab_poisson_disk(disk);
+    vec2 disk[LAB05_POISSON];
+    lab05_poisson_disk(disk);
+    for (int k = 0; k < LAB05_POISSON; k++)
+        cr_assert(glm_vec2_norm(disk[k]) > 0 && glm_vec2_norm(disk[k]) <= 1.0f,
+                  "test setup: the lab's Poisson disk "
+                  "has point %d at (%g, %g)",
+                  k, disk[k][0], disk[k][1]);
     static float cosines[SWEEP], sines[SWEEP];
     for (int a = 0; a < SWEEP; a++)
         cosines[a] = cosf(6.2831853f * (float)a / SWEEP), sines[a] = sinf(6.2831853f * (float)a / SWEEP);

@@ -87,12 +87,6 @@ const vol_light_t lights[LIGHT_CASES] = {
 
 const float extrude_distances[EXTRUDE_DISTANCES] = {7.5f, 2.25f, 31.0f};
 
-const char *const start_names[START_COUNT] = {
-    "starting from all tests, writes and blending off",
-    "starting from everything on (colour and depth writes, depth test GL_GREATER, stencil test GL_NOTEQUAL "
-    "with GL_INVERT, blending (GL_ZERO, GL_ONE), culling GL_FRONT_AND_BACK)",
-};
-
 int cmp_half(const void *x, const void *y) {
     const ref_half_t *p = x, *q = y;
     if (p->a != q->a) return p->a < q->a ? -1 : 1;

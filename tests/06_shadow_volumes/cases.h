@@ -73,33 +73,4 @@ int ref_segments(const mesh_cpu_t *m, const ref_half_t *h, int nh, const vol_lig
 #define EXTRUDE_DISTANCES 3
 extern const float extrude_distances[EXTRUDE_DISTANCES];
 
-/* ---- GL state of the passes --------------------------------------------------- */
-
-/* Each pass function runs once from each of these start states (produce.c),
- * so that state a pass forgets to set shows whichever way it was left:
- *   START_NEUTRAL   tests, blending and culling off, all writes off, depth
- *                   GL_ALWAYS, stencil GL_NEVER and GL_KEEP;
- *   START_OPPOSITE  all of them on: colour and depth writes, the depth test
- *                   with GL_GREATER, the stencil test with GL_NOTEQUAL 0 and
- *                   GL_INVERT everywhere, blending with (GL_ZERO, GL_ONE),
- *                   culling of both sides.
- * Neither changes what the contract does not name (front face GL_CCW,
- * stencil write mask 0xff, blend equation GL_FUNC_ADD). */
-enum { START_NEUTRAL, START_OPPOSITE, START_COUNT };
-extern const char *const start_names[START_COUNT];
-
-/* The state of a pass, or of one draw of the stencil pass, as GL holds it:
- * tests/common/glstate's record and what the judges need besides it to
- * judge the state by its effect. */
-typedef struct pass_record_t {
-    draw_state_t gl;
-    GLint front_face;                /* GL_CCW or GL_CW: which winding GL calls front */
-    GLint front_sfail, back_sfail;   /* the stencil operations where the stencil test fails */
-    GLint back_ref, back_value_mask; /* glStencilFuncSeparate(GL_BACK, ...) */
-    GLint blend_equation;            /* GL_BLEND_EQUATION_RGB */
-    int colour_mask;                 /* bits 1, 2, 4, 8: red, green, blue, alpha written */
-} pass_record_t;
-
-#define PASS_MAX_DRAWS 8
-
 #endif

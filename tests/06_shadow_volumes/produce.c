@@ -157,87 +157,11 @@ static void extrusion_case(prod_t *p) {
 
 /* ---- the passes' GL state ------------------------------------------------------ */
 
-static pass_record_t record_now(void) {
-    GLboolean c[4];
-    glGetBooleanv(GL_COLOR_WRITEMASK, c);
-    return (pass_record_t){.gl = gl_state_now(),
-                           .front_face = gl_get_int(GL_FRONT_FACE),
-                           .front_sfail = gl_get_int(GL_STENCIL_FAIL),
-                           .back_sfail = gl_get_int(GL_STENCIL_BACK_FAIL),
-                           .back_ref = gl_get_int(GL_STENCIL_BACK_REF),
-                           .back_value_mask = gl_get_int(GL_STENCIL_BACK_VALUE_MASK) & 0xff,
-                           .blend_equation = gl_get_int(GL_BLEND_EQUATION_RGB),
-                           .colour_mask = (c[0] ? 1 : 0) | (c[1] ? 2 : 0) | (c[2] ? 4 : 0) | (c[3] ? 8 : 0)};
-}
-
-/* One of the start states of cases.h. What the contract does not name goes
- * back to GL's defaults, so one start does not leak into the next. */
-static void start_state(int start) {
-    gl_neutral_state();
-    glFrontFace(GL_CCW);
-    glStencilMask(0xff);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ZERO);
-    glCullFace(GL_BACK);
-    if (start != START_OPPOSITE) return;
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_GREATER);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
-    glStencilOp(GL_INVERT, GL_INVERT, GL_INVERT);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ZERO, GL_ONE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_FRONT_AND_BACK);
-}
-
-/* ambient_pass_state() / lit_pass_state() from each start: "state<s>". */
-static void send_states(prod_t *p, void (*set_state)(void)) {
-    prod_open_plain(p, 64, 64);
-    for (int s = 0; s < START_COUNT; s++) {
-        start_state(s);
-        set_state();
-        pass_record_t r = record_now();
-        char name[16];
-        snprintf(name, sizeof name, "state%d", s);
-        PROD_OUT(p, name, r);
-    }
-}
-
-typedef struct draw_log_t {
-    pass_record_t calls[PASS_MAX_DRAWS];
-    int count, attempts;
-} draw_log_t;
-
-/* The vol_draw_fn the student's stencil pass gets: records the state of
- * each draw instead of drawing. */
-static void record_draw(void *user) {
-    draw_log_t *log = user;
-    if (log->count < PASS_MAX_DRAWS) log->calls[log->count++] = record_now();
-    log->attempts++;
-}
-
-/* stencil_pass("single") from each start: "calls<s>" (the state of each
- * draw, PASS_MAX_DRAWS at most) and "draws<s>" (how many it made). */
-static void stencil_pass_case(prod_t *p) {
-    prod_open_plain(p, 64, 64);
-    bool single = prod_in_int(p, "single") != 0;
-    for (int s = 0; s < START_COUNT; s++) {
-        start_state(s);
-        draw_log_t log = {0};
-        stencil_pass(single, record_draw, &log);
-        char name[16];
-        snprintf(name, sizeof name, "calls%d", s);
-        prod_out(p, name, log.calls, sizeof(pass_record_t) * (size_t)log.count);
-        snprintf(name, sizeof name, "draws%d", s);
-        PROD_OUT(p, name, log.attempts);
-    }
-}
-
-static void ambient_state_case(prod_t *p) { send_states(p, ambient_pass_state); }
-static void lit_state_case(prod_t *p) { send_states(p, lit_pass_state); }
+/* ambient_pass_state() / lit_pass_state() from each start: "state<s>";
+ * stencil_pass("single") from each start: "calls<s>" and "draws<s>". */
+static void ambient_state_case(prod_t *p) { prod_send_pass_states(p, ambient_pass_state); }
+static void lit_state_case(prod_t *p) { prod_send_pass_states(p, lit_pass_state); }
+static void stencil_pass_case(prod_t *p) { prod_send_pass_draws(p, stencil_pass, 0); }
 
 /* After one frame of the lab opened as the judge asks, the probe's
  * crossings closer than "distance": "crossings". */

@@ -17,154 +17,30 @@
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
+#include "stencil_sim.h"
 #include "world.h"
 
 /* ---- pass state ---------------------------------------------------------------- */
 
-/* Each pass function ran once from each start state of cases.h; the
- * state is judged by what GL would do with it, so any encoding of the same
- * effect passes (glFrontFace(GL_CW) with the face names swapped, a stencil
- * function that always passes, GL_LEQUAL for GL_LESS ...). */
-
-/* GL's stencil test: (ref & mask) FUNC (stencil & mask), ref clamped to the 8 bits. */
-static bool stencil_passes(GLint func, GLint ref, GLint mask, int stencil) {
-    int r = (ref < 0 ? 0 : ref > 255 ? 255 : ref) & mask, s = stencil & mask;
-    switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return r < s;
-    case GL_LEQUAL: return r <= s;
-    case GL_GREATER: return r > s;
-    case GL_GEQUAL: return r >= s;
-    case GL_EQUAL: return r == s;
-    case GL_NOTEQUAL: return r != s;
-    default: return true; /* GL_ALWAYS */
-    }
-}
-
-/* An 8-bit stencil operation as GL does it. */
-static int stencil_op(GLint op, int s, GLint ref) {
-    switch (op) {
-    case GL_ZERO: return 0;
-    case GL_REPLACE: return ref < 0 ? 0 : ref > 255 ? 255 : ref;
-    case GL_INCR: return s < 255 ? s + 1 : 255;
-    case GL_DECR: return s > 0 ? s - 1 : 0;
-    case GL_INCR_WRAP: return (s + 1) & 0xff;
-    case GL_DECR_WRAP: return (s + 255) & 0xff;
-    case GL_INVERT: return ~s & 0xff;
-    default: return s; /* GL_KEEP */
-    }
-}
-
-/* The stencil state GL applies to one side of the geometry. */
-typedef struct face_state_t {
-    bool drawn; /* not culled */
-    GLint func, ref, mask, sfail, zfail, zpass, write_mask;
-} face_state_t;
-
-/* The state for the faces wound counter-clockwise on screen (ccw: the
- * volumes' front faces and the scene's visible surfaces) or clockwise:
- * which of GL's front and back states that is follows glFrontFace. */
-static face_state_t face_state(const pass_record_t *r, bool ccw) {
-    const draw_state_t *g = &r->gl;
-    bool gl_front = ccw == (r->front_face != GL_CW);
-    bool culled = g->cull && (g->cull_mode == GL_FRONT_AND_BACK || g->cull_mode == (gl_front ? GL_FRONT : GL_BACK));
-    if (gl_front)
-        return (face_state_t){.drawn = !culled,
-                              .func = g->stencil_func,
-                              .ref = g->stencil_ref,
-                              .mask = g->stencil_value_mask,
-                              .sfail = r->front_sfail,
-                              .zfail = g->front_zfail,
-                              .zpass = g->front_pass,
-                              .write_mask = g->write_mask};
-    return (face_state_t){.drawn = !culled,
-                          .func = g->stencil_back_func,
-                          .ref = r->back_ref,
-                          .mask = r->back_value_mask,
-                          .sfail = r->back_sfail,
-                          .zfail = g->back_zfail,
-                          .zpass = g->back_pass,
-                          .write_mask = g->back_write_mask};
-}
-
-/* One fragment of a face through the stencil: its new value. The depth
- * test has been decided (depth_pass); without the stencil test nothing is
- * written. */
-static int stencil_fragment(const pass_record_t *r, const face_state_t *f, int s, bool depth_pass) {
-    if (!r->gl.stencil_test) return s;
-    bool pass = stencil_passes(f->func, f->ref, f->mask, s);
-    int v = stencil_op(!pass ? f->sfail : depth_pass ? f->zpass : f->zfail, s, f->ref);
-    return ((s & ~f->write_mask) | (v & f->write_mask)) & 0xff;
-}
-
-/* Whether the depth test lets through a fragment in front of the visible
- * surface (in_front) or behind it, with the depth buffer of the ambient pass. */
-static bool depth_lets_through(const draw_state_t *g, bool in_front) {
-    if (!g->depth_test) return true;
-    switch (g->depth_func) {
-    case GL_ALWAYS:
-    case GL_NOTEQUAL: return true;
-    case GL_LESS:
-    case GL_LEQUAL: return in_front;
-    case GL_GREATER:
-    case GL_GEQUAL: return !in_front;
-    default: return false; /* GL_NEVER, GL_EQUAL: a volume face is never exactly on the surface */
-    }
-}
-
-static const char *onoff(bool b) { return b ? "on" : "off"; }
+/* Each pass function ran once from each start state of glstate.h; the
+ * state is judged by what GL would do with it (stencil_sim.h), so any
+ * encoding of the same effect passes. */
 
 /* Whether all of red, green and blue are written. */
 static bool writes_colour(const pass_record_t *r) { return (r->colour_mask & 7) == 7; }
-
-/* The volume faces in front of / behind the surface at one pixel, and the
- * order in which one draw's fragments of the two sides arrive. */
-typedef struct pixel_case_t {
-    int front, back, hidden_front, hidden_back;
-    int order; /* 0 back faces first, 1 front faces first, 2 alternating from a back face */
-} pixel_case_t;
-
-static const char *const order_names[3] = {"back faces first", "front faces first", "back and front alternating"};
-
-/* The stencil after the recorded draws at a pixel like c, starting from 0.
- * Each draw rasterises the sides it does not cull, in c's order. */
-static int simulate_pixel(const pass_record_t *calls, int count, const pixel_case_t *c) {
-    int s = 0;
-    for (int i = 0; i < count; i++) {
-        const pass_record_t *r = &calls[i];
-        face_state_t front = face_state(r, true), back = face_state(r, false);
-        /* The fragments of this draw: side (1 front), in front of the surface or not. */
-        int side[16], in_front[16], n = 0;
-        int nf = front.drawn ? c->front + c->hidden_front : 0, nb = back.drawn ? c->back + c->hidden_back : 0;
-        int fi = 0, bi = 0;
-        while (fi < nf || bi < nb) {
-            bool take_back = bi < nb && (fi >= nf || c->order == 0 || (c->order == 2 && bi <= fi));
-            if (take_back) {
-                side[n] = 0, in_front[n] = bi < c->back, bi++;
-            } else {
-                side[n] = 1, in_front[n] = fi < c->front, fi++;
-            }
-            n++;
-        }
-        for (int k = 0; k < n; k++) {
-            const face_state_t *f = side[k] ? &front : &back;
-            s = stencil_fragment(r, f, s, depth_lets_through(&r->gl, in_front[k]));
-        }
-    }
-    return s;
-}
 
 /* The first pixel case (at most 3 faces of each side in front of the
  * surface, at least as many front faces as back ones as seen from an eye
  * outside every volume, and up to one of each behind it) whose final
  * stencil is not the number of volumes around the point; false if none. */
-static bool wrong_pixel(const pass_record_t *calls, int count, pixel_case_t *bad, int *got) {
+static bool wrong_pixel(const pass_record_t *calls, int count, stencil_pixel_t *bad, int *got) {
     for (int f = 0; f <= 3; f++)
         for (int b = 0; b <= f; b++)
             for (int hidden = 0; hidden < 4; hidden++)
                 for (int order = 0; order < 3; order++) {
-                    pixel_case_t c = {f, b, hidden & 1, hidden >> 1, order};
-                    int s = simulate_pixel(calls, count, &c);
+                    stencil_pixel_t c = {
+                        .front = f, .back = b, .hidden_front = hidden & 1, .hidden_back = hidden >> 1, .order = order};
+                    int s = stencil_simulate(calls, count, &c);
                     if (s != f - b) {
                         *bad = c, *got = s;
                         return true;
@@ -173,102 +49,41 @@ static bool wrong_pixel(const pass_record_t *calls, int count, pixel_case_t *bad
     return false;
 }
 
-/* What a draw does to each side of the volumes, for messages. */
-static void describe_draw(const pass_record_t *r, char *out, size_t size) {
-    face_state_t f = face_state(r, true), b = face_state(r, false);
-    char fs[96] = "culled", bs[96] = "culled";
-    if (f.drawn) snprintf(fs, sizeof fs, "depth pass %s, depth fail %s", gl_op_name(f.zpass), gl_op_name(f.zfail));
-    if (b.drawn) snprintf(bs, sizeof bs, "depth pass %s, depth fail %s", gl_op_name(b.zpass), gl_op_name(b.zfail));
-    snprintf(out, size, "front faces of the volumes: %s; back faces: %s; stencil test %s", fs, bs,
-             onoff(r->gl.stencil_test));
-}
-
 /* The checks every draw of the stencil pass shares. */
 static void check_counting_draw(const char *who, const pass_record_t *r, int i) {
     const draw_state_t *s = &r->gl;
-    cr_expect(!(r->colour_mask & 7), "%s, draw %d: colour writes must be off while counting", who, i);
-    cr_expect(!s->depth_write, "%s, draw %d: depth writes must be off (the volumes would hide each other)", who, i);
+    stencil_check_counting_draw(who, r, i);
     cr_expect(s->depth_test && (s->depth_func == GL_LESS || s->depth_func == GL_LEQUAL),
               "%s, draw %d: the depth test must be on with GL_LESS: z-pass counts only the faces in front of the "
               "visible surface (depth test %s, function 0x%x)",
-              who, i, onoff(s->depth_test), s->depth_func);
-    cr_expect(s->stencil_test, "%s, draw %d: the stencil test must be enabled, or the stencil is not written", who, i);
-    for (int side = 0; side < 2; side++) {
-        face_state_t f = face_state(r, side == 1);
-        if (!f.drawn) continue;
-        int fails = -1;
-        for (int v = 0; v < 256 && fails < 0; v++)
-            if (!stencil_passes(f.func, f.ref, f.mask, v)) fails = v;
-        cr_expect(fails < 0,
-                  "%s, draw %d: every fragment of the volumes' %s faces must count, but the stencil function fails "
-                  "where the stencil holds %d",
-                  who, i, side ? "front" : "back", fails);
-    }
-}
-
-/* The stencil pass's draws from one start, as the producer recorded them. */
-static int stencil_draws(const wire_t *out, int start, const pass_record_t **calls) {
-    char name[16];
-    int n, attempts;
-    snprintf(name, sizeof name, "calls%d", start);
-    judge_get_array(out, name, sizeof(pass_record_t), calls, &n);
-    snprintf(name, sizeof name, "draws%d", start);
-    JUDGE_GET(out, name, attempts);
-    cr_assert(attempts <= PASS_MAX_DRAWS, "stencil_pass() called draw_volumes %d times", attempts);
-    return n;
+              who, i, stencil_onoff(s->depth_test), s->depth_func);
 }
 
 /* Whether the count that the draws leave is right at every pixel case. */
 static void check_counts_simulated(const char *who, const pass_record_t *calls, int n) {
-    pixel_case_t c;
+    stencil_pixel_t c;
     int got;
     if (!wrong_pixel(calls, n, &c, &got)) return;
-    char draws[1024] = "";
-    size_t used = 0;
-    for (int i = 0; i < n && used < sizeof draws; i++) {
-        char one[256];
-        describe_draw(&calls[i], one, sizeof one);
-        used += (size_t)snprintf(draws + used, sizeof draws - used, "; draw %d: %s", i, one);
-    }
+    char draws[1024];
+    stencil_describe_draws(calls, n, draws, sizeof draws);
     cr_expect(false,
               "%s: at a pixel where the eye ray enters %d volume%s and leaves %d in front of the surface (%d front "
               "and %d back faces behind it; %s), the stencil ends at %d, not %d (8 bits: a saturating GL_DECR stops "
               "at 0, GL_INCR at 255; only the wrapping operations undo each other in any order)%s",
-              who, c.front, c.front == 1 ? "" : "s", c.back, c.hidden_front, c.hidden_back, order_names[c.order], got,
-              c.front - c.back, draws);
-}
-
-static void produce_stencil_pass(bool single, wire_t *out) {
-    int s = single;
-    wire_t in = {0};
-    wire_add(&in, "single", WIRE_BYTES, &s, sizeof s);
-    judge_produce("stencil_pass", &in, out);
-    wire_free(&in);
+              who, c.front, c.front == 1 ? "" : "s", c.back, c.hidden_front, c.hidden_back,
+              stencil_order_names[c.order], got, c.front - c.back, draws);
 }
 
 Test(passes, stencil_two_pass) {
     wire_t out;
-    produce_stencil_pass(false, &out);
+    stencil_produce_pass("stencil_pass", false, &out);
     for (int start = 0; start < START_COUNT; start++) {
         char who[256];
         snprintf(who, sizeof who, "stencil_pass(false, ...) %s", start_names[start]);
         const pass_record_t *calls;
-        int n = stencil_draws(&out, start, &calls);
-        cr_assert(n >= 1, "%s: never called draw_volumes", who);
-        int front = 0, back = 0;
-        for (int i = 0; i < n; i++) {
-            check_counting_draw(who, &calls[i], i);
-            bool f = face_state(&calls[i], true).drawn, b = face_state(&calls[i], false).drawn;
-            front += f, back += b;
-            cr_expect(f != b,
-                      "%s, draw %d: two-pass: each draw rasterises one side of the volumes and culls the other "
-                      "(face culling %s, mode 0x%x: %s)",
-                      who, i, onoff(calls[i].gl.cull), calls[i].gl.cull_mode, f ? "both sides drawn" : "nothing drawn");
-        }
-        cr_expect(n == 2 && front == 1 && back == 1,
-                  "%s: two-pass: two draws, the volumes' front faces in one and their back faces in the other (got "
-                  "%d draws: %d with front, %d with back faces)",
-                  who, n, front, back);
+        int n = stencil_draws_of(&out, start, "stencil_pass()", &calls);
+        for (int i = 0; i < n; i++) check_counting_draw(who, &calls[i], i);
+        stencil_check_two_pass(who, calls, n);
         check_counts_simulated(who, calls, n);
     }
     wire_free(&out);
@@ -276,49 +91,24 @@ Test(passes, stencil_two_pass) {
 
 Test(passes, stencil_single_pass) {
     wire_t out;
-    produce_stencil_pass(true, &out);
+    stencil_produce_pass("stencil_pass", true, &out);
     for (int start = 0; start < START_COUNT; start++) {
         char who[256];
         snprintf(who, sizeof who, "stencil_pass(true, ...) %s", start_names[start]);
         const pass_record_t *calls;
-        int n = stencil_draws(&out, start, &calls);
-        cr_assert(n == 1, "%s: should draw the volumes once, not %d times", who, n);
-        check_counting_draw(who, &calls[0], 0);
-        cr_expect(face_state(&calls[0], true).drawn && face_state(&calls[0], false).drawn,
-                  "%s: single pass: both sides of the volumes in one draw, so no face culling (culling %s, mode 0x%x)",
-                  who, onoff(calls[0].gl.cull), calls[0].gl.cull_mode);
+        int n = stencil_draws_of(&out, start, "stencil_pass()", &calls);
+        for (int i = 0; i < n; i++) check_counting_draw(who, &calls[i], i);
+        stencil_check_single_pass(who, calls, n);
         check_counts_simulated(who, calls, n);
     }
     wire_free(&out);
-}
-
-/* A state function's record from one start. */
-static pass_record_t pass_state(const wire_t *out, int start) {
-    char name[16];
-    snprintf(name, sizeof name, "state%d", start);
-    pass_record_t r;
-    JUDGE_GET(out, name, r);
-    return r;
-}
-
-/* Whether the stencil neither rejects nor changes anything, for either side. */
-static bool stencil_inert(const pass_record_t *r) {
-    if (!r->gl.stencil_test) return true;
-    for (int side = 0; side < 2; side++) {
-        face_state_t f = face_state(r, side == 1);
-        for (int v = 0; v < 256; v++)
-            if (!stencil_passes(f.func, f.ref, f.mask, v) || stencil_fragment(r, &f, v, true) != v ||
-                stencil_fragment(r, &f, v, false) != v)
-                return false;
-    }
-    return true;
 }
 
 Test(passes, ambient_state) {
     wire_t out;
     judge_produce("ambient_state", NULL, &out);
     for (int start = 0; start < START_COUNT; start++) {
-        pass_record_t r = pass_state(&out, start);
+        pass_record_t r = stencil_state_of(&out, start);
         const draw_state_t *s = &r.gl;
         const char *from = start_names[start];
         cr_expect(writes_colour(&r), "ambient_pass_state() %s: the ambient pass writes colour (glColorMask)", from);
@@ -329,7 +119,7 @@ Test(passes, ambient_state) {
         cr_expect(s->depth_test && (s->depth_func == GL_LESS || s->depth_func == GL_LEQUAL),
                   "ambient_pass_state() %s: the ambient pass keeps the nearest surface: depth test on, GL_LESS "
                   "(depth test %s, function 0x%x)",
-                  from, onoff(s->depth_test), s->depth_func);
+                  from, stencil_onoff(s->depth_test), s->depth_func);
         cr_expect(stencil_inert(&r),
                   "ambient_pass_state() %s: the ambient pass does not use the stencil (the test is on and rejects or "
                   "changes values)",
@@ -345,14 +135,14 @@ Test(passes, lit_state) {
     wire_t out;
     judge_produce("lit_state", NULL, &out);
     for (int start = 0; start < START_COUNT; start++) {
-        pass_record_t r = pass_state(&out, start);
+        pass_record_t r = stencil_state_of(&out, start);
         const draw_state_t *s = &r.gl;
         const char *from = start_names[start];
         cr_expect(writes_colour(&r), "lit_pass_state() %s: the lit pass writes colour", from);
         cr_expect(s->stencil_test, "lit_pass_state() %s: the lit pass is limited by the stencil test", from);
         /* Whatever the function, it must pass exactly where the count is 0,
          * for the scene's surfaces (counter-clockwise on screen). */
-        face_state_t f = face_state(&r, true);
+        stencil_face_t f = stencil_face(&r, true);
         int wrong = -1;
         for (int v = 0; v < 256 && wrong < 0; v++)
             if (stencil_passes(f.func, f.ref, f.mask, v) != (v == 0)) wrong = v;
@@ -364,13 +154,13 @@ Test(passes, lit_state) {
         cr_expect(s->depth_test && (s->depth_func == GL_EQUAL || s->depth_func == GL_LEQUAL),
                   "lit_pass_state() %s: the lit pass shades the surfaces the ambient pass left: depth test on, "
                   "GL_EQUAL (depth test %s, function 0x%x)",
-                  from, onoff(s->depth_test), s->depth_func);
+                  from, stencil_onoff(s->depth_test), s->depth_func);
         /* The scene shader writes alpha 1, so GL_SRC_ALPHA is GL_ONE here. */
         cr_expect(s->blend && r.blend_equation == GL_FUNC_ADD &&
                       (s->blend_src == GL_ONE || s->blend_src == GL_SRC_ALPHA) && s->blend_dst == GL_ONE,
                   "lit_pass_state() %s: the light is added to the ambient image: blending on, one times the source "
                   "plus one times the destination (blending %s)",
-                  from, onoff(s->blend));
+                  from, stencil_onoff(s->blend));
     }
     wire_free(&out);
 }

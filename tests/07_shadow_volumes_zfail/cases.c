@@ -5,9 +5,6 @@
 
 const char *const mesh_names[MESHES] = {"box", "torus", "bunny"};
 
-const char *const start_names[START_COUNT] = {"from the neutral state (everything off)",
-                                              "from the opposite state (every test and write on)"};
-
 const vol_light_t lights[LIGHTS] = {
     {false, {2.3f, 3.1f, 1.7f}},
     {false, {-1.9f, 0.4f, -2.6f}},

@@ -28,33 +28,10 @@ typedef struct zfail_case_t {
 
 /* ---- the z-fail pass's GL state ------------------------------------------------- */
 
-/* zfail_stencil() runs once from each of these start states (produce.c), so
- * that state it forgets to set shows whichever way it was left:
- *   START_NEUTRAL   tests, blending and culling off, all writes off, depth
- *                   GL_ALWAYS, stencil GL_NEVER and GL_KEEP;
- *   START_OPPOSITE  all of them on: colour and depth writes, the depth test
- *                   with GL_GREATER, the stencil test with GL_NOTEQUAL 0 and
- *                   GL_INVERT everywhere, blending, culling of both sides.
- * Neither changes what the contract does not name (front face GL_CCW,
- * stencil write mask 0xff). Before the call the stencil buffer is cleared
- * to STENCIL_BEFORE: in mixed mode it holds the z-pass casters' counts,
- * which the z-fail pass adds to. */
-enum { START_NEUTRAL, START_OPPOSITE, START_COUNT };
-extern const char *const start_names[START_COUNT];
+/* zfail_stencil() runs once from each start state of glstate.h, the
+ * stencil buffer cleared to STENCIL_BEFORE first: in mixed mode it holds
+ * the z-pass casters' counts, which the z-fail pass adds to. */
 #define STENCIL_BEFORE 0x25
-
-/* One draw of zfail_stencil() as GL holds it: tests/common/glstate's record
- * and what the judge needs besides it to judge the state by its effect. */
-typedef struct pass_record_t {
-    draw_state_t gl;
-    GLint front_face;                /* GL_CCW or GL_CW: which winding GL calls front */
-    GLint front_sfail, back_sfail;   /* the stencil operations where the stencil test fails */
-    GLint back_ref, back_value_mask; /* glStencilFuncSeparate(GL_BACK, ...) */
-    int colour_mask;                 /* bits 1, 2, 4, 8: red, green, blue, alpha written */
-    int stencil_seen;                /* the stencil buffer at a pixel when the draw came */
-} pass_record_t;
-
-#define PASS_MAX_DRAWS 8
 
 /* ---- needs_zfail ----------------------------------------------------------------- */
 

@@ -65,81 +65,9 @@ static void projection_case(prod_t *p) {
 
 /* ---- the z-fail pass's GL state ------------------------------------------------- */
 
-static int stencil_at_origin(void) {
-    GLubyte s = 0;
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &s);
-    return s;
-}
-
-static pass_record_t record_now(void) {
-    GLboolean c[4];
-    glGetBooleanv(GL_COLOR_WRITEMASK, c);
-    return (pass_record_t){.gl = gl_state_now(),
-                           .front_face = gl_get_int(GL_FRONT_FACE),
-                           .front_sfail = gl_get_int(GL_STENCIL_FAIL),
-                           .back_sfail = gl_get_int(GL_STENCIL_BACK_FAIL),
-                           .back_ref = gl_get_int(GL_STENCIL_BACK_REF),
-                           .back_value_mask = gl_get_int(GL_STENCIL_BACK_VALUE_MASK) & 0xff,
-                           .colour_mask = (c[0] ? 1 : 0) | (c[1] ? 2 : 0) | (c[2] ? 4 : 0) | (c[3] ? 8 : 0),
-                           .stencil_seen = stencil_at_origin()};
-}
-
-/* One of the start states of cases.h, the stencil buffer at STENCIL_BEFORE.
- * What the contract does not name goes back to GL's defaults, so one start
- * does not leak into the next. */
-static void start_state(int start) {
-    gl_neutral_state();
-    glFrontFace(GL_CCW);
-    glStencilMask(0xff);
-    glBlendFunc(GL_ONE, GL_ZERO);
-    glCullFace(GL_BACK);
-    glClearStencil(STENCIL_BEFORE);
-    glClear(GL_STENCIL_BUFFER_BIT);
-    glClearStencil(0);
-    if (start != START_OPPOSITE) return;
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_GREATER);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
-    glStencilOp(GL_INVERT, GL_INVERT, GL_INVERT);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ZERO, GL_ONE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_FRONT_AND_BACK);
-}
-
-typedef struct draw_log_t {
-    pass_record_t calls[PASS_MAX_DRAWS];
-    int count, attempts;
-} draw_log_t;
-
-/* The vol_draw_fn zfail_stencil() gets: records the state of each draw
- * instead of drawing. */
-static void record_draw(void *user) {
-    draw_log_t *log = user;
-    if (log->count < PASS_MAX_DRAWS) log->calls[log->count++] = record_now();
-    log->attempts++;
-}
-
-/* zfail_stencil("single") from each start: "calls<s>" (the state of each
- * draw, PASS_MAX_DRAWS at most) and "draws<s>" (how many it made). */
-static void zfail_pass_case(prod_t *p) {
-    prod_open_plain(p, 64, 64);
-    bool single = prod_in_int(p, "single") != 0;
-    for (int s = 0; s < START_COUNT; s++) {
-        start_state(s);
-        draw_log_t log = {0};
-        zfail_stencil(single, record_draw, &log);
-        char name[16];
-        snprintf(name, sizeof name, "calls%d", s);
-        prod_out(p, name, log.calls, sizeof(pass_record_t) * (size_t)log.count);
-        snprintf(name, sizeof name, "draws%d", s);
-        PROD_OUT(p, name, log.attempts);
-    }
-}
+/* zfail_stencil("single") from each start of glstate.h, the stencil at
+ * STENCIL_BEFORE: "calls<s>" and "draws<s>". */
+static void zfail_pass_case(prod_t *p) { prod_send_pass_draws(p, zfail_stencil, STENCIL_BEFORE); }
 
 /* needs_zfail() for each of "cases": the same back with their answers. */
 static void needs_zfail_case(prod_t *p) {

@@ -17,6 +17,7 @@
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
+#include "stencil_sim.h"
 #include "student.h"
 #include "world.h"
 
@@ -293,130 +294,26 @@ Test(projection, infinite_far_plane) {
 
 /* ---- pass state ------------------------------------------------------------------------ */
 
-/* zfail_stencil() ran from each start state of cases.h; its draws are
+/* zfail_stencil() ran from each start state of glstate.h; its draws are
  * judged by what GL would do with them, so any encoding of the same effect
  * passes (GL_LEQUAL for GL_LESS, GL_GEQUAL with the counting moved to the
  * depth-pass slot, glFrontFace(GL_CW) with the face names swapped, wrapping
  * operations in either order ...). */
 
-/* GL's stencil test: (ref & mask) FUNC (stencil & mask), ref clamped to the 8 bits. */
-static bool stencil_passes(GLint func, GLint ref, GLint mask, int stencil) {
-    int r = (ref < 0 ? 0 : ref > 255 ? 255 : ref) & mask, s = stencil & mask;
-    switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return r < s;
-    case GL_LEQUAL: return r <= s;
-    case GL_GREATER: return r > s;
-    case GL_GEQUAL: return r >= s;
-    case GL_EQUAL: return r == s;
-    case GL_NOTEQUAL: return r != s;
-    default: return true; /* GL_ALWAYS */
-    }
-}
-
-/* An 8-bit stencil operation as GL does it. */
-static int stencil_op(GLint op, int s, GLint ref) {
-    switch (op) {
-    case GL_ZERO: return 0;
-    case GL_REPLACE: return ref < 0 ? 0 : ref > 255 ? 255 : ref;
-    case GL_INCR: return s < 255 ? s + 1 : 255;
-    case GL_DECR: return s > 0 ? s - 1 : 0;
-    case GL_INCR_WRAP: return (s + 1) & 0xff;
-    case GL_DECR_WRAP: return (s + 255) & 0xff;
-    case GL_INVERT: return ~s & 0xff;
-    default: return s; /* GL_KEEP */
-    }
-}
-
-/* The stencil state GL applies to one side of the volumes. */
-typedef struct side_state_t {
-    bool drawn; /* not culled */
-    GLint func, ref, mask, sfail, zfail, zpass, write_mask;
-} side_state_t;
-
-/* The state for the volume faces wound counter-clockwise on screen (ccw:
- * the volumes' front faces) or clockwise: which of GL's front and back
- * states that is follows glFrontFace. */
-static side_state_t side_state(const pass_record_t *r, bool ccw) {
-    const draw_state_t *g = &r->gl;
-    bool gl_front = ccw == (r->front_face != GL_CW);
-    bool culled = g->cull && (g->cull_mode == GL_FRONT_AND_BACK || g->cull_mode == (gl_front ? GL_FRONT : GL_BACK));
-    if (gl_front)
-        return (side_state_t){!culled,          g->stencil_func, g->stencil_ref, g->stencil_value_mask,
-                              r->front_sfail, g->front_zfail,  g->front_pass,  g->write_mask};
-    return (side_state_t){!culled,         g->stencil_back_func, r->back_ref, r->back_value_mask,
-                          r->back_sfail, g->back_zfail,        g->back_pass, g->back_write_mask};
-}
-
-/* Whether the depth test lets through a volume fragment behind the visible
- * surface (behind) or in front of it. */
-static bool depth_lets_through(const draw_state_t *g, bool behind) {
-    if (!g->depth_test) return true;
-    switch (g->depth_func) {
-    case GL_ALWAYS:
-    case GL_NOTEQUAL: return true;
-    case GL_LESS:
-    case GL_LEQUAL: return !behind;
-    case GL_GREATER:
-    case GL_GEQUAL: return behind;
-    default: return false; /* GL_NEVER, GL_EQUAL: a volume face is never exactly on the surface */
-    }
-}
-
-/* One fragment of a side through the stencil: the new value. */
-static int stencil_fragment(const pass_record_t *r, const side_state_t *f, int s, bool behind) {
-    if (!r->gl.stencil_test) return s;
-    int v = !stencil_passes(f->func, f->ref, f->mask, s) ? stencil_op(f->sfail, s, f->ref)
-            : depth_lets_through(&r->gl, behind)         ? stencil_op(f->zpass, s, f->ref)
-                                                         : stencil_op(f->zfail, s, f->ref);
-    return ((s & ~f->write_mask) | (v & f->write_mask)) & 0xff;
-}
-
-/* The volume faces in front of and behind the visible surface at one pixel,
- * the stencil there before the pass, and the order in which one draw's
- * fragments of the two sides arrive. Behind the surface there are at least
- * as many back faces as front ones (the ray leaves every volume that holds
- * the point); in front, anything (the eye may be inside volumes). */
-typedef struct zfail_pixel_t {
-    int front, back, hidden_front, hidden_back, before;
-    int order; /* 0 back faces first, 1 front faces first, 2 alternating from a back face */
-} zfail_pixel_t;
-
-static const char *const order_names[3] = {"back faces first", "front faces first", "back and front alternating"};
-
-/* The stencil after the recorded draws at a pixel like c. */
-static int simulate_pixel(const pass_record_t *calls, int count, const zfail_pixel_t *c) {
-    int s = c->before;
-    for (int i = 0; i < count; i++) {
-        const pass_record_t *r = &calls[i];
-        side_state_t front = side_state(r, true), back = side_state(r, false);
-        int nf = front.drawn ? c->front + c->hidden_front : 0, nb = back.drawn ? c->back + c->hidden_back : 0;
-        int fi = 0, bi = 0;
-        while (fi < nf || bi < nb) {
-            bool take_back = bi < nb && (fi >= nf || c->order == 0 || (c->order == 2 && bi <= fi));
-            if (take_back) {
-                s = stencil_fragment(r, &back, s, bi >= c->back);
-                bi++;
-            } else {
-                s = stencil_fragment(r, &front, s, fi >= c->front);
-                fi++;
-            }
-        }
-    }
-    return s;
-}
-
 /* The first pixel case whose final stencil is not the count before plus
- * the number of volumes that hold the visible point; false if none. */
-static bool wrong_pixel(const pass_record_t *calls, int count, zfail_pixel_t *bad, int *got) {
+ * the number of volumes that hold the visible point; false if none.
+ * Behind the surface there are at least as many back faces as front ones
+ * (the ray leaves every volume that holds the point); in front, anything
+ * (the eye may be inside volumes). */
+static bool wrong_pixel(const pass_record_t *calls, int count, stencil_pixel_t *bad, int *got) {
     for (int before = 0; before <= 2; before += 2)
         for (int f = 0; f <= 2; f++)
             for (int b = 0; b <= 2; b++)
                 for (int hb = 0; hb <= 2; hb++)
                     for (int hf = 0; hf <= hb; hf++)
                         for (int order = 0; order < 3; order++) {
-                            zfail_pixel_t c = {f, b, hf, hb, before, order};
-                            int s = simulate_pixel(calls, count, &c);
+                            stencil_pixel_t c = {f, b, hf, hb, before, order};
+                            int s = stencil_simulate(calls, count, &c);
                             if (s != before + hb - hf) {
                                 *bad = c, *got = s;
                                 return true;
@@ -425,46 +322,14 @@ static bool wrong_pixel(const pass_record_t *calls, int count, zfail_pixel_t *ba
     return false;
 }
 
-static const char *onoff(bool b) { return b ? "on" : "off"; }
-
-/* What a draw does to each side of the volumes, for messages. */
-static void describe_draw(const pass_record_t *r, char *out, size_t size) {
-    char sides[2][96];
-    for (int k = 0; k < 2; k++) {
-        side_state_t f = side_state(r, k == 0);
-        if (!f.drawn)
-            snprintf(sides[k], sizeof sides[k], "culled");
-        else
-            snprintf(sides[k], sizeof sides[k], "depth pass %s, depth fail %s, write mask 0x%x", gl_op_name(f.zpass),
-                     gl_op_name(f.zfail), f.write_mask);
-    }
-    snprintf(out, size, "front faces: %s; back faces: %s; depth test %s (0x%x), stencil test %s", sides[0], sides[1],
-             onoff(r->gl.depth_test), r->gl.depth_func, onoff(r->gl.stencil_test));
-}
-
 /* The checks every draw of the pass shares. */
 static void check_zfail_draw(const char *who, const pass_record_t *r, int i) {
     const draw_state_t *s = &r->gl;
-    cr_expect(!(r->colour_mask & 7), "%s, draw %d: colour writes must be off while counting (the volumes would paint "
-              "over the image)", who, i);
-    cr_expect(!s->depth_write, "%s, draw %d: depth writes must be off while counting (the volumes' faces would "
-              "replace the visible surface's depth)", who, i);
-    cr_expect(s->depth_test && depth_lets_through(s, true) != depth_lets_through(s, false),
+    stencil_check_counting_draw(who, r, i);
+    cr_expect(s->depth_test && stencil_depth_passes(s, true) != stencil_depth_passes(s, false),
               "%s, draw %d: the depth test must be on and tell the volume faces behind the visible surface from "
               "those in front of it (depth test %s, function 0x%x)",
-              who, i, onoff(s->depth_test), s->depth_func);
-    cr_expect(s->stencil_test, "%s, draw %d: the stencil test must be enabled, or the stencil is not written", who, i);
-    for (int side = 0; side < 2; side++) {
-        side_state_t f = side_state(r, side == 0);
-        if (!f.drawn) continue;
-        int fails = -1;
-        for (int v = 0; v < 256 && fails < 0; v++)
-            if (!stencil_passes(f.func, f.ref, f.mask, v)) fails = v;
-        cr_expect(fails < 0,
-                  "%s, draw %d: every fragment of the volumes' %s faces must count, but the stencil function fails "
-                  "where the stencil holds %d",
-                  who, i, side ? "back" : "front", fails);
-    }
+              who, i, stencil_onoff(s->depth_test), s->depth_func);
     cr_expect(r->stencil_seen == STENCIL_BEFORE,
               "%s, draw %d: the stencil held %d before the pass and %d when the volumes were drawn: zfail_stencil() "
               "adds to the counts already there (mixed mode's z-pass casters share the buffer), it does not clear "
@@ -474,68 +339,30 @@ static void check_zfail_draw(const char *who, const pass_record_t *r, int i) {
 
 /* Whether the count the draws leave is right at every pixel case. */
 static void check_counts_simulated(const char *who, const pass_record_t *calls, int n) {
-    zfail_pixel_t c;
+    stencil_pixel_t c;
     int got;
     if (!wrong_pixel(calls, n, &c, &got)) return;
-    char draws[1024] = "";
-    size_t used = 0;
-    for (int i = 0; i < n && used < sizeof draws; i++) {
-        char one[400];
-        describe_draw(&calls[i], one, sizeof one);
-        used += (size_t)snprintf(draws + used, sizeof draws - used, "; draw %d: %s", i, one);
-    }
+    char draws[1024];
+    stencil_describe_draws(calls, n, draws, sizeof draws);
     cr_expect(false,
               "%s: at a pixel with %d front and %d back faces of the volumes behind the visible surface (%d and %d in "
               "front of it; %s), starting from %d the stencil ends at %d, not %d: z-fail counts where the depth test "
               "fails, back faces +1 and front faces -1, and nothing in front of the surface (8 bits: a saturating "
               "GL_DECR stops at 0; only the wrapping operations undo each other in any order)%s",
-              who, c.hidden_front, c.hidden_back, c.front, c.back, order_names[c.order], c.before, got,
+              who, c.hidden_front, c.hidden_back, c.front, c.back, stencil_order_names[c.order], c.before, got,
               c.before + c.hidden_back - c.hidden_front, draws);
-}
-
-/* The pass's draws from one start, as the producer recorded them. */
-static int zfail_draws(const wire_t *out, int start, const pass_record_t **calls) {
-    char name[16];
-    int n, attempts;
-    snprintf(name, sizeof name, "calls%d", start);
-    judge_get_array(out, name, sizeof(pass_record_t), calls, &n);
-    snprintf(name, sizeof name, "draws%d", start);
-    JUDGE_GET(out, name, attempts);
-    cr_assert(attempts <= PASS_MAX_DRAWS, "zfail_stencil() called draw_volumes %d times", attempts);
-    return n;
-}
-
-static void produce_zfail_pass(bool single, wire_t *out) {
-    int s = single;
-    wire_t in = {0};
-    wire_add(&in, "single", WIRE_BYTES, &s, sizeof s);
-    judge_produce("zfail_pass", &in, out);
-    wire_free(&in);
 }
 
 Test(passes, zfail_two_pass) {
     wire_t out;
-    produce_zfail_pass(false, &out);
+    stencil_produce_pass("zfail_pass", false, &out);
     for (int start = 0; start < START_COUNT; start++) {
         char who[256];
         snprintf(who, sizeof who, "zfail_stencil(false, ...) %s", start_names[start]);
         const pass_record_t *calls;
-        int n = zfail_draws(&out, start, &calls);
-        cr_assert(n >= 1, "%s: never called draw_volumes", who);
-        int front = 0, back = 0;
-        for (int i = 0; i < n; i++) {
-            check_zfail_draw(who, &calls[i], i);
-            bool f = side_state(&calls[i], true).drawn, b = side_state(&calls[i], false).drawn;
-            front += f, back += b;
-            cr_expect(f != b,
-                      "%s, draw %d: two-pass: each draw rasterises one side of the volumes and culls the other "
-                      "(face culling %s, mode 0x%x: %s)",
-                      who, i, onoff(calls[i].gl.cull), calls[i].gl.cull_mode, f ? "both sides drawn" : "nothing drawn");
-        }
-        cr_expect(n == 2 && front == 1 && back == 1,
-                  "%s: two-pass: two draws, the volumes' back faces in one and their front faces in the other (got "
-                  "%d draws: %d with front, %d with back faces)",
-                  who, n, front, back);
+        int n = stencil_draws_of(&out, start, "zfail_stencil()", &calls);
+        for (int i = 0; i < n; i++) check_zfail_draw(who, &calls[i], i);
+        stencil_check_two_pass(who, calls, n);
         check_counts_simulated(who, calls, n);
     }
     wire_free(&out);
@@ -543,17 +370,14 @@ Test(passes, zfail_two_pass) {
 
 Test(passes, zfail_single_pass) {
     wire_t out;
-    produce_zfail_pass(true, &out);
+    stencil_produce_pass("zfail_pass", true, &out);
     for (int start = 0; start < START_COUNT; start++) {
         char who[256];
         snprintf(who, sizeof who, "zfail_stencil(true, ...) %s", start_names[start]);
         const pass_record_t *calls;
-        int n = zfail_draws(&out, start, &calls);
-        cr_assert(n == 1, "%s: single pass draws the volumes once, not %d times", who, n);
-        check_zfail_draw(who, &calls[0], 0);
-        cr_expect(side_state(&calls[0], true).drawn && side_state(&calls[0], false).drawn,
-                  "%s: single pass: both sides of the volumes in one draw, so no face culling (culling %s, mode 0x%x)",
-                  who, onoff(calls[0].gl.cull), calls[0].gl.cull_mode);
+        int n = stencil_draws_of(&out, start, "zfail_stencil()", &calls);
+        for (int i = 0; i < n; i++) check_zfail_draw(who, &calls[i], i);
+        stencil_check_single_pass(who, calls, n);
         check_counts_simulated(who, calls, n);
     }
     wire_free(&out);
@@ -628,9 +452,7 @@ static void zfail_beats_zpass(const char *preset, bool eye_inside, const char *s
 /* The two ways of counting, one preset each: every render draws the volumes
  * of both kinds of pass. */
 Test(render, zfail_with_the_eye_in_shadow) { zfail_beats_zpass("eye_in_shadow", true, "stencil=two_pass"); }
-Test(render, zfail_with_the_near_plane_in_a_volume) {
-    zfail_beats_zpass("near_plane", false, "stencil=single_pass");
-}
+Test(render, zfail_with_the_near_plane_in_a_volume) { zfail_beats_zpass("near_plane", false, "stencil=single_pass"); }
 
 /* The far wall, 60 units away, gets the knot's shadow only from volumes
  * that reach infinity, seen through a projection whose far plane is there. */
@@ -815,7 +637,8 @@ static void synthetic_cases(zfail_case_t *out) {
                    (vec3){1.5f, 1.0f, 0.0f}, (vec3){-1.0f, 0.0f, 0.0f}, 60.0f, 1.5f);
     /* The lab's default directional light (azimuth 20, elevation 35), the eye
      * three units behind a box, away from the light. */
-    vol_light_t sun = {true, {cosf(glm_rad(35)) * sinf(glm_rad(20)), sinf(glm_rad(35)), cosf(glm_rad(35)) * cosf(glm_rad(20))}};
+    vol_light_t sun = {
+        true, {cosf(glm_rad(35)) * sinf(glm_rad(20)), sinf(glm_rad(35)), cosf(glm_rad(35)) * cosf(glm_rad(20))}};
     vec3 c = {0.5f, 1.0f, -0.5f}, eye;
     glm_vec3_scale(sun.vector, -3.0f, eye);
     glm_vec3_add(eye, c, eye);
@@ -941,28 +764,32 @@ Test(mixed, picks_the_method_per_caster) {
         if (inside[i] == 0 && !clear) continue;
         must[k->light.directional][inside[i] > 0]++;
         if (inside[i] > 0 && !answer && wrong_false++ == 0)
-            cr_expect(false,
-                      "needs_zfail(): a box (%g, %g, %g)-(%g, %g, %g), a %s light (%g, %g, %g), the eye at (%g, %g, %g) "
-                      "with its near rectangle around (%g, %g, %g): %d of 81 near-plane points are in the shadow of "
-                      "a caster that fills the box, so z-pass may be wrong and needs_zfail must be true (the region "
-                      "between the whole near rectangle and the light, %s)",
-                      k->bounds.min[0], k->bounds.min[1], k->bounds.min[2], k->bounds.max[0], k->bounds.max[1],
-                      k->bounds.max[2], k->light.directional ? "directional" : "point", k->light.vector[0],
-                      k->light.vector[1], k->light.vector[2], k->eye[0], k->eye[1], k->eye[2],
-                      0.5f * (k->near[0][0] + k->near[2][0]), 0.5f * (k->near[0][1] + k->near[2][1]),
-                      0.5f * (k->near[0][2] + k->near[2][2]), inside[i],
-                      k->light.directional ? "a prism towards the light, along d" : "a pyramid to the light");
+            cr_expect(
+                false,
+                "needs_zfail(): a box (%g, %g, %g)-(%g, %g, %g), a %s light (%g, %g, %g), the eye at (%g, %g, %g) "
+                "with its near rectangle around (%g, %g, %g): %d of 81 near-plane points are in the shadow of "
+                "a caster that fills the box, so z-pass may be wrong and needs_zfail must be true (the region "
+                "between the whole near rectangle and the light, %s)",
+                k->bounds.min[0], k->bounds.min[1], k->bounds.min[2], k->bounds.max[0], k->bounds.max[1],
+                k->bounds.max[2], k->light.directional ? "directional" : "point", k->light.vector[0],
+                k->light.vector[1], k->light.vector[2], k->eye[0], k->eye[1], k->eye[2],
+                0.5f * (k->near[0][0] + k->near[2][0]), 0.5f * (k->near[0][1] + k->near[2][1]),
+                0.5f * (k->near[0][2] + k->near[2][2]), inside[i],
+                k->light.directional ? "a prism towards the light, along d" : "a pyramid to the light");
         if (clear && answer && wrong_true++ == 0)
-            cr_expect(false,
-                      "needs_zfail(): a box (%g, %g, %g)-(%g, %g, %g), a %s light (%g, %g, %g), the eye at (%g, %g, %g): "
-                      "the box lies well outside one plane of the region between the near rectangle and the light, "
-                      "so z-pass is safe and needs_zfail should be false",
-                      k->bounds.min[0], k->bounds.min[1], k->bounds.min[2], k->bounds.max[0], k->bounds.max[1],
-                      k->bounds.max[2], k->light.directional ? "directional" : "point", k->light.vector[0],
-                      k->light.vector[1], k->light.vector[2], k->eye[0], k->eye[1], k->eye[2]);
+            cr_expect(
+                false,
+                "needs_zfail(): a box (%g, %g, %g)-(%g, %g, %g), a %s light (%g, %g, %g), the eye at (%g, %g, %g): "
+                "the box lies well outside one plane of the region between the near rectangle and the light, "
+                "so z-pass is safe and needs_zfail should be false",
+                k->bounds.min[0], k->bounds.min[1], k->bounds.min[2], k->bounds.max[0], k->bounds.max[1],
+                k->bounds.max[2], k->light.directional ? "directional" : "point", k->light.vector[0],
+                k->light.vector[1], k->light.vector[2], k->eye[0], k->eye[1], k->eye[2]);
     }
-    cr_expect(wrong_false + wrong_true == 0, "needs_zfail(): %d synthetic cases answered false where z-fail is needed, "
-              "%d true where z-pass is clearly safe", wrong_false, wrong_true);
+    cr_expect(wrong_false + wrong_true == 0,
+              "needs_zfail(): %d synthetic cases answered false where z-fail is needed, "
+              "%d true where z-pass is clearly safe",
+              wrong_false, wrong_true);
     if (getenv("DEBUG_NEEDS_ZFAIL"))
         fprintf(stderr, "synthetic: point %d true %d false, directional %d true %d false\n", must[0][1], must[0][0],
                 must[1][1], must[1][0]);

@@ -2,7 +2,7 @@
 # process: the judges' (oracles, comparisons, report images, running the
 # producer in the sandbox) and the producers' (the producer program's main,
 # the common cases, GL state recording). See judge.h and producer.h.
-add_library(shadelab_judgelib STATIC judge.c oracle.c wire.c glstate.c)
+add_library(shadelab_judgelib STATIC judge.c oracle.c wire.c glstate.c stencil_sim.c)
 target_include_directories(shadelab_judgelib PUBLIC .)
 target_link_libraries(shadelab_judgelib PUBLIC shadelab_common shadelab_sandbox PkgConfig::CRITERION)
 

@@ -53,9 +53,57 @@ draw_state_t gl_state_now(void) {
                           .blend_dst = gl_get_int(GL_BLEND_DST_RGB)};
 }
 
-void gl_record(void *user) {
-    gl_recorder_t *r = user;
-    if (r->count < 8) r->calls[r->count++] = gl_state_now();
+static int stencil_at_origin(void) {
+    GLubyte s = 0;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &s);
+    return s;
+}
+
+pass_record_t gl_pass_record_now(void) {
+    GLboolean c[4];
+    glGetBooleanv(GL_COLOR_WRITEMASK, c);
+    return (pass_record_t){.gl = gl_state_now(),
+                           .front_face = gl_get_int(GL_FRONT_FACE),
+                           .front_sfail = gl_get_int(GL_STENCIL_FAIL),
+                           .back_sfail = gl_get_int(GL_STENCIL_BACK_FAIL),
+                           .back_ref = gl_get_int(GL_STENCIL_BACK_REF),
+                           .back_value_mask = gl_get_int(GL_STENCIL_BACK_VALUE_MASK) & 0xff,
+                           .blend_equation = gl_get_int(GL_BLEND_EQUATION_RGB),
+                           .colour_mask = (c[0] ? 1 : 0) | (c[1] ? 2 : 0) | (c[2] ? 4 : 0) | (c[3] ? 8 : 0),
+                           .stencil_seen = stencil_at_origin()};
+}
+
+const char *const start_names[START_COUNT] = {
+    "starting from all tests, writes and blending off",
+    "starting from everything on (colour and depth writes, depth test GL_GREATER, stencil test GL_NOTEQUAL "
+    "with GL_INVERT, blending (GL_ZERO, GL_ONE), culling GL_FRONT_AND_BACK)",
+};
+
+/* What the contracts do not name goes back to GL's defaults, so one start
+ * does not leak into the next. */
+void gl_start_state(int start, int stencil_before) {
+    gl_neutral_state();
+    glFrontFace(GL_CCW);
+    glStencilMask(0xff);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glCullFace(GL_BACK);
+    glClearStencil(stencil_before);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glClearStencil(0);
+    if (start != START_OPPOSITE) return;
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
+    glStencilOp(GL_INVERT, GL_INVERT, GL_INVERT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ZERO, GL_ONE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT_AND_BACK);
 }
 
 void gl_neutral_state(void) {

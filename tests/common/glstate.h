@@ -18,18 +18,44 @@ typedef struct draw_state_t {
     GLint blend_src, blend_dst;                           /* GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB */
 } draw_state_t;
 
-typedef struct gl_recorder_t {
-    draw_state_t calls[8];
-    int count;
-} gl_recorder_t;
+/* The state of a pass, or of one draw of a stencil pass: draw_state_t and
+ * what the judges need besides it to judge the state by its effect
+ * (tests/common/stencil_sim.h). */
+typedef struct pass_record_t {
+    draw_state_t gl;
+    GLint front_face;                /* GL_CCW or GL_CW: which winding GL calls front */
+    GLint front_sfail, back_sfail;   /* the stencil operations where the stencil test fails */
+    GLint back_ref, back_value_mask; /* glStencilFuncSeparate(GL_BACK, ...) */
+    GLint blend_equation;            /* GL_BLEND_EQUATION_RGB */
+    int colour_mask;                 /* bits 1, 2, 4, 8: red, green, blue, alpha written */
+    int stencil_seen;                /* the stencil buffer at pixel (0, 0) when recorded */
+} pass_record_t;
 
 /* The state GL is in now. */
 draw_state_t gl_state_now(void);
-/* A vol_draw_fn: appends the current state to the gl_recorder_t `user`. */
-void gl_record(void *user);
+pass_record_t gl_pass_record_now(void);
 
 /* A stencil pass as the labs declare it (stencil_pass, zfail_stencil). */
 typedef void (*gl_pass_fn)(bool single_pass, vol_draw_fn draw_volumes, void *user);
+/* The most draws of one pass that are recorded. */
+#define PASS_MAX_DRAWS 8
+
+/* A student's pass or state function runs once from each of these start
+ * states, so that state it forgets to set shows whichever way it was left:
+ *   START_NEUTRAL   tests, blending and culling off, all writes off, depth
+ *                   GL_ALWAYS, stencil GL_NEVER and GL_KEEP;
+ *   START_OPPOSITE  all of them on: colour and depth writes, the depth test
+ *                   with GL_GREATER, the stencil test with GL_NOTEQUAL 0 and
+ *                   GL_INVERT everywhere, blending with (GL_ZERO, GL_ONE),
+ *                   culling of both sides.
+ * Neither changes what the labs' contracts do not name: front face GL_CCW,
+ * stencil write mask 0xff, blend equation GL_FUNC_ADD. */
+enum { START_NEUTRAL, START_OPPOSITE, START_COUNT };
+/* "starting from ...", for messages. */
+extern const char *const start_names[START_COUNT];
+/* Puts GL in start state `start`, the stencil buffer cleared to
+ * stencil_before (a stencil pass adds to the counts already there). */
+void gl_start_state(int start, int stencil_before);
 
 GLint gl_get_int(GLenum e);
 bool gl_colour_writes(void);

@@ -393,27 +393,6 @@ void judge_shadow_map(app_t *app, const mat4 view, const mat4 proj, int size, im
     app_bind_target(app);
 }
 
-bool judge_pass_state_(const char *case_name, draw_state_t *state, judge_error_t *e) {
-    wire_t out;
-    bool ok = judge_produce_(case_name, NULL, JUDGE_CPU_SECONDS, &out, e) &&
-              judge_get_(&out, "state", state, sizeof *state, e);
-    wire_free(&out);
-    return ok;
-}
-
-bool judge_record_pass_(const char *case_name, bool single_pass, gl_recorder_t *r, judge_error_t *e) {
-    int single = single_pass;
-    wire_t in = {0}, out;
-    wire_add(&in, "single", WIRE_BYTES, &single, sizeof single);
-    const draw_state_t *calls = NULL;
-    bool ok = judge_produce_(case_name, &in, JUDGE_CPU_SECONDS, &out, e) &&
-              judge_get_array_(&out, "calls", sizeof(draw_state_t), (const void **)&calls, &r->count, e);
-    if (ok && r->count > 8) ok = fail(e, "the pass drew %d times (at most 8 are recorded)", r->count);
-    if (ok) memcpy(r->calls, calls, sizeof(draw_state_t) * (size_t)r->count);
-    wire_free(&in), wire_free(&out);
-    return ok;
-}
-
 /* ---- probes ------------------------------------------------------------------------- */
 
 void judge_probe_begin(judge_probe_t *p, const char *frag) {

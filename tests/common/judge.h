@@ -88,14 +88,6 @@ void judge_depth(app_t *app, img_t *depth);
  * side, as tex_read gives it (texel row t is image row size - 1 - t). */
 void judge_shadow_map(app_t *app, const mat4 view, const mat4 proj, int size, img_t *map);
 
-/* ---- GL state (glstate.h) ------------------------------------------------------------ */
-
-/* The state the producer's case left (prod_send_state). */
-#define judge_pass_state(case_name, state) JUDGE_DO(judge_pass_state_(case_name, state, &judge_err_))
-/* The draws of the producer's stencil pass case with single_pass (prod_record_pass). */
-#define judge_record_pass(case_name, single_pass, recorder)                                                            \
-    JUDGE_DO(judge_record_pass_(case_name, single_pass, recorder, &judge_err_))
-
 /* ---- probes ---------------------------------------------------------------------------- */
 
 /* A GLSL probe: tests/NN_topic/shaders/<frag> includes the student's file and
@@ -133,9 +125,5 @@ bool judge_get_array_(const wire_t *out, const char *name, size_t elem, const vo
 bool judge_get_image_(const wire_t *out, const char *name, int width, int height, img_t *img, judge_error_t *e);
 bool judge_render_(const app_t *app, const char *view, img_t *color, img_t *depth, img_t *stencil, judge_error_t *e);
 bool judge_probe_run_(judge_probe_t *p, int n, float (*out)[4], judge_error_t *e);
-struct draw_state_t;
-struct gl_recorder_t;
-bool judge_pass_state_(const char *case_name, struct draw_state_t *state, judge_error_t *e);
-bool judge_record_pass_(const char *case_name, bool single_pass, struct gl_recorder_t *r, judge_error_t *e);
 
 #endif

@@ -144,20 +144,42 @@ app_t *prod_open_plain(prod_t *p, int width, int height) {
     return open_with(p, &o);
 }
 
-void prod_send_state(prod_t *p, void (*set_state)(void)) {
+void prod_send_pass_states(prod_t *p, void (*set_state)(void)) {
     prod_open_plain(p, 64, 64);
-    gl_neutral_state();
-    set_state();
-    draw_state_t s = gl_state_now();
-    PROD_OUT(p, "state", s);
+    for (int s = 0; s < START_COUNT; s++) {
+        gl_start_state(s, 0);
+        set_state();
+        pass_record_t r = gl_pass_record_now();
+        char name[16];
+        snprintf(name, sizeof name, "state%d", s);
+        PROD_OUT(p, name, r);
+    }
 }
 
-void prod_record_pass(prod_t *p, void (*pass)(bool single_pass, void (*draw)(void *user), void *user)) {
+typedef struct draw_log_t {
+    pass_record_t calls[PASS_MAX_DRAWS];
+    int count, attempts;
+} draw_log_t;
+
+static void record_draw(void *user) {
+    draw_log_t *log = user;
+    if (log->count < PASS_MAX_DRAWS) log->calls[log->count++] = gl_pass_record_now();
+    log->attempts++;
+}
+
+void prod_send_pass_draws(prod_t *p, gl_pass_fn pass, int stencil_before) {
     prod_open_plain(p, 64, 64);
-    gl_neutral_state();
-    gl_recorder_t r = {0};
-    pass(prod_in_int(p, "single") != 0, gl_record, &r);
-    prod_out(p, "calls", r.calls, sizeof(draw_state_t) * (size_t)r.count);
+    bool single = prod_in_int(p, "single") != 0;
+    for (int s = 0; s < START_COUNT; s++) {
+        gl_start_state(s, stencil_before);
+        draw_log_t log = {0};
+        pass(single, record_draw, &log);
+        char name[16];
+        snprintf(name, sizeof name, "calls%d", s);
+        prod_out(p, name, log.calls, sizeof(pass_record_t) * (size_t)log.count);
+        snprintf(name, sizeof name, "draws%d", s);
+        PROD_OUT(p, name, log.attempts);
+    }
 }
 
 /* ---- the common cases ------------------------------------------------------------ */
@@ -212,7 +234,7 @@ void prod_probe_open(prod_t *p, app_t *app, const char *frag, int width, prod_pr
     shd_use(&probe->prog);
 }
 
-void prod_probe_send(prod_t *p, prod_probe_t *probe, int n) {
+void prod_probe_draw(prod_t *p, prod_probe_t *probe, int n, float (*results)[4]) {
     if (n < 0 || n > probe->width) prod_fail(p, "probe: %d results from a target %d wide", n, probe->width);
     fbo_bind(&probe->fbo);
     glViewport(0, 0, probe->width, 1);
@@ -221,11 +243,23 @@ void prod_probe_send(prod_t *p, prod_probe_t *probe, int n) {
     mesh_draw_fullscreen();
     img_t out = {0};
     if (!tex_read(&probe->target, 0, &out)) prod_fail(p, "probe: reading the results failed: %s", log_last_error());
-    prod_out(p, "results", out.data, sizeof(float) * 4 * (size_t)n);
+    memcpy(results, out.data, sizeof(float) * 4 * (size_t)n);
     img_free(&out);
+}
+
+void prod_probe_close(prod_probe_t *probe) {
     shd_destroy(&probe->prog);
     fbo_destroy(&probe->fbo);
     tex_destroy(&probe->target);
+}
+
+void prod_probe_send(prod_t *p, prod_probe_t *probe, int n) {
+    float(*results)[4] = calloc((size_t)probe->width, sizeof *results);
+    if (!results) prod_fail(p, "probe: no memory");
+    prod_probe_draw(p, probe, n, results);
+    prod_out(p, "results", results, sizeof *results * (size_t)n);
+    free(results);
+    prod_probe_close(probe);
 }
 
 /* "probe": the fragment shader "probe.frag" from tests/<lab>/shaders (it

@@ -32,6 +32,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "glstate.h"
 #include "shadelab/app.h"
 #include "shadelab/tex.h"
 #include "wire.h"
@@ -85,12 +86,16 @@ app_t *prod_open_plain(prod_t *p, int width, int height);
 
 /* ---- GL state (glstate.h) */
 
-/* In a fresh context from the neutral state: the student's state function,
- * then the state GL is in, sent as "state" (a draw_state_t). */
-void prod_send_state(prod_t *p, void (*set_state)(void));
-/* In a fresh context from the neutral state: the student's stencil pass with
- * input "single" (int), each draw it makes recorded, sent as "calls". */
-void prod_record_pass(prod_t *p, void (*pass)(bool single_pass, void (*draw)(void *user), void *user));
+/* A student's pass state function (set_state) from each start state of
+ * glstate.h, in a fresh 64x64 context: "state<s>" (a pass_record_t) for
+ * start s. */
+void prod_send_pass_states(prod_t *p, void (*set_state)(void));
+/* A student's stencil pass with input "single" (int) from each start state,
+ * the stencil cleared to stencil_before, in a fresh 64x64 context: its
+ * draw_volumes callback records instead of drawing. Sends "calls<s>" (a
+ * pass_record_t per draw, PASS_MAX_DRAWS at most) and "draws<s>" (int: how
+ * many draws it made). */
+void prod_send_pass_draws(prod_t *p, gl_pass_fn pass, int stencil_before);
 
 /* ---- probes: a GLSL probe (tests/<lab>/shaders/<frag>, which includes the
  * student's file) drawn into a width x 1 float target, one result per pixel */
@@ -106,7 +111,11 @@ typedef struct prod_probe_t {
  * case, with the compiler's message, when the student's file does not
  * compile); leaves its program bound for uniforms. */
 void prod_probe_open(prod_t *p, app_t *app, const char *frag, int width, prod_probe_t *probe);
-/* Draws it and sends the first n results as "results" (vec4 each). */
+/* Draws it with the uniforms set now and reads back its first n results
+ * (vec4 each); the probe stays open for the next draw. */
+void prod_probe_draw(prod_t *p, prod_probe_t *probe, int n, float (*results)[4]);
+void prod_probe_close(prod_probe_t *probe);
+/* Draws it once, sends the first n results as "results" and closes it. */
 void prod_probe_send(prod_t *p, prod_probe_t *probe, int n);
 
 #endif

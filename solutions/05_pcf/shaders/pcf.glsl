@@ -52,11 +52,15 @@ float pcf_poisson(vec3 s, vec2 pixel) {
     return sum / float(u_poisson_count);
 }
 
-// Going further — PCSS: (1) the mean depth d_b of the texels within
-// u_search_texels that are nearer than s.z (blockers; none: lit), (2) the
-// penumbra width in world units w = (s.z - d_b) * u_depth_range * u_light_tan
-// (similar triangles), which is w / u_map_world in s.xy units, (3) a grid of
-// u_kernel x u_kernel samples spread over that width.
+// Going further — PCSS: (1) the mean depth d_b of the blockers, the texels
+// within u_search_texels texels of s.xy (a square or a disc of that radius)
+// that are nearer than s.z (with or without u_bias); no blocker: lit, 1.
+// (2) The penumbra width in world units w = (s.z - d_b) * u_depth_range *
+// u_light_tan (similar triangles), which is w / u_map_world in s.xy units.
+// (3) The fraction of comparisons (shadow_test) that pass over the DISC of
+// diameter w around s.xy (the light is a disc, and so is the footprint of
+// the rays that reach the point): of a u_kernel x u_kernel grid spread over
+// the disc's bounding square, the samples that fall inside the disc.
 float pcss(vec3 s) {
     // 1. Blockers: mean depth of the nearer texels in the search region.
     float sum = 0.0, count = 0.0;
