@@ -16,8 +16,9 @@
 # it answers (whose solution it is, and whose student build never links it)
 # and the labs that use it. A tree without the library (a handout of the lab
 # it answers) skips the labs that use it.
-set(SHADELAB_ANSWER_LIBS shadelab_volume)
+set(SHADELAB_ANSWER_LIBS shadelab_volume shadelab_env)
 set(SHADELAB_ANSWER_OF_shadelab_volume 06_shadow_volumes)
+set(SHADELAB_ANSWER_OF_shadelab_env 08_environment_maps)
 set(SHADELAB_USES_07_shadow_volumes_zfail shadelab_volume)
 
 # The lab's own code, compiled once and shared by every variant (the stubs,

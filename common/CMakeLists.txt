@@ -7,7 +7,7 @@ set_target_properties(shadelab_image PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRES
                       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
 add_library(shadelab_common STATIC
-    src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/gl.c src/img.c src/light.c src/log.c src/mesh.c
+    src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/env.c src/gl.c src/img.c src/light.c src/log.c src/mesh.c
     src/par.c src/rt.c src/scene.c src/shadow.c src/shd.c src/tex.c src/volume.c
     src/gltf.cpp src/ui.cpp
     ${CMAKE_BINARY_DIR}/generated/gl_loader.c)
@@ -38,4 +38,13 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/volume_reference.c")
     target_link_libraries(shadelab_volume PUBLIC shadelab_common)
     set_target_properties(shadelab_volume PROPERTIES ARCHIVE_OUTPUT_DIRECTORY
                           "${CMAKE_BINARY_DIR}/prebuilt/answers/06_shadow_volumes")
+endif()
+
+# The kit's environment-map mappings, face selection and conversion (C here,
+# GLSL in shaders/env_map.glsl): lab 08's answers, on the same terms.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/env_reference.c")
+    add_library(shadelab_env STATIC src/env_reference.c)
+    target_link_libraries(shadelab_env PUBLIC shadelab_common)
+    set_target_properties(shadelab_env PROPERTIES ARCHIVE_OUTPUT_DIRECTORY
+                          "${CMAKE_BINARY_DIR}/prebuilt/answers/08_environment_maps")
 endif()

@@ -13,6 +13,7 @@
 #endif
 #include <GLFW/glfw3.h>
 
+#include "shadelab/env.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/tex.h"
@@ -160,6 +161,9 @@ bool app_parse_args(app_opts_t *o, int argc, char **argv) {
         } else if (!strcmp(name, "--env")) {
             NEED_VALUE();
             o->env = value;
+        } else if (!strcmp(name, "--env-layout")) {
+            NEED_VALUE();
+            o->env_layout = value;
         } else if (!strcmp(name, "--report")) {
             NEED_VALUE();
             o->report = value;
@@ -201,7 +205,9 @@ void app_print_help(const lab_world_t *lab) {
            "  --set NAME=VALUE    set a parameter (repeatable; see --list)\n"
            "  --camera PRESET     start from a named camera preset\n"
            "  --model FILE.gltf   replace the default model\n"
-           "  --env FILE.exr      replace the default environment map\n"
+           "  --env FILE          replace the default environment map (OpenEXR or Radiance HDR)\n"
+           "  --env-layout NAME   the --env file's layout: latlong, ball, angular, cross_h, cross_v\n"
+           "                      (default: from its shape; a square image is taken as a mirror ball)\n"
            "  --bench N           time N frames and print per-pass median ms\n"
            "  --report FILE       write the lab's measurements as Markdown (labs that have them)\n"
            "  --list              print parameters, views and camera presets\n"
@@ -330,6 +336,16 @@ static app_t *open_common(const lab_def_t *def, const lab_world_t *lab, const ap
         goto fail;
     }
     if (!check_readable("--model", opts->model) || !check_readable("--env", opts->env)) goto fail;
+    env_layout_t layout;
+    if (opts->env_layout && (!lab->uses_env || !env_layout_parse(opts->env_layout, &layout))) {
+        if (!lab->uses_env)
+            log_error("--env-layout: lab %s takes no environment map; remove the option", lab->name);
+        else
+            log_error("--env-layout %s: unknown layout; say latlong, ball, angular, cross_h or cross_v (or leave it "
+                      "out to infer it from the image's shape)",
+                      opts->env_layout);
+        goto fail;
+    }
 
     app->ctx = ctx_create(&(ctx_desc_t){.backend = def ? opts->backend : CTX_HEADLESS,
                                         .width = opts->width,
@@ -416,6 +432,7 @@ void app_size(const app_t *app, int *w, int *h) { ctx_size(app->ctx, w, h); }
 double app_time(const app_t *app) { return app->time; }
 const char *app_model_path(const app_t *app) { return app->opts.model; }
 const char *app_env_path(const app_t *app) { return app->opts.env; }
+const char *app_env_layout(const app_t *app) { return app->opts.env_layout; }
 const app_camera_t *app_camera(const app_t *app) { return &app->camera; }
 cam_t *app_cam(app_t *app) { return &app->cam; }
 void app_set_scene(app_t *app, scene_t *scene) { app->scene = scene; }

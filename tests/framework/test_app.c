@@ -78,7 +78,7 @@ static bool parse(app_opts_t *o, const char *line) {
 Test(args, common_options) {
     app_opts_t o;
     cr_assert(parse(&o, "--headless --size 320x200 --view all --out /tmp/x --set red=0.5 --set broken=off "
-                        "--camera side --model m.gltf --env e.exr --bench 10 --quiet"));
+                        "--camera side --model m.gltf --env e.exr --env-layout ball --bench 10 --quiet"));
     cr_expect_eq(o.backend, CTX_HEADLESS);
     cr_expect(o.width == 320 && o.height == 200);
     cr_expect_str_eq(o.view, "all");
@@ -88,6 +88,7 @@ Test(args, common_options) {
     cr_expect_str_eq(o.camera, "side");
     cr_expect_str_eq(o.model, "m.gltf");
     cr_expect_str_eq(o.env, "e.exr");
+    cr_expect_str_eq(o.env_layout, "ball");
     cr_expect_eq(o.bench, 10);
     cr_expect(o.quiet);
 }
@@ -138,6 +139,9 @@ Test(open, missing_model) {
 }
 Test(open, missing_env) {
     expect_open_fails((app_opts_t){.env = "/nonexistent/sky.exr"}, "--env /nonexistent/sky.exr");
+}
+Test(open, unknown_env_layout) {
+    expect_open_fails((app_opts_t){.env_layout = "cubemap"}, "latlong, ball, angular, cross_h or cross_v");
 }
 Test(open, model_for_a_lab_without_models) {
     lab_world_t plain_world = test_world;
@@ -329,7 +333,8 @@ Test(world, scene_camera_and_no_drawing) {
     for (int i = 0; i < 16; i++) {
         float v = ((float *)view)[i], p = ((float *)proj)[i];
         cr_expect(fabsf(((float *)c->view)[i] - v) <= 1e-5f * (1.0f + fabsf(v)), "view[%d]", i);
-        cr_expect(fabsf(((float *)c->proj)[i] - p) <= 1e-5f * (1.0f + fabsf(p)), "proj[%d]: %.9g, expected %.9g", i, ((float *)c->proj)[i], p);
+        cr_expect(fabsf(((float *)c->proj)[i] - p) <= 1e-5f * (1.0f + fabsf(p)), "proj[%d]: %.9g, expected %.9g", i,
+                  ((float *)c->proj)[i], p);
     }
     log_clear_error();
     cr_expect(!app_render(app, 0, NULL), "a world-only app drew a view");

@@ -109,10 +109,11 @@ typedef struct app_opts_t {
     const char *out_dir;   /* --out DIR; default out/<lab name> */
     const char *sets[64];  /* --set NAME=VALUE, in order */
     int set_count;
-    const char *camera; /* --camera PRESET */
-    const char *model;  /* --model FILE.gltf */
-    const char *env;    /* --env FILE.exr */
-    int bench;          /* --bench N: frames to time; 0 = off */
+    const char *camera;     /* --camera PRESET */
+    const char *model;      /* --model FILE.gltf */
+    const char *env;        /* --env FILE.exr */
+    const char *env_layout; /* --env-layout NAME (env_layout_parse); NULL: from the image's shape */
+    int bench;              /* --bench N: frames to time; 0 = off */
     bool list, help, solution;
     bool quiet;         /* --quiet: only errors */
     bool hidden;        /* --hidden: invisible window (tests under Xvfb) */
@@ -183,6 +184,8 @@ double app_clock_seconds(void);
 /* Optional files from --model / --env (NULL when not given). */
 const char *app_model_path(const app_t *app);
 const char *app_env_path(const app_t *app);
+/* --env-layout's name (checked by app_open), or NULL. */
+const char *app_env_layout(const app_t *app);
 /* Where images go: --out, or out/<lab name>; created if missing. */
 const char *app_out_dir(app_t *app);
 

@@ -1,0 +1,287 @@
+/* env — loading, checking and showing environment maps (env.h). The
+ * mappings between layouts are lab 08's answers and live apart, in
+ * env_reference.c. */
+#include "shadelab/env.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+#include "shadelab/mesh.h"
+
+/* ---- layouts -------------------------------------------------------------------- */
+
+static const char *const layout_names[ENV_LAYOUT_COUNT] = {"auto", "latlong", "ball", "angular", "cross_h", "cross_v"};
+
+const char *const env_shipped[ENV_SHIPPED_COUNT] = {"courtyard", "sunrise", "interior", "studio", "night"};
+
+const char *env_layout_name(env_layout_t layout) {
+    return layout >= 0 && layout < ENV_LAYOUT_COUNT ? layout_names[layout] : "?";
+}
+
+bool env_layout_parse(const char *name, env_layout_t *layout) {
+    for (int i = 0; i < ENV_LAYOUT_COUNT; i++)
+        if (name && !strcmp(name, layout_names[i])) {
+            *layout = (env_layout_t)i;
+            return true;
+        }
+    return false;
+}
+
+/* Whether width x height has the shape of layout. */
+static bool shape_fits(env_layout_t layout, int w, int h) {
+    switch (layout) {
+    case ENV_LATLONG: return w == 2 * h;
+    case ENV_BALL:
+    case ENV_ANGULAR: return w == h;
+    case ENV_CROSS_H: return w % 4 == 0 && 3 * w == 4 * h;
+    case ENV_CROSS_V: return h % 4 == 0 && 3 * h == 4 * w;
+    default: return false;
+    }
+}
+
+static const char *const accepted =
+    "2:1 (lat-long), square (mirror ball, or angular with --env-layout angular), 4:3 (horizontal cube cross) or "
+    "3:4 (vertical cube cross)";
+
+bool env_layout_infer(int w, int h, env_layout_t requested, env_layout_t *layout, char *why, size_t size) {
+    if (w <= 0 || h <= 0) {
+        snprintf(why, size, "the image is empty (%dx%d)", w, h);
+        return false;
+    }
+    if (requested != ENV_AUTO) {
+        if (shape_fits(requested, w, h)) {
+            *layout = requested;
+            return true;
+        }
+        snprintf(why, size, "a %dx%d image is not a %s map; the layouts' shapes are %s", w, h,
+                 env_layout_name(requested), accepted);
+        return false;
+    }
+    static const env_layout_t order[] = {ENV_LATLONG, ENV_BALL, ENV_CROSS_H, ENV_CROSS_V};
+    for (size_t i = 0; i < sizeof order / sizeof order[0]; i++)
+        if (shape_fits(order[i], w, h)) {
+            *layout = order[i];
+            return true;
+        }
+    snprintf(why, size, "a %dx%d image has no environment map's shape: it must be %s", w, h, accepted);
+    return false;
+}
+
+/* ---- loading ------------------------------------------------------------------------ */
+
+/* Halves an image (2x2 box filter; an odd last row or column is dropped). */
+static bool halve(img_t *img) {
+    img_t out = {0};
+    int w = img->width / 2, h = img->height / 2, c = img->channels;
+    if (w < 1 || h < 1 || !img_alloc(&out, w, h, c)) return false;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            for (int k = 0; k < c; k++)
+                img_px(&out, x, y)[k] =
+                    0.25f * (img_px(img, 2 * x, 2 * y)[k] + img_px(img, 2 * x + 1, 2 * y)[k] +
+                             img_px(img, 2 * x, 2 * y + 1)[k] + img_px(img, 2 * x + 1, 2 * y + 1)[k]);
+    img_free(img);
+    *img = out;
+    return true;
+}
+
+bool env_from_image(env_image_t *env, const img_t *src, env_layout_t layout, const char *what, int max_size) {
+    memset(env, 0, sizeof *env);
+    char why[256];
+    if (!env_layout_infer(src->width, src->height, layout, &env->layout, why, sizeof why)) {
+        log_error("%s: %s (--env-layout LAYOUT chooses one: %s)", what, why,
+                  "latlong, ball, angular, cross_h, cross_v");
+        return false;
+    }
+    /* RGB: grey (and grey + alpha) replicated, alpha dropped. */
+    if (!img_alloc(&env->img, src->width, src->height, 3)) return false;
+    size_t n = (size_t)src->width * (size_t)src->height;
+    long nonfinite = 0;
+    for (size_t i = 0; i < n; i++) {
+        const float *p = src->data + i * (size_t)src->channels;
+        float *q = env->img.data + 3 * i;
+        bool negative = false;
+        for (int c = 0; c < 3; c++) {
+            float v = p[src->channels >= 3 ? c : 0];
+            if (!isfinite(v)) nonfinite++, v = 0;
+            if (v < 0) negative = true, v = 0;
+            q[c] = v;
+        }
+        env->negatives += negative;
+    }
+    if (nonfinite) {
+        log_error("%s: %ld texel channel%s NaN or infinite: an environment's radiance must be finite (repair the file, "
+                  "e.g. clamp it in an image editor, or choose another map)",
+                  what, nonfinite, nonfinite == 1 ? " is" : "s are");
+        env_free(env);
+        return false;
+    }
+    if (env->negatives)
+        log_info("%s: %d texel%s with negative values clamped to 0 (radiance is never negative; HDR files often "
+                 "hold a few from their processing)",
+                 what, env->negatives, env->negatives == 1 ? "" : "s");
+    int limit = max_size > 0 ? max_size : 8192, w0 = env->img.width, h0 = env->img.height;
+    while (env->img.width > limit || env->img.height > limit) {
+        if (!halve(&env->img)) {
+            env_free(env);
+            return false;
+        }
+        env->halvings++;
+    }
+    if (env->halvings)
+        log_info("%s: %dx%d is larger than %d, the most kept: halved to %dx%d", what, w0, h0, limit, env->img.width,
+                 env->img.height);
+    return true;
+}
+
+bool env_load(env_image_t *env, const env_desc_t *d) {
+    memset(env, 0, sizeof *env);
+    if (!d->path) {
+        log_error("env_load: no file given");
+        return false;
+    }
+    img_t img = {0};
+    if (!img_read(&img, d->path)) {
+        log_error("%s: not an environment map that can be read (an OpenEXR or Radiance HDR file is expected)", d->path);
+        return false;
+    }
+    bool ok = env_from_image(env, &img, d->layout, d->path, d->max_size);
+    img_free(&img);
+    return ok;
+}
+
+void env_free(env_image_t *env) {
+    img_free(&env->img);
+    memset(env, 0, sizeof *env);
+}
+
+/* ---- display ---------------------------------------------------------------------- */
+
+static float tonemap1(float c, env_tonemap_t t) {
+    switch (t) {
+    case ENV_TONEMAP_REINHARD: return c / (1.0f + c);
+    case ENV_TONEMAP_FILMIC: {
+        /* A rational fit of the ACES filmic curve (Narkowicz 2015). */
+        float v = c * (2.51f * c + 0.03f) / (c * (2.43f * c + 0.59f) + 0.14f);
+        return v < 0 ? 0 : v > 1 ? 1 : v;
+    }
+    default: return c < 0 ? 0 : c > 1 ? 1 : c;
+    }
+}
+
+void env_display(const vec3 radiance, float exposure, env_tonemap_t tonemap, vec3 out) {
+    float scale = exp2f(exposure);
+    for (int c = 0; c < 3; c++) out[c] = powf(tonemap1(fmaxf(radiance[c] * scale, 0.0f), tonemap), 1.0f / 2.2f);
+}
+
+void env_display_uniforms(const shd_t *shd, float exposure, env_tonemap_t tonemap) {
+    shd_set_float(shd, "u_exposure", exposure);
+    shd_set_int(shd, "u_tonemap", (int)tonemap);
+}
+
+/* ---- cube maps -------------------------------------------------------------------- */
+
+bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
+    memset(cube, 0, sizeof *cube);
+    int n = faces[0].width;
+    for (int f = 0; f < 6; f++)
+        if (faces[f].width != n || faces[f].height != n || n < 1 || !faces[f].data) {
+            log_error("env_cube_upload: face %d is %dx%d; all six must be square and of one size (%d)", f,
+                      faces[f].width, faces[f].height, n);
+            return false;
+        }
+    float *rows = malloc(sizeof(float) * 3 * (size_t)n * (size_t)n);
+    if (!rows) return false;
+    cube->target = GL_TEXTURE_CUBE_MAP;
+    cube->width = cube->height = n;
+    cube->format = GL_RGB32F;
+    glGenTextures(1, &cube->id);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    for (int f = 0; f < 6; f++) {
+        /* img_t rows go from t = 1 down; GL's first row is t = 0. */
+        const img_t *im = &faces[f];
+        for (int y = 0; y < n; y++)
+            for (int x = 0; x < n; x++)
+                for (int c = 0; c < 3; c++)
+                    rows[((size_t)(n - 1 - y) * (size_t)n + (size_t)x) * 3 + (size_t)c] =
+                        img_px(im, x, y)[c < im->channels ? c : 0];
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, GL_RGB32F, n, n, 0, GL_RGB, GL_FLOAT, rows);
+    }
+    free(rows);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    if (!gl_check("uploading a cube map")) {
+        tex_destroy(cube);
+        return false;
+    }
+    return true;
+}
+
+bool env_render_faces(tex_t *cube, const shd_t *prog) {
+    fbo_t fbo = {0};
+    GLint viewport[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    bool ok = true;
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    for (int f = 0; f < 6 && ok; f++) {
+        ok = f == 0 ? fbo_create(&fbo, &(fbo_desc_t){.color = cube, .face = 0})
+                    : fbo_attach(&fbo, &(fbo_desc_t){.color = cube, .face = f});
+        if (!ok) break;
+        fbo_bind(&fbo);
+        shd_use(prog);
+        shd_set_int(prog, "u_face", f);
+        mesh_draw_fullscreen();
+    }
+    fbo_destroy(&fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    if (ok) {
+        glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
+        glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    }
+    return ok && gl_check("rendering the faces of a cube map");
+}
+
+/* ---- the sky box -------------------------------------------------------------------- */
+
+bool env_sky_create(env_sky_t *sky, const char *const dirs[SHD_MAX_DIRS]) {
+    memset(sky, 0, sizeof *sky);
+    shd_desc_t d = {.vs = "env_sky.vert", .fs = "env_sky.frag"};
+    for (int i = 0; i < SHD_MAX_DIRS && dirs[i]; i++) d.dirs[i] = dirs[i];
+    if (!shd_create(&sky->prog, &d)) {
+        log_error("the sky box's shader: %s", sky->prog.error);
+        return false;
+    }
+    return true;
+}
+
+void env_sky_draw(const env_sky_t *sky, const tex_t *cube, const mat4 inv_view_proj, float exposure,
+                  env_tonemap_t tonemap, float lod) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    shd_use(&sky->prog);
+    tex_bind(cube, 0);
+    shd_set_int(&sky->prog, "u_env", 0);
+    shd_set_mat4(&sky->prog, "u_inv_view_proj", (const float *)inv_view_proj);
+    shd_set_float(&sky->prog, "u_lod", lod);
+    env_display_uniforms(&sky->prog, exposure, tonemap);
+    mesh_draw_fullscreen();
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+}
+
+void env_sky_destroy(env_sky_t *sky) { shd_destroy(&sky->prog); }

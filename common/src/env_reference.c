@@ -1,0 +1,291 @@
+/* env_reference — the kit's implementation of lab 08's exercise (library
+ * shadelab_env): the mappings between directions and the layouts of an
+ * environment map, the cube-map face selection, and the conversion to a
+ * cube map. Lab 08 asks students to write these; the labs after it link
+ * this library. The conventions are env.h's. */
+#include <math.h>
+#include <string.h>
+
+#include "shadelab/env.h"
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+
+static const float PI = 3.14159265358979f;
+
+static float clampf(float x, float lo, float hi) { return x < lo ? lo : x > hi ? hi : x; }
+
+/* ---- lat-long, mirror ball, angular ------------------------------------------ */
+
+void env_dir_to_latlong(const vec3 d, vec2 uv) {
+    float len = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    float y = len > 0 ? d[1] / len : 1.0f;
+    uv[0] = 0.5f + atan2f(d[0], -d[2]) / (2.0f * PI);
+    uv[1] = acosf(clampf(y, -1.0f, 1.0f)) / PI;
+}
+
+void env_latlong_to_dir(const vec2 uv, vec3 d) {
+    float phi = 2.0f * PI * (uv[0] - 0.5f), theta = PI * uv[1];
+    d[0] = sinf(theta) * sinf(phi);
+    d[1] = cosf(theta);
+    d[2] = -sinf(theta) * cosf(phi);
+}
+
+void env_dir_to_ball(const vec3 d, vec2 uv) {
+    vec3 n = {d[0], d[1], d[2]};
+    glm_vec3_normalize(n);
+    n[2] += 1.0f;
+    float len = glm_vec3_norm(n);
+    /* Straight away from the camera: every point of the rim; take one. */
+    if (len < 1e-6f)
+        glm_vec3_copy((vec3){1.0f, 0.0f, 0.0f}, n);
+    else
+        glm_vec3_scale(n, 1.0f / len, n);
+    uv[0] = 0.5f + 0.5f * n[0];
+    uv[1] = 0.5f - 0.5f * n[1];
+}
+
+bool env_ball_to_dir(const vec2 uv, vec3 d) {
+    float x = 2.0f * uv[0] - 1.0f, y = 1.0f - 2.0f * uv[1], r2 = x * x + y * y;
+    if (r2 > 1.0f) return false;
+    /* The view ray (0, 0, -1) reflected off the ball's normal (x, y, nz). */
+    float nz = sqrtf(1.0f - r2);
+    d[0] = 2.0f * nz * x;
+    d[1] = 2.0f * nz * y;
+    d[2] = 2.0f * nz * nz - 1.0f;
+    return true;
+}
+
+void env_dir_to_angular(const vec3 d, vec2 uv) {
+    vec3 n = {d[0], d[1], d[2]};
+    glm_vec3_normalize(n);
+    float rho = sqrtf(n[0] * n[0] + n[1] * n[1]), theta = acosf(clampf(n[2], -1.0f, 1.0f));
+    if (rho < 1e-7f) {
+        uv[0] = n[2] > 0 ? 0.5f : 1.0f; /* backwards: a point of the rim */
+        uv[1] = 0.5f;
+        return;
+    }
+    float r = theta / (PI * rho);
+    uv[0] = 0.5f + 0.5f * n[0] * r;
+    uv[1] = 0.5f - 0.5f * n[1] * r;
+}
+
+bool env_angular_to_dir(const vec2 uv, vec3 d) {
+    float x = 2.0f * uv[0] - 1.0f, y = 1.0f - 2.0f * uv[1], r = sqrtf(x * x + y * y);
+    if (r > 1.0f) return false;
+    if (r < 1e-7f) {
+        glm_vec3_copy((vec3){0.0f, 0.0f, 1.0f}, d);
+        return true;
+    }
+    float theta = PI * r, s = sinf(theta) / r;
+    d[0] = x * s;
+    d[1] = y * s;
+    d[2] = cosf(theta);
+    return true;
+}
+
+/* ---- cube maps ------------------------------------------------------------------ */
+
+/* The spec's table: for each face, the major axis and the signs that make
+ * (sc, tc) from the direction's components. */
+int env_cube_face(const vec3 d, vec2 st) {
+    float ax = fabsf(d[0]), ay = fabsf(d[1]), az = fabsf(d[2]);
+    int face;
+    float sc, tc, ma;
+    /* Ties go to x, then y: the spec leaves them to the implementation. */
+    if (ax >= ay && ax >= az) {
+        face = d[0] >= 0 ? 0 : 1;
+        ma = ax;
+        sc = d[0] >= 0 ? -d[2] : d[2];
+        tc = -d[1];
+    } else if (ay >= az) {
+        face = d[1] >= 0 ? 2 : 3;
+        ma = ay;
+        sc = d[0];
+        tc = d[1] >= 0 ? d[2] : -d[2];
+    } else {
+        face = d[2] >= 0 ? 4 : 5;
+        ma = az;
+        sc = d[2] >= 0 ? d[0] : -d[0];
+        tc = -d[1];
+    }
+    if (ma <= 0) { /* the zero vector: no direction; the centre of +X */
+        st[0] = st[1] = 0.5f;
+        return 0;
+    }
+    st[0] = 0.5f * (sc / ma + 1.0f);
+    st[1] = 0.5f * (tc / ma + 1.0f);
+    return face;
+}
+
+void env_cube_dir(int face, const vec2 st, vec3 d) {
+    float a = 2.0f * st[0] - 1.0f, b = 2.0f * st[1] - 1.0f;
+    switch (face) {
+    case 0: glm_vec3_copy((vec3){1.0f, -b, -a}, d); break;
+    case 1: glm_vec3_copy((vec3){-1.0f, -b, a}, d); break;
+    case 2: glm_vec3_copy((vec3){a, 1.0f, b}, d); break;
+    case 3: glm_vec3_copy((vec3){a, -1.0f, -b}, d); break;
+    case 4: glm_vec3_copy((vec3){a, -b, 1.0f}, d); break;
+    default: glm_vec3_copy((vec3){-a, -b, -1.0f}, d); break;
+    }
+    glm_vec3_normalize(d);
+}
+
+/* ---- crosses ---------------------------------------------------------------------- */
+
+/* Where each face's cell is in a cross (column, row), and the position
+ * (a, b) in [0, 1]^2 within the cell (a right, b down) of a direction d
+ * on that face: each cell is the face seen from the centre, upright for
+ * the side faces, joined to -Z's edges for +Y and -Y, and (vertical cross)
+ * joined to -Y's bottom edge for +Z. */
+static void cross_cell(env_layout_t cross, int face, int *col, int *row) {
+    static const int h[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {3, 1}, {1, 1}};
+    static const int v[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 3}, {1, 1}};
+    const int(*c)[2] = cross == ENV_CROSS_V ? v : h;
+    *col = c[face][0];
+    *row = c[face][1];
+}
+
+static void cell_position(env_layout_t cross, int face, const vec3 d, vec2 ab) {
+    float x, y; /* the cell's right and down, in [-1, 1] */
+    switch (face) {
+    case 0: x = d[2] / d[0], y = -d[1] / d[0]; break;  /* +X: right +z */
+    case 1: x = d[2] / d[0], y = d[1] / d[0]; break;   /* -X: right -z (d[0] < 0) */
+    case 2: x = d[0] / d[1], y = -d[2] / d[1]; break;  /* +Y: up +z */
+    case 3: x = -d[0] / d[1], y = -d[2] / d[1]; break; /* -Y: down +z (d[1] < 0) */
+    case 4:                                            /* +Z */
+        if (cross == ENV_CROSS_V)
+            x = d[0] / d[2], y = d[1] / d[2]; /* upside down below -Y */
+        else
+            x = -d[0] / d[2], y = -d[1] / d[2];
+        break;
+    default: x = -d[0] / d[2], y = d[1] / d[2]; break; /* -Z: right +x (d[2] < 0) */
+    }
+    ab[0] = 0.5f * (x + 1.0f);
+    ab[1] = 0.5f * (y + 1.0f);
+}
+
+void env_cross_uv(env_layout_t cross, int face, const vec2 st, vec2 uv) {
+    vec3 d;
+    vec2 ab;
+    int col, row;
+    env_cube_dir(face, st, d);
+    cell_position(cross, face, d, ab);
+    cross_cell(cross, face, &col, &row);
+    float cols = cross == ENV_CROSS_V ? 3.0f : 4.0f, rows = cross == ENV_CROSS_V ? 4.0f : 3.0f;
+    uv[0] = ((float)col + ab[0]) / cols;
+    uv[1] = ((float)row + ab[1]) / rows;
+}
+
+/* ---- look-up and conversion -------------------------------------------------------- */
+
+/* Bilinear at pixel coordinates (x, y) (centres at +0.5), within the
+ * pixel rectangle [x0, x1) x [y0, y1) of the image: wraps in x when wrap,
+ * clamps otherwise. */
+static void bilinear(const img_t *img, float x, float y, int x0, int y0, int x1, int y1, bool wrap, vec3 out) {
+    x -= 0.5f, y -= 0.5f;
+    float fx = floorf(x), fy = floorf(y), tx = x - fx, ty = y - fy;
+    int w = x1 - x0;
+    glm_vec3_zero(out);
+    for (int j = 0; j < 2; j++)
+        for (int i = 0; i < 2; i++) {
+            int px = (int)fx + i, py = (int)fy + j;
+            if (wrap)
+                px = x0 + (((px - x0) % w) + w) % w;
+            else
+                px = px < x0 ? x0 : px >= x1 ? x1 - 1 : px;
+            py = py < y0 ? y0 : py >= y1 ? y1 - 1 : py;
+            float wgt = (i ? tx : 1.0f - tx) * (j ? ty : 1.0f - ty);
+            const float *p = img_px(img, px, py);
+            for (int c = 0; c < 3; c++) out[c] += wgt * p[c];
+        }
+}
+
+void env_lookup(const env_image_t *env, const vec3 d, vec3 out) {
+    const img_t *img = &env->img;
+    vec2 uv;
+    switch (env->layout) {
+    case ENV_BALL: env_dir_to_ball(d, uv); break;
+    case ENV_ANGULAR: env_dir_to_angular(d, uv); break;
+    case ENV_CROSS_H:
+    case ENV_CROSS_V: {
+        /* Within the face's own cell only: its neighbours in the image are
+         * not its neighbours on the sphere. */
+        vec2 st, ab;
+        int face = env_cube_face(d, st), col, row;
+        cell_position(env->layout, face, d, ab);
+        cross_cell(env->layout, face, &col, &row);
+        int n = img->width / (env->layout == ENV_CROSS_V ? 3 : 4);
+        bilinear(img, ((float)col + ab[0]) * (float)n, ((float)row + ab[1]) * (float)n, col * n, row * n, (col + 1) * n,
+                 (row + 1) * n, false, out);
+        return;
+    }
+    default: env_dir_to_latlong(d, uv); break;
+    }
+    bilinear(img, uv[0] * (float)img->width, uv[1] * (float)img->height, 0, 0, img->width, img->height,
+             env->layout == ENV_LATLONG, out);
+}
+
+bool env_to_cube(const env_image_t *env, int size, img_t faces[6]) {
+    memset(faces, 0, sizeof(img_t) * 6);
+    for (int f = 0; f < 6; f++) {
+        if (!img_alloc(&faces[f], size, size, 3)) {
+            for (int k = 0; k < f; k++) img_free(&faces[k]);
+            return false;
+        }
+        for (int y = 0; y < size; y++)
+            for (int x = 0; x < size; x++) {
+                /* Row 0 of a face image is at t = 1 (tex_read's order). */
+                vec2 st = {((float)x + 0.5f) / (float)size, 1.0f - ((float)y + 0.5f) / (float)size};
+                vec3 d;
+                env_cube_dir(f, st, d);
+                env_lookup(env, d, img_px(&faces[f], x, y));
+            }
+    }
+    return true;
+}
+
+bool env_make_cube(const env_image_t *env, int size, const char *const dirs[SHD_MAX_DIRS], tex_t *cube) {
+    memset(cube, 0, sizeof *cube);
+    if (env->layout == ENV_CROSS_H || env->layout == ENV_CROSS_V) {
+        img_t faces[6];
+        if (!env_to_cube(env, size, faces)) return false;
+        bool ok = env_cube_upload(cube, faces);
+        for (int f = 0; f < 6; f++) img_free(&faces[f]);
+        return ok;
+    }
+    shd_desc_t d = {.vs = "fullscreen.vert", .fs = "env_convert.frag"};
+    for (int i = 0; i < SHD_MAX_DIRS && dirs[i]; i++) d.dirs[i] = dirs[i];
+    shd_t prog;
+    tex_t source;
+    if (!shd_create(&prog, &d)) {
+        log_error("converting the environment to a cube map: %s", prog.error);
+        return false;
+    }
+    if (!tex_create(&source,
+                    &(tex_desc_t){
+                        .width = env->img.width, .height = env->img.height, .format = GL_RGB32F, .image = &env->img})) {
+        shd_destroy(&prog);
+        return false;
+    }
+    /* A lat-long map wraps around in u, not in v. */
+    if (env->layout == ENV_LATLONG) {
+        glBindTexture(GL_TEXTURE_2D, source.id);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    bool ok = tex_create(cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGB32F});
+    if (ok) {
+        glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+        shd_use(&prog);
+        tex_bind(&source, 0);
+        shd_set_int(&prog, "u_source", 0);
+        shd_set_int(&prog, "u_layout", (int)env->layout);
+        ok = env_render_faces(cube, &prog);
+    }
+    if (!ok) tex_destroy(cube);
+    tex_destroy(&source);
+    shd_destroy(&prog);
+    return ok;
+}
