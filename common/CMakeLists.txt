@@ -28,23 +28,22 @@ endif()
 # can leave it out.
 set_target_properties(shadelab_common PROPERTIES ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/prebuilt")
 
-# The kit's own shadow-volume steps (adjacency, silhouettes, extrusion, the
-# z-pass passes). Lab 06's students write these themselves, so its handout
-# variant does not link this library; its solution and later labs do.
-# A handout leaves the file out (it holds lab 06's answers): then there is
-# no such library, and no lab 06 solution either.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/volume_reference.c")
-    add_library(shadelab_volume STATIC src/volume_reference.c)
-    target_link_libraries(shadelab_volume PUBLIC shadelab_common)
-    set_target_properties(shadelab_volume PROPERTIES ARCHIVE_OUTPUT_DIRECTORY
-                          "${CMAKE_BINARY_DIR}/prebuilt/answers/06_shadow_volumes")
-endif()
+# shadelab_answer_library(NAME SOURCE LAB) — a lab's exercise solved by the
+# kit (DESIGN, "Answers in the framework"), for the labs after it: LAB's
+# handout variant does not link it, its solution does. It lands apart,
+# named after LAB, so that staging LAB leaves it out; a handout leaves
+# SOURCE out (./lab handout), and then there is no such library and no
+# solution of LAB either.
+function(shadelab_answer_library name source lab)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${source}")
+        add_library(${name} STATIC ${source})
+        target_link_libraries(${name} PUBLIC shadelab_common)
+        set_target_properties(${name} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/prebuilt/answers/${lab}")
+    endif()
+endfunction()
 
-# The kit's environment-map mappings, face selection and conversion (C here,
-# GLSL in shaders/env_map.glsl): lab 08's answers, on the same terms.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/env_reference.c")
-    add_library(shadelab_env STATIC src/env_reference.c)
-    target_link_libraries(shadelab_env PUBLIC shadelab_common)
-    set_target_properties(shadelab_env PROPERTIES ARCHIVE_OUTPUT_DIRECTORY
-                          "${CMAKE_BINARY_DIR}/prebuilt/answers/08_environment_maps")
-endif()
+# The shadow-volume steps (adjacency, silhouettes, extrusion, the z-pass passes).
+shadelab_answer_library(shadelab_volume src/volume_reference.c 06_shadow_volumes)
+# The environment-map mappings, face selection and conversion (their GLSL:
+# shaders/env_map_reference.glsl, which shaders reach through env_map.glsl).
+shadelab_answer_library(shadelab_env src/env_reference.c 08_environment_maps)

@@ -6,7 +6,7 @@
  *   - 2D map coordinates (u, v) are image coordinates: u to the right, v
  *     down, (0, 0) the top-left corner of the image as img_t stores it (row
  *     0 at the top). A GL texture made from the image by tex_create has its
- *     top row at t = 1, so GLSL samples it at vec2(u, 1 - v) (env_map.glsl
+ *     top row at t = 1, so GLSL samples it at vec2(u, 1 - v) (env_convert.frag
  *     does).
  *   - Lat-long (equirectangular, W = 2H): the polar angle theta from +y
  *     gives v = theta / pi (the top row looks up); the azimuth phi =
