@@ -5,7 +5,7 @@
 const float ENV_PI = 3.14159265358979;
 
 vec2 env_dir_to_latlong(vec3 d) {
-    d = normalize(d);
+    d = dot(d, d) > 0.0 ? normalize(d) : vec3(0.0, 1.0, 0.0);
     return vec2(0.5 + atan(d.x, -d.z) / (2.0 * ENV_PI), acos(clamp(d.y, -1.0, 1.0)) / ENV_PI);
 }
 
@@ -15,7 +15,7 @@ vec3 env_latlong_to_dir(vec2 uv) {
 }
 
 vec2 env_dir_to_ball(vec3 d) {
-    vec3 n = normalize(d) + vec3(0.0, 0.0, 1.0);
+    vec3 n = (dot(d, d) > 0.0 ? normalize(d) : vec3(0.0, 0.0, 1.0)) + vec3(0.0, 0.0, 1.0);
     n = dot(n, n) < 1e-12 ? vec3(1.0, 0.0, 0.0) : normalize(n);
     return vec2(0.5 + 0.5 * n.x, 0.5 - 0.5 * n.y);
 }
@@ -30,7 +30,7 @@ vec3 env_ball_to_dir(vec2 uv) {
 }
 
 vec2 env_dir_to_angular(vec3 d) {
-    d = normalize(d);
+    d = dot(d, d) > 0.0 ? normalize(d) : vec3(0.0, 0.0, 1.0);
     float rho = length(d.xy);
     if (rho < 1e-7) return vec2(d.z > 0.0 ? 0.5 : 1.0, 0.5);
     float r = acos(clamp(d.z, -1.0, 1.0)) / (ENV_PI * rho);

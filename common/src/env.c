@@ -57,8 +57,10 @@ bool env_layout_infer(int w, int h, env_layout_t requested, env_layout_t *layout
             *layout = requested;
             return true;
         }
-        snprintf(why, size, "a %dx%d image is not a %s map; the layouts' shapes are %s", w, h,
-                 env_layout_name(requested), accepted);
+        snprintf(why, size,
+                 "a %dx%d image is not a %s map; the layouts' shapes are %s: leave out --env-layout, or "
+                 "name the layout the image has",
+                 w, h, env_layout_name(requested), accepted);
         return false;
     }
     static const env_layout_t order[] = {ENV_LATLONG, ENV_BALL, ENV_CROSS_H, ENV_CROSS_V};
@@ -67,7 +69,8 @@ bool env_layout_infer(int w, int h, env_layout_t requested, env_layout_t *layout
             *layout = order[i];
             return true;
         }
-    snprintf(why, size, "a %dx%d image has no environment map's shape: it must be %s", w, h, accepted);
+    snprintf(why, size, "a %dx%d image has no environment map's shape: it must be %s (crop or resample it)", w, h,
+             accepted);
     return false;
 }
 
@@ -93,8 +96,7 @@ bool env_from_image(env_image_t *env, const img_t *src, env_layout_t layout, con
     memset(env, 0, sizeof *env);
     char why[256];
     if (!env_layout_infer(src->width, src->height, layout, &env->layout, why, sizeof why)) {
-        log_error("%s: %s (--env-layout LAYOUT chooses one: %s)", what, why,
-                  "latlong, ball, angular, cross_h, cross_v");
+        log_error("%s: %s", what, why);
         return false;
     }
     /* RGB: grey (and grey + alpha) replicated, alpha dropped. */
@@ -105,9 +107,11 @@ bool env_from_image(env_image_t *env, const img_t *src, env_layout_t layout, con
         const float *p = src->data + i * (size_t)src->channels;
         float *q = env->img.data + 3 * i;
         bool negative = false;
+        int sources = src->channels >= 3 ? 3 : 1; /* grey (and grey + alpha): channel 0 for all three */
+        for (int c = 0; c < sources; c++) nonfinite += !isfinite(p[c]);
         for (int c = 0; c < 3; c++) {
-            float v = p[src->channels >= 3 ? c : 0];
-            if (!isfinite(v)) nonfinite++, v = 0;
+            float v = p[sources == 3 ? c : 0];
+            if (!isfinite(v)) v = 0;
             if (v < 0) negative = true, v = 0;
             q[c] = v;
         }
@@ -125,8 +129,14 @@ bool env_from_image(env_image_t *env, const img_t *src, env_layout_t layout, con
                  "hold a few from their processing)",
                  what, env->negatives, env->negatives == 1 ? "" : "s");
     int limit = max_size > 0 ? max_size : 8192, w0 = env->img.width, h0 = env->img.height;
+    bool cross = env->layout == ENV_CROSS_H || env->layout == ENV_CROSS_V;
     while (env->img.width > limit || env->img.height > limit) {
-        if (!halve(&env->img)) {
+        /* The halves must keep the layout's shape, and a cross's cells whole. */
+        int w = env->img.width, h = env->img.height, cell = cross ? w / (env->layout == ENV_CROSS_V ? 3 : 4) : 2;
+        if (w % 2 || h % 2 || cell % 2 || !halve(&env->img)) {
+            log_error("%s: %dx%d is larger than %d, the most kept, and cannot be halved to fit%s: resample it to a "
+                      "smaller size first",
+                      what, w, h, limit, cross ? " (its faces are an odd size)" : " (a side is odd)");
             env_free(env);
             return false;
         }
@@ -146,7 +156,10 @@ bool env_load(env_image_t *env, const env_desc_t *d) {
     }
     img_t img = {0};
     if (!img_read(&img, d->path)) {
-        log_error("%s: not an environment map that can be read (an OpenEXR or Radiance HDR file is expected)", d->path);
+        /* img_read said why; this says what to do. */
+        log_error("%s: no environment map read (an OpenEXR or Radiance HDR file is expected): check the path, or "
+                  "use one of the shipped maps in assets/env/",
+                  d->path);
         return false;
     }
     bool ok = env_from_image(env, &img, d->layout, d->path, d->max_size);
@@ -198,7 +211,10 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
     if (!rows) return false;
     cube->target = GL_TEXTURE_CUBE_MAP;
     cube->width = cube->height = n;
-    cube->format = GL_RGB32F;
+    cube->format = GL_RGBA32F; /* colour-renderable, unlike GL_RGB32F */
+    GLint bound = 0, alignment = 4;
+    glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &bound);
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
     glGenTextures(1, &cube->id);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -210,7 +226,7 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
                 for (int c = 0; c < 3; c++)
                     rows[((size_t)(n - 1 - y) * (size_t)n + (size_t)x) * 3 + (size_t)c] =
                         img_px(im, x, y)[c < im->channels ? c : 0];
-        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, GL_RGB32F, n, n, 0, GL_RGB, GL_FLOAT, rows);
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, GL_RGBA32F, n, n, 0, GL_RGB, GL_FLOAT, rows);
     }
     free(rows);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -219,7 +235,8 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, (GLuint)bound);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
     if (!gl_check("uploading a cube map")) {
         tex_destroy(cube);
         return false;
@@ -229,12 +246,17 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
 
 bool env_render_faces(tex_t *cube, const shd_t *prog) {
     fbo_t fbo = {0};
-    GLint viewport[4];
+    GLint viewport[4], framebuffer = 0, bound = 0;
     glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+    glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &bound);
+    static const GLenum tests[] = {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST};
+    GLboolean was[sizeof tests / sizeof tests[0]];
+    for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
+        was[i] = glIsEnabled(tests[i]);
+        glDisable(tests[i]);
+    }
     bool ok = true;
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
     for (int f = 0; f < 6 && ok; f++) {
         ok = f == 0 ? fbo_create(&fbo, &(fbo_desc_t){.color = cube, .face = 0})
                     : fbo_attach(&fbo, &(fbo_desc_t){.color = cube, .face = f});
@@ -245,13 +267,15 @@ bool env_render_faces(tex_t *cube, const shd_t *prog) {
         mesh_draw_fullscreen();
     }
     fbo_destroy(&fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)framebuffer);
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++)
+        if (was[i]) glEnable(tests[i]);
     if (ok) {
         glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
         glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
-        glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
     }
+    glBindTexture(GL_TEXTURE_CUBE_MAP, (GLuint)bound);
     return ok && gl_check("rendering the faces of a cube map");
 }
 
@@ -268,20 +292,31 @@ bool env_sky_create(env_sky_t *sky, const char *const dirs[SHD_MAX_DIRS]) {
     return true;
 }
 
-void env_sky_draw(const env_sky_t *sky, const tex_t *cube, const mat4 inv_view_proj, float exposure,
-                  env_tonemap_t tonemap, float lod) {
+void env_sky_draw(const env_sky_t *sky, const env_sky_draw_t *d) {
+    GLint func = GL_LESS, active = GL_TEXTURE0, bound = 0;
+    GLboolean test = glIsEnabled(GL_DEPTH_TEST), seamless = glIsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS), mask = GL_TRUE;
+    glGetIntegerv(GL_DEPTH_FUNC, &func);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &mask);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    glActiveTexture(GL_TEXTURE0 + (GLenum)d->unit);
+    glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &bound);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     shd_use(&sky->prog);
-    tex_bind(cube, 0);
-    shd_set_int(&sky->prog, "u_env", 0);
-    shd_set_mat4(&sky->prog, "u_inv_view_proj", (const float *)inv_view_proj);
-    shd_set_float(&sky->prog, "u_lod", lod);
-    env_display_uniforms(&sky->prog, exposure, tonemap);
+    tex_bind(d->cube, d->unit);
+    shd_set_int(&sky->prog, "u_env", d->unit);
+    shd_set_mat4(&sky->prog, "u_inv_view_proj", d->inv_view_proj);
+    shd_set_float(&sky->prog, "u_lod", d->lod);
+    env_display_uniforms(&sky->prog, d->exposure, d->tonemap);
     mesh_draw_fullscreen();
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, (GLuint)bound);
+    glActiveTexture((GLenum)active);
+    glDepthMask(mask);
+    glDepthFunc(func);
+    if (!test) glDisable(GL_DEPTH_TEST);
+    if (!seamless) glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 }
 
 void env_sky_destroy(env_sky_t *sky) { shd_destroy(&sky->prog); }

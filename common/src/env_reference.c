@@ -57,7 +57,10 @@ bool env_ball_to_dir(const vec2 uv, vec3 d) {
 
 void env_dir_to_angular(const vec3 d, vec2 uv) {
     vec3 n = {d[0], d[1], d[2]};
-    glm_vec3_normalize(n);
+    if (glm_vec3_norm2(n) > 0)
+        glm_vec3_normalize(n);
+    else
+        n[2] = 1.0f; /* no direction: the centre, as env_map_reference.glsl */
     float rho = sqrtf(n[0] * n[0] + n[1] * n[1]), theta = acosf(clampf(n[2], -1.0f, 1.0f));
     if (rho < 1e-7f) {
         uv[0] = n[2] > 0 ? 0.5f : 1.0f; /* backwards: a point of the rim */
@@ -200,9 +203,13 @@ static void bilinear(const img_t *img, float x, float y, int x0, int y0, int x1,
         }
 }
 
-void env_lookup(const env_image_t *env, const vec3 d, vec3 out) {
+void env_lookup(const env_image_t *env, const vec3 d_in, vec3 out) {
     const img_t *img = &env->img;
     vec2 uv;
+    /* No direction (zero, or not finite): straight ahead, -z. */
+    vec3 d = {0.0f, 0.0f, -1.0f};
+    float len2 = d_in[0] * d_in[0] + d_in[1] * d_in[1] + d_in[2] * d_in[2];
+    if (isfinite(len2) && len2 > 0) glm_vec3_copy((float *)d_in, d);
     switch (env->layout) {
     case ENV_BALL: env_dir_to_ball(d, uv); break;
     case ENV_ANGULAR: env_dir_to_angular(d, uv); break;
@@ -273,7 +280,7 @@ bool env_make_cube(const env_image_t *env, int size, const char *const dirs[SHD_
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
         glBindTexture(GL_TEXTURE_2D, 0);
     }
-    bool ok = tex_create(cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGB32F});
+    bool ok = tex_create(cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGBA32F});
     if (ok) {
         glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);

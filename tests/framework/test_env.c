@@ -99,7 +99,8 @@ Test(env, bad_files_are_refused_with_a_message) {
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
         env_image_t e;
         cr_expect(!env_load(&e, &(env_desc_t){.path = files[i]}), "%s was accepted", files[i]);
-        cr_expect(strstr(log_last_error(), files[i]), "the message names the file: %s", log_last_error());
+        cr_expect(strstr(log_last_error(), files[i]) && strstr(log_last_error(), "check the path"),
+                  "the message names the file and the fix: %s", log_last_error());
         cr_expect(e.img.data == NULL);
     }
     write_image("wide.exr", 30, 7, 3, 1.0f);
@@ -137,6 +138,28 @@ Test(env, negative_texels_are_clamped_and_counted) {
     cr_expect_eq(e.negatives, 2);
     cr_expect(img_px(&e.img, 7, 0)[1] == 0 && img_px(&e.img, 9, 0)[0] == 0 && img_px(&e.img, 9, 0)[2] == 0);
     cr_expect(img_px(&e.img, 9, 0)[1] == 0.5f, "the texel's other channel is kept");
+    env_free(&e);
+    img_free(&img);
+}
+
+Test(env, grey_nonfinite_texels_are_counted_once) {
+    img_t img = {0};
+    cr_assert(img_alloc(&img, 8, 4, 1));
+    img.data[3] = NAN;
+    env_image_t e;
+    cr_expect(!env_from_image(&e, &img, ENV_AUTO, "grey map", 0));
+    cr_expect(strstr(log_last_error(), "1 texel channel is"), "%s", log_last_error());
+    img_free(&img);
+}
+
+Test(env, maps_that_cannot_be_halved_are_refused) {
+    img_t img = {0};
+    cr_assert(img_alloc(&img, 10 * 4, 10 * 3, 3)); /* a cross of 10-texel faces: halved once, 5 (odd) */
+    env_image_t e;
+    cr_expect(!env_from_image(&e, &img, ENV_AUTO, "small cross", 16));
+    cr_expect(strstr(log_last_error(), "small cross") && strstr(log_last_error(), "odd"), "%s", log_last_error());
+    cr_assert(env_from_image(&e, &img, ENV_AUTO, "small cross", 20), "%s", log_last_error());
+    cr_expect(e.img.width == 20 && e.img.height == 15 && e.halvings == 1 && e.layout == ENV_CROSS_H);
     env_free(&e);
     img_free(&img);
 }
@@ -310,7 +333,16 @@ Test(env_gl, sky_box_looks_up_the_view_direction) {
     glm_perspective(glm_rad(90.0f), 1.0f, 0.1f, 10.0f, proj);
     glm_mat4_mul(proj, view, vp);
     glm_mat4_inv(vp, inv);
-    env_sky_draw(&sky, &cube, inv, 0.0f, ENV_TONEMAP_CLAMP, 0.0f);
+    glDepthFunc(GL_GREATER);
+    glActiveTexture(GL_TEXTURE3);
+    env_sky_draw(&sky, &(env_sky_draw_t){.cube = &cube, .inv_view_proj = (const float *)inv, .unit = 2});
+    GLint func = 0, active = 0;
+    glGetIntegerv(GL_DEPTH_FUNC, &func);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    cr_expect(func == GL_GREATER && active == GL_TEXTURE3 && !glIsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS),
+              "the sky restores the depth function (0x%x), the active unit (0x%x) and seamless filtering", func,
+              active);
+    glDepthFunc(GL_LESS);
     img_t out = {0};
     cr_assert(tex_read(&colour, 0, &out));
     float centre = img_px(&out, 20, 44)[0], want = powf(0.6f, 1.0f / 2.2f);
@@ -323,7 +355,7 @@ Test(env_gl, sky_box_looks_up_the_view_direction) {
     glm_mat4_inv(vp, inv);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    env_sky_draw(&sky, &cube, inv, 1.0f, ENV_TONEMAP_CLAMP, 0.0f);
+    env_sky_draw(&sky, &(env_sky_draw_t){.cube = &cube, .inv_view_proj = (const float *)inv, .exposure = 1.0f});
     cr_assert(tex_read(&colour, 0, &out));
     want = powf(0.3f * 2.0f, 1.0f / 2.2f);
     cr_expect_float_eq(img_px(&out, 32, 32)[0], want, 1e-3f, "looking up at exposure 1 the sky shows %g, got %g", want,

@@ -58,6 +58,17 @@ Test(env_ref, known_directions) {
               "+y reflects at 45 degrees up the ball: (%g, %g)", uv[0], uv[1]);
     env_dir_to_angular((vec3){1, 0, 0}, uv);
     cr_expect(fabsf(uv[0] - 0.75f) < 1e-6f && fabsf(uv[1] - 0.5f) < 1e-6f, "angular: 90 degrees is half the radius");
+    env_dir_to_angular((vec3){0, 1, 0}, uv);
+    cr_expect(fabsf(uv[0] - 0.5f) < 1e-6f && fabsf(uv[1] - 0.25f) < 1e-6f, "angular: up is above the centre: (%g, %g)",
+              uv[0], uv[1]);
+    env_dir_to_angular((vec3){0.001f, 0, -1}, uv);
+    cr_expect(uv[0] > 0.99f && fabsf(uv[1] - 0.5f) < 1e-3f, "angular: backwards is the rim: (%g, %g)", uv[0], uv[1]);
+    env_dir_to_ball((vec3){1, 0, 0}, uv);
+    cr_expect(fabsf(uv[0] - (0.5f + 0.5f * 0.70710678f)) < 1e-5f && fabsf(uv[1] - 0.5f) < 1e-6f,
+              "ball: +x reflects right of the centre: (%g, %g)", uv[0], uv[1]);
+    vec3 centre;
+    cr_expect(env_ball_to_dir((vec2){0.5f, 0.5f}, centre) && fabsf(centre[2] - 1.0f) < 1e-6f,
+              "ball: the centre looks back at the camera, +z");
     vec3 d;
     cr_expect(!env_ball_to_dir((vec2){0.02f, 0.02f}, d) && !env_angular_to_dir((vec2){0.99f, 0.99f}, d),
               "corners outside the disc map to no direction");
@@ -145,11 +156,24 @@ Test(env_ref, crosses_join_the_faces_they_unfold) {
                   joins[i].edge[2], uv[0][0], uv[0][1], uv[1][0], uv[1][1]);
     }
     /* Straight ahead (-z) is the middle of the second cell of the middle row. */
-    vec2 uv;
+    vec2 uv, st;
     env_cross_uv(ENV_CROSS_H, 5, (vec2){0.5f, 0.5f}, uv);
     cr_expect(fabsf(uv[0] - 0.375f) < 1e-6f && fabsf(uv[1] - 0.5f) < 1e-6f, "(%g, %g)", uv[0], uv[1]);
+    /* Seen from inside: +X is the cell right of -Z, a direction a little
+     * right of straight ahead lands right of -Z's centre, and +Y's cell
+     * grows to the right with +x. */
+    env_cross_uv(ENV_CROSS_H, 0, (vec2){0.5f, 0.5f}, uv);
+    cr_expect(fabsf(uv[0] - 0.625f) < 1e-6f && fabsf(uv[1] - 0.5f) < 1e-6f, "+X's centre at (%g, %g)", uv[0], uv[1]);
+    int f5 = env_cube_face((vec3){0.2f, 0, -1}, st);
+    env_cross_uv(ENV_CROSS_H, f5, st, uv);
+    cr_expect(f5 == 5 && uv[0] > 0.375f, "a little right of straight ahead: u %g", uv[0]);
+    vec2 left, right;
+    env_cube_face((vec3){-0.3f, 1, 0}, st);
+    env_cross_uv(ENV_CROSS_H, 2, st, left);
+    env_cube_face((vec3){0.3f, 1, 0}, st);
+    env_cross_uv(ENV_CROSS_H, 2, st, right);
+    cr_expect(right[0] > left[0] && left[1] < 1.0f / 3.0f, "+Y: +x to the right (%g, %g)", left[0], right[0]);
     /* Up in the side cells is +y. */
-    vec2 st;
     int face = env_cube_face((vec3){1, 0.5f, 0}, st);
     env_cross_uv(ENV_CROSS_H, face, st, uv);
     cr_expect(uv[1] < 0.5f, "+X: a direction above the horizon is above the cell's middle (v %g)", uv[1]);
@@ -307,6 +331,14 @@ Test(env_ref_gl, glsl_matches_c) {
                 in[i][0] = 0.5f + 0.35f * (in[i][0] - 0.5f), in[i][1] = 0.5f + 0.35f * (in[i][1] - 0.5f);
             if (mode == 1) in[i][1] = 0.05f + 0.9f * in[i][1];
         }
+        /* The special cases of each function: straight on, the rim, outside the disc. */
+        static const float fixed_dirs[3][4] = {{0, 0, 1, 0}, {0.0f, 0.0f, -1.0f, 0}, {1, 0, 0, 0}};
+        static const float fixed_uv[4][4] = {
+            {0.5f, 0.5f, 0, 0}, {0.995f, 0.5f, 0, 0}, {0.02f, 0.02f, 0, 0}, {0.5f, 0.01f, 0, 0}};
+        if (mode == 4 || mode == 6)
+            for (int k = 0; k < 3; k++) memcpy(in[k], fixed_dirs[k], sizeof in[k]);
+        if (mode == 3 || mode == 5)
+            for (int k = 0; k < 4; k++) memcpy(in[k], fixed_uv[k], sizeof in[k]);
         probe_mode = mode;
         run_probe(frag, (const float(*)[4])in, N, out, set_mode);
         for (int i = 0; i < N; i++) {
@@ -316,7 +348,7 @@ Test(env_ref_gl, glsl_matches_c) {
             case 0: env_dir_to_latlong(in[i], want); break;
             case 1: env_latlong_to_dir(in[i], want); break;
             case 2: env_dir_to_ball(in[i], want); break;
-            case 3: env_ball_to_dir(in[i], want); break;
+            case 3: env_ball_to_dir(in[i], want); break; /* outside: GLSL gives 0, C false and leaves 0 */
             case 4: env_dir_to_angular(in[i], want); break;
             case 5: env_angular_to_dir(in[i], want); break;
             case 6: want[2] = (float)env_cube_face(in[i], st), want[0] = st[0], want[1] = st[1]; break;
@@ -389,8 +421,16 @@ Test(env_ref_gl, gpu_conversion_matches_the_cpu) {
             if (env_ball_to_dir((vec2){((float)x + 0.5f) / 512.0f, ((float)y + 0.5f) / 512.0f}, d))
                 env_lookup(&ll, d, img_px(&ball.img, x, y));
         }
-    const env_image_t *maps[2] = {&ll, &ball};
-    for (int m = 0; m < 2; m++) {
+    env_image_t angular = {.layout = ENV_ANGULAR};
+    cr_assert(img_alloc(&angular.img, 512, 512, 3));
+    for (int y = 0; y < 512; y++)
+        for (int x = 0; x < 512; x++) {
+            vec3 d;
+            if (env_angular_to_dir((vec2){((float)x + 0.5f) / 512.0f, ((float)y + 0.5f) / 512.0f}, d))
+                env_lookup(&ll, d, img_px(&angular.img, x, y));
+        }
+    const env_image_t *maps[3] = {&ll, &ball, &angular};
+    for (int m = 0; m < 3; m++) {
         tex_t cube;
         cr_assert(env_make_cube(maps[m], 64, shader_dirs, &cube), "%s", log_last_error());
         img_t cpu[6];
@@ -403,7 +443,7 @@ Test(env_ref_gl, gpu_conversion_matches_the_cpu) {
                 for (int x = 0; x < 64; x++)
                     for (int c = 0; c < 3; c++) {
                         float g = img_px(&gpu, x, y)[c], w = img_px(&cpu[f], x, y)[c];
-                        if (m == 1 && f == 5) continue; /* -z: the ball's rim, where both are a guess */
+                        if (m > 0 && f == 5) continue; /* -z: the disc's rim, where both are a guess */
                         err += fabs(g - w), sum += fabs(w);
                     }
             img_free(&gpu);
@@ -414,5 +454,41 @@ Test(env_ref_gl, gpu_conversion_matches_the_cpu) {
         tex_destroy(&cube);
     }
     env_free(&ball);
+    env_free(&angular);
+    env_free(&ll);
+}
+
+/* A smooth lat-long map (radiance = the direction + 1): the GPU and CPU
+ * conversions agree texel by texel, closely enough that half a texel's
+ * shift of either (about 0.01 here) would show. */
+Test(env_ref_gl, gpu_conversion_is_texel_exact_on_a_smooth_map) {
+    env_image_t ll = {.layout = ENV_LATLONG};
+    cr_assert(img_alloc(&ll.img, 256, 128, 3));
+    for (int y = 0; y < 128; y++)
+        for (int x = 0; x < 256; x++) {
+            vec3 d;
+            env_latlong_to_dir((vec2){((float)x + 0.5f) / 256.0f, ((float)y + 0.5f) / 128.0f}, d);
+            for (int c = 0; c < 3; c++) img_px(&ll.img, x, y)[c] = d[c] + 1.0f;
+        }
+    tex_t cube;
+    cr_assert(env_make_cube(&ll, 32, shader_dirs, &cube), "%s", log_last_error());
+    img_t cpu[6];
+    cr_assert(env_to_cube(&ll, 32, cpu));
+    float worst = 0;
+    int wf = -1, wx = -1, wy = -1;
+    for (int f = 0; f < 6; f++) {
+        img_t gpu = {0};
+        cr_assert(tex_read(&cube, f, &gpu));
+        for (int y = 0; y < 32; y++)
+            for (int x = 0; x < 32; x++)
+                for (int c = 0; c < 3; c++) {
+                    float e = fabsf(img_px(&gpu, x, y)[c] - img_px(&cpu[f], x, y)[c]);
+                    if (e > worst) worst = e, wf = f, wx = x, wy = y;
+                }
+        img_free(&gpu);
+        img_free(&cpu[f]);
+    }
+    cr_expect(worst < 2e-3f, "GPU and CPU differ by up to %g (face %d, texel %d, %d)", worst, wf, wx, wy);
+    tex_destroy(&cube);
     env_free(&ll);
 }

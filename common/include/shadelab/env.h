@@ -120,27 +120,37 @@ void env_display_uniforms(const shd_t *shd, float exposure, env_tonemap_t tonema
 
 /* ---- cube maps on the GPU (env.c) ------------------------------------------- */
 
-/* A float RGB cube map of six face images (GL order, each N x N, rows as
- * tex_read gives them), mip-mapped, linearly filtered. */
+/* A float cube map (GL_RGBA32F, alpha 1) of six RGB face images (GL order,
+ * each N x N, rows as tex_read gives them), mip-mapped, linearly filtered.
+ * The caller's texture bindings and pixel-store state are kept. */
 bool env_cube_upload(tex_t *cube, const img_t faces[6]);
 
-/* The sky box: draws the cube map (bound to a unit of the caller's choice)
- * behind everything, through the camera's inverse view-projection, shown
- * as env_display does. The depth test passes only where nothing was drawn
- * (the far plane); depth is not written. */
+/* The sky box: draws the cube map behind everything, through the camera's
+ * inverse view-projection, shown as env_display does. The depth test
+ * passes only where nothing was drawn (the far plane); depth is not
+ * written. Seamless cube filtering is on while it draws; the GL state it
+ * changes (depth test, function and mask, the texture unit) is restored. */
 typedef struct env_sky_t {
     shd_t prog;
 } env_sky_t;
+typedef struct env_sky_draw_t {
+    const tex_t *cube;
+    const float *inv_view_proj; /* mat4 */
+    float exposure;             /* EV */
+    env_tonemap_t tonemap;
+    float lod; /* mip level shown; 0 = full resolution */
+    int unit;  /* texture unit the cube is bound to while drawing; 0 = unit 0 */
+} env_sky_draw_t;
 /* Builds the sky's program from dirs (the lab's search path). */
 bool env_sky_create(env_sky_t *sky, const char *const dirs[SHD_MAX_DIRS]);
-void env_sky_draw(const env_sky_t *sky, const tex_t *cube, const mat4 inv_view_proj, float exposure,
-                  env_tonemap_t tonemap, float lod);
+void env_sky_draw(const env_sky_t *sky, const env_sky_draw_t *draw);
 void env_sky_destroy(env_sky_t *sky);
 
 /* Renders the six faces of `cube` (level 0, then its mips are generated)
  * with `prog`: a fragment program run over each face with the uniform
  * u_face (0..5) and v_uv in [0, 1]^2 being (s, t) on the face. The caller
- * binds its inputs first. */
+ * binds its inputs first. The framebuffer, viewport and the tests it
+ * turns off are restored. The cube must be colour-renderable (RGBA). */
 bool env_render_faces(tex_t *cube, const shd_t *prog);
 
 /* ---- mappings: lab 08's answers (env_reference.c, library shadelab_env) ------ */
