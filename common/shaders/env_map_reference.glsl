@@ -2,7 +2,7 @@
 // through env_map.glsl; the C twins are in env_reference.c): the same
 // conventions as env.h. (u, v) are image coordinates: u right, v down from
 // the image's top row.
-const float ENV_PI = 3.14159265358979;
+#include "env_angular.glsl"
 
 vec2 env_dir_to_latlong(vec3 d) {
     d = dot(d, d) > 0.0 ? normalize(d) : vec3(0.0, 1.0, 0.0);
@@ -27,23 +27,6 @@ vec3 env_ball_to_dir(vec2 uv) {
     if (r2 > 1.0) return vec3(0.0);
     float nz = sqrt(1.0 - r2);
     return vec3(2.0 * nz * p, 2.0 * nz * nz - 1.0);
-}
-
-vec2 env_dir_to_angular(vec3 d) {
-    d = dot(d, d) > 0.0 ? normalize(d) : vec3(0.0, 0.0, 1.0);
-    float rho = length(d.xy);
-    if (rho < 1e-7) return vec2(d.z > 0.0 ? 0.5 : 1.0, 0.5);
-    float r = acos(clamp(d.z, -1.0, 1.0)) / (ENV_PI * rho);
-    return vec2(0.5 + 0.5 * d.x * r, 0.5 - 0.5 * d.y * r);
-}
-
-vec3 env_angular_to_dir(vec2 uv) {
-    vec2 p = vec2(2.0 * uv.x - 1.0, 1.0 - 2.0 * uv.y);
-    float r = length(p);
-    if (r > 1.0) return vec3(0.0);
-    if (r < 1e-7) return vec3(0.0, 0.0, 1.0);
-    float theta = ENV_PI * r;
-    return vec3(p * (sin(theta) / r), cos(theta));
 }
 
 // The cube-map face (0..5: +X, -X, +Y, -Y, +Z, -Z) and (s, t) of d, by the

@@ -453,6 +453,10 @@ bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const ch
     return ok;
 }
 
+void app_shader_dirs(const app_t *app, const char *dirs[SHD_MAX_DIRS]) {
+    for (int i = 0; i < SHD_MAX_DIRS; i++) dirs[i] = i < 3 ? app->dirs_storage[i] : NULL;
+}
+
 void app_bind_target(app_t *app) { ctx_bind_target(app->ctx); }
 
 bool app_benching(const app_t *app) { return app->benching; }

@@ -172,6 +172,25 @@ void env_free(env_image_t *env) {
     memset(env, 0, sizeof *env);
 }
 
+void env_bilinear(const img_t *img, float x, float y, int x0, int y0, int x1, int y1, bool wrap, vec3 out) {
+    x -= 0.5f, y -= 0.5f;
+    float fx = floorf(x), fy = floorf(y), tx = x - fx, ty = y - fy;
+    int w = x1 - x0;
+    glm_vec3_zero(out);
+    for (int j = 0; j < 2; j++)
+        for (int i = 0; i < 2; i++) {
+            int px = (int)fx + i, py = (int)fy + j;
+            if (wrap)
+                px = x0 + (((px - x0) % w) + w) % w;
+            else
+                px = px < x0 ? x0 : px >= x1 ? x1 - 1 : px;
+            py = py < y0 ? y0 : py >= y1 ? y1 - 1 : py;
+            float wgt = (i ? tx : 1.0f - tx) * (j ? ty : 1.0f - ty);
+            const float *p = img_px(img, px, py);
+            for (int c = 0; c < 3; c++) out[c] += wgt * p[c];
+        }
+}
+
 /* ---- display ---------------------------------------------------------------------- */
 
 static float tonemap1(float c, env_tonemap_t t) {
@@ -303,7 +322,10 @@ void env_sky_draw(const env_sky_t *sky, const env_sky_draw_t *d) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
-    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    if (d->seams)
+        glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    else
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     shd_use(&sky->prog);
     tex_bind(d->cube, d->unit);
     shd_set_int(&sky->prog, "u_env", d->unit);
@@ -316,7 +338,10 @@ void env_sky_draw(const env_sky_t *sky, const env_sky_draw_t *d) {
     glDepthMask(mask);
     glDepthFunc(func);
     if (!test) glDisable(GL_DEPTH_TEST);
-    if (!seamless) glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    if (seamless)
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    else
+        glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 }
 
 void env_sky_destroy(env_sky_t *sky) { shd_destroy(&sky->prog); }

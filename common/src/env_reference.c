@@ -133,6 +133,16 @@ void env_cube_dir(int face, const vec2 st, vec3 d) {
     glm_vec3_normalize(d);
 }
 
+/* The solid angle of the part of a face from its centre to (a, b), in
+ * face coordinates [-1, 1]^2 (the face at distance 1). */
+static double corner_area(double a, double b) { return atan2(a * b, sqrt(a * a + b * b + 1.0)); }
+
+double env_texel_solid_angle(int size, int x, int y) {
+    double a0 = 2.0 * x / size - 1.0, a1 = 2.0 * (x + 1) / size - 1.0;
+    double b0 = 2.0 * y / size - 1.0, b1 = 2.0 * (y + 1) / size - 1.0;
+    return corner_area(a1, b1) - corner_area(a0, b1) - corner_area(a1, b0) + corner_area(a0, b0);
+}
+
 /* ---- crosses ---------------------------------------------------------------------- */
 
 /* Where each face's cell is in a cross (column, row), and the position
@@ -181,28 +191,6 @@ void env_cross_uv(env_layout_t cross, int face, const vec2 st, vec2 uv) {
 
 /* ---- look-up and conversion -------------------------------------------------------- */
 
-/* Bilinear at pixel coordinates (x, y) (centres at +0.5), within the
- * pixel rectangle [x0, x1) x [y0, y1) of the image: wraps in x when wrap,
- * clamps otherwise. */
-static void bilinear(const img_t *img, float x, float y, int x0, int y0, int x1, int y1, bool wrap, vec3 out) {
-    x -= 0.5f, y -= 0.5f;
-    float fx = floorf(x), fy = floorf(y), tx = x - fx, ty = y - fy;
-    int w = x1 - x0;
-    glm_vec3_zero(out);
-    for (int j = 0; j < 2; j++)
-        for (int i = 0; i < 2; i++) {
-            int px = (int)fx + i, py = (int)fy + j;
-            if (wrap)
-                px = x0 + (((px - x0) % w) + w) % w;
-            else
-                px = px < x0 ? x0 : px >= x1 ? x1 - 1 : px;
-            py = py < y0 ? y0 : py >= y1 ? y1 - 1 : py;
-            float wgt = (i ? tx : 1.0f - tx) * (j ? ty : 1.0f - ty);
-            const float *p = img_px(img, px, py);
-            for (int c = 0; c < 3; c++) out[c] += wgt * p[c];
-        }
-}
-
 void env_lookup(const env_image_t *env, const vec3 d_in, vec3 out) {
     const img_t *img = &env->img;
     vec2 uv;
@@ -222,14 +210,14 @@ void env_lookup(const env_image_t *env, const vec3 d_in, vec3 out) {
         cell_position(env->layout, face, d, ab);
         cross_cell(env->layout, face, &col, &row);
         int n = img->width / (env->layout == ENV_CROSS_V ? 3 : 4);
-        bilinear(img, ((float)col + ab[0]) * (float)n, ((float)row + ab[1]) * (float)n, col * n, row * n, (col + 1) * n,
-                 (row + 1) * n, false, out);
+        env_bilinear(img, ((float)col + ab[0]) * (float)n, ((float)row + ab[1]) * (float)n, col * n, row * n,
+                     (col + 1) * n, (row + 1) * n, false, out);
         return;
     }
     default: env_dir_to_latlong(d, uv); break;
     }
-    bilinear(img, uv[0] * (float)img->width, uv[1] * (float)img->height, 0, 0, img->width, img->height,
-             env->layout == ENV_LATLONG, out);
+    env_bilinear(img, uv[0] * (float)img->width, uv[1] * (float)img->height, 0, 0, img->width, img->height,
+                 env->layout == ENV_LATLONG, out);
 }
 
 bool env_to_cube(const env_image_t *env, int size, img_t faces[6]) {

@@ -213,6 +213,9 @@ cam_t *app_cam(app_t *app);
  * and registers it for hot reload in window mode. */
 bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const char *defines);
 
+/* The lab's shader search path (variant, lab, common), NULL-ended, for
+ * framework calls that build their own programs (env_make_cube). */
+void app_shader_dirs(const app_t *app, const char *dirs[SHD_MAX_DIRS]);
 /* Binds the final target (after the lab's own passes into FBOs). */
 void app_bind_target(app_t *app);
 

@@ -99,6 +99,13 @@ bool env_load(env_image_t *env, const env_desc_t *desc);
 bool env_from_image(env_image_t *env, const img_t *img, env_layout_t layout, const char *what, int max_size);
 void env_free(env_image_t *env);
 
+/* An image's first three channels bilinearly interpolated at pixel
+ * coordinates (x, y) (pixel centres at + 0.5; x = u * width, y = v *
+ * height), within its pixel rectangle [x0, x1) x [y0, y1): wrapping around
+ * in x when wrap_x (a lat-long map's u), clamped to the rectangle
+ * otherwise. */
+void env_bilinear(const img_t *img, float x, float y, int x0, int y0, int x1, int y1, bool wrap_x, vec3 out);
+
 /* The shipped environments: assets/env/<name>.exr, lat-long. */
 #define ENV_SHIPPED_COUNT 5
 extern const char *const env_shipped[ENV_SHIPPED_COUNT]; /* the first is the default */
@@ -128,7 +135,8 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]);
 /* The sky box: draws the cube map behind everything, through the camera's
  * inverse view-projection, shown as env_display does. The depth test
  * passes only where nothing was drawn (the far plane); depth is not
- * written. Seamless cube filtering is on while it draws; the GL state it
+ * written. Seamless cube filtering is on while it draws (unless seams);
+ * the GL state it
  * changes (depth test, function and mask, the texture unit) is restored. */
 typedef struct env_sky_t {
     shd_t prog;
@@ -138,8 +146,9 @@ typedef struct env_sky_draw_t {
     const float *inv_view_proj; /* mat4 */
     float exposure;             /* EV */
     env_tonemap_t tonemap;
-    float lod; /* mip level shown; 0 = full resolution */
-    int unit;  /* texture unit the cube is bound to while drawing; 0 = unit 0 */
+    float lod;  /* mip level shown; 0 = full resolution */
+    int unit;   /* texture unit the cube is bound to while drawing; 0 = unit 0 */
+    bool seams; /* leave seamless filtering off, to show the seams it removes */
 } env_sky_draw_t;
 /* Builds the sky's program from dirs (the lab's search path). */
 bool env_sky_create(env_sky_t *sky, const char *const dirs[SHD_MAX_DIRS]);
@@ -170,6 +179,9 @@ bool env_angular_to_dir(const vec2 uv, vec3 d);
  * of a face. */
 int env_cube_face(const vec3 d, vec2 st);
 void env_cube_dir(int face, const vec2 st, vec3 d);
+/* The exact solid angle of texel (x, y) of a size x size face (any face,
+ * either row order: it is symmetric). */
+double env_texel_solid_angle(int size, int x, int y);
 /* A cross's pixel for (face, s, t), as (u, v) of the cross image. */
 void env_cross_uv(env_layout_t cross, int face, const vec2 st, vec2 uv);
 
