@@ -11,7 +11,7 @@
  * Student code: student.c (the mappings, face selection, lat-long to
  * cube) and shaders/env_map.glsl (the same in GLSL).
  *
- * Controls: 1-7 views, E next environment, G cpu/gpu conversion, T next
+ * Controls: 1-8 views, E next environment, G cpu/gpu conversion, T next
  * tone map, S seamless filtering, O objects, mouse orbits, H help. */
 #include <math.h>
 #include <stdio.h>
@@ -227,6 +227,26 @@ static void draw_view(app_t *app, int mode, int w, int h) {
     glActiveTexture(GL_TEXTURE0);
 }
 
+/* The same map in the three layouts: the panorama above, the mirror ball
+ * and the unfolded cube below, each through the student's code. */
+static void draw_layouts(app_t *app, int w, int h) {
+    int top = h / 2, bottom = h - top;
+    const struct {
+        int mode, x, y, w, h;
+        const char *label;
+    } panels[3] = {{4, 0, bottom, w, top, "lat-long"},
+                   {5, 0, 0, w / 2, bottom, "mirror ball"},
+                   {1, w / 2, 0, w - w / 2, bottom, "cube map, unfolded"}};
+    for (int i = 0; i < 3; i++) {
+        glViewport(panels[i].x, panels[i].y, panels[i].w, panels[i].h);
+        draw_view(app, panels[i].mode, panels[i].w, panels[i].h);
+    }
+    glViewport(0, 0, w, h);
+    for (int i = 0; i < 3; i++)
+        dbg_text(app_dbg(app), panels[i].x + 8, h - panels[i].y - panels[i].h + 8, 1.5f, (vec3){1, 1, 1},
+                 panels[i].label);
+}
+
 /* ---- lab ------------------------------------------------------------------------- */
 
 static bool init(app_t *app) {
@@ -266,13 +286,15 @@ static void frame(app_t *app) {
     app_pass_begin(app, "view");
     glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    static const char *const modes[] = {"final",   "cube_cross",  "face_id",   "direction",
-                                        "latlong", "mirror_ball", "difference"};
+    static const char *const modes[] = {"final",   "cube_cross",  "face_id",    "direction",
+                                        "latlong", "mirror_ball", "difference", "layouts"};
     int mode = 0;
-    for (int i = 0; i < 7; i++)
+    for (int i = 0; i < 8; i++)
         if (!strcmp(view, modes[i])) mode = i;
     if (mode == 0)
         draw_final(app);
+    else if (mode == 7)
+        draw_layouts(app, w, h);
     else
         draw_view(app, mode, w, h);
     if (mode == 1) cross_labels(app, w, h);

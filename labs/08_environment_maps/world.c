@@ -32,6 +32,7 @@ static const dbg_view_def_t views[] = {
     {"latlong", "the lat-long map, with the camera's view outlined by your dir_to_latlong()"},
     {"mirror_ball", "the map as a mirror ball (your env_ball_to_dir()), rings every 30 degrees from +z"},
     {"difference", "your cube against your lat-long look-up along the view, as heat x gain"},
+    {"layouts", "the same map as lat-long, mirror ball and unfolded cube, side by side"},
 };
 
 static const cam_preset_t presets[] = {
