@@ -48,13 +48,16 @@ static bool upload_latlong(void) {
     return true;
 }
 
-/* A mirror-ball or angular --env map as a lat-long one, through the
- * student's GLSL mappings (to_latlong.frag), twice as wide as the ball. */
+/* A mirror-ball, angular or cross --env map as a lat-long one, through
+ * the student's GLSL mappings (to_latlong.frag): as tall as the ball, or
+ * twice a cross's face size. */
 static bool to_latlong(void) {
     tex_t source, target;
     fbo_t fbo;
-    int h = state.env.img.height, w = 2 * h;
-    if (!tex_create(&source, &(tex_desc_t){.width = h, .height = h, .format = GL_RGB32F, .image = &state.env.img}))
+    const img_t *in = &state.env.img;
+    bool cross = state.env.layout == ENV_CROSS_H || state.env.layout == ENV_CROSS_V;
+    int h = cross ? 2 * (in->width / (state.env.layout == ENV_CROSS_V ? 3 : 4)) : in->height, w = 2 * h;
+    if (!tex_create(&source, &(tex_desc_t){.width = in->width, .height = in->height, .format = GL_RGB32F, .image = in}))
         return false;
     bool ok = tex_create(&target, &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F}) &&
               fbo_create(&fbo, &(fbo_desc_t){.color = &target});

@@ -5,7 +5,7 @@
 
 #include <stdio.h>
 
-#include "shadelab/log.h"
+#include "shadelab/gl.h"
 
 static const par_def_t params[] = {
     {"env", PAR_ENUM, .def = 0, .key = 'E', .items = {"courtyard", "sunrise", "interior", "studio", "night"},
@@ -78,15 +78,10 @@ bool lab08_load_env(const app_t *app, env_image_t *env) {
                  env_shipped[par_i(app_params((app_t *)app), "env")]);
         path = shipped;
     }
-    if (!env_load(env, &(env_desc_t){.path = path, .layout = layout})) return false;
-    if (env->layout == ENV_CROSS_H || env->layout == ENV_CROSS_V) {
-        log_error("%s: a cube cross; lab 08 reads lat-long, mirror-ball and angular maps (crosses need this lab's "
-                  "face selection, and are read from lab 09 on): convert it, or pass another map",
-                  path);
-        env_free(env);
-        return false;
-    }
-    return true;
+    /* As large as GL takes (the map becomes a 2D texture), at most 8192. */
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+    return env_load(env, &(env_desc_t){.path = path, .layout = layout, .max_size = max > 0 && max < 8192 ? max : 8192});
 }
 
 LAB_WORLD(.name = "08_environment_maps", .title = "Lab 08 - Environment maps",

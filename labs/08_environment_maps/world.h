@@ -13,8 +13,9 @@ int lab08_face_size(const app_t *app);
 
 /* The environment the lab shows: the --env file (in the layout
  * --env-layout names or its shape says) or the shipped map the `env`
- * parameter picks, read and checked (env_load). False, with the message
- * logged, when it cannot be used. */
+ * parameter picks, read and checked (env_load), halved to what GL takes.
+ * False, with the message logged, when it cannot be used. Needs a GL
+ * context. */
 bool lab08_load_env(const app_t *app, env_image_t *env);
 
 #endif
