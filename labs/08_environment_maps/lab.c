@@ -250,6 +250,15 @@ static void draw_layouts(app_t *app, int w, int h) {
                  panels[i].label);
 }
 
+/* The view's number: final, then the views of views.frag, then layouts. */
+static int mode_of(const char *view) {
+    static const char *const modes[] = {"final",   "cube_cross",  "face_id",    "direction",
+                                        "latlong", "mirror_ball", "difference", "layouts"};
+    for (int i = 0; i < 8; i++)
+        if (!strcmp(view, modes[i])) return i;
+    return 0;
+}
+
 /* ---- lab ------------------------------------------------------------------------- */
 
 static bool init(app_t *app) {
@@ -269,8 +278,10 @@ static void frame(app_t *app) {
         if (!load_env(app)) log_error("the environment could not be loaded; keeping the last one");
         state.size_built = 0;
     }
-    if (lab08_face_size(app) != state.size_built || par_i(p, "convert") != state.convert_built) {
-        app_pass_begin(app, "cube map");
+    /* --bench times the conversion every frame (at the chosen convert and
+     * face_size, e.g. --set face_size=512 --set convert=gpu). */
+    if (lab08_face_size(app) != state.size_built || par_i(p, "convert") != state.convert_built || app_benching(app)) {
+        app_pass_begin(app, "lat-long to cube");
         build_cube(app);
         app_pass_end(app);
     }
@@ -286,14 +297,10 @@ static void frame(app_t *app) {
         scene_draw(&state.scene, &state.objects_prog, false);
         app_baseline_end(app);
     }
-    app_pass_begin(app, "view");
+    app_pass_begin(app, mode_of(view) == 0 ? "sky box and objects" : "debug view");
     glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    static const char *const modes[] = {"final",   "cube_cross",  "face_id",    "direction",
-                                        "latlong", "mirror_ball", "difference", "layouts"};
-    int mode = 0;
-    for (int i = 0; i < 8; i++)
-        if (!strcmp(view, modes[i])) mode = i;
+    int mode = mode_of(view);
     if (mode == 0)
         draw_final(app);
     else if (mode == 7)
