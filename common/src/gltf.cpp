@@ -143,6 +143,16 @@ std::vector<float> read_floats(const Model &m, int index, int ncomp, const std::
             for (size_t k = 0; k < (size_t)ncomp; ++k)
                 out[i * (size_t)ncomp + k] =
                     (float)component(p + i * stride + k * csize, a->componentType, a->normalized);
+    // An infinite or NaN value makes the model invisible and, through the
+    // scene's bounds, can take every shadow of the scene with it: refuse it.
+    size_t bad = 0, first = 0;
+    for (size_t i = 0; i < out.size(); ++i)
+        if (!std::isfinite(out[i]) && bad++ == 0) first = i / (size_t)ncomp;
+    if (bad)
+        fail("accessor " + std::to_string(index) + " (" + what + ") holds " + std::to_string(bad) +
+             (bad == 1 ? " value that is not a finite number" : " values that are not finite numbers") +
+             " (infinity or NaN; the first in element " + std::to_string(first) +
+             "): repair the model in a modelling tool or choose another");
     return out;
 }
 

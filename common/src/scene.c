@@ -12,6 +12,17 @@ scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const 
         mesh_free(mesh);
         return NULL;
     }
+    int bad = 0;
+    for (int v = 0; v < mesh->vertex_count; v++)
+        for (int k = 0; k < 3; k++)
+            bad += !isfinite(mesh->positions[v][k]) || (mesh->normals && !isfinite(mesh->normals[v][k]));
+    if (bad) {
+        log_error("scene: object '%s' has %d position or normal value%s that %s not finite (infinity or NaN); it "
+                  "would vanish and take the scene's bounds with it: repair the mesh",
+                  name ? name : "?", bad, bad == 1 ? "" : "s", bad == 1 ? "is" : "are");
+        mesh_free(mesh);
+        return NULL;
+    }
     scene_object_t *o = &s->objects[s->count];
     memset(o, 0, sizeof *o);
     o->name = name;
@@ -74,6 +85,9 @@ static void grow_bounds(mesh_bounds_t *b, const scene_object_t *o) {
     for (int v = 0; v < o->mesh.vertex_count; v++) {
         vec3 p;
         glm_mat4_mulv3((vec4 *)o->model, o->mesh.positions[v], 1.0f, p);
+        /* scene_add refuses such points; a model matrix could still make
+         * one, and one infinite corner would take the scene's shadows. */
+        if (!isfinite(p[0]) || !isfinite(p[1]) || !isfinite(p[2])) continue;
         glm_vec3_minv(b->min, p, b->min);
         glm_vec3_maxv(b->max, p, b->max);
     }

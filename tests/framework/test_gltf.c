@@ -176,6 +176,15 @@ Test(gltf, accessor_out_of_range_fails) {
     assert_load_fails(path, "out of range");
 }
 
+Test(gltf, non_finite_values_are_refused_naming_the_accessor) {
+    assert_load_fails(SHADELAB_TEST_DATA_DIR "/infinite_positions.gltf", "accessor 0");
+    cr_expect(strstr(log_last_error(), "POSITION") && strstr(log_last_error(), "not a finite") &&
+                  strstr(log_last_error(), "element 1"),
+              "%s", log_last_error());
+    assert_load_fails(SHADELAB_TEST_DATA_DIR "/nan_normals.gltf", "accessor 1");
+    cr_expect(strstr(log_last_error(), "NORMAL"), "%s", log_last_error());
+}
+
 Test(gltf, no_triangles_fails) {
     const char *path = write_triangle("points.gltf", "", "\"POSITION\":0", 0 /* POINTS */, 3);
     assert_load_fails(path, "no triangle primitives");

@@ -2,10 +2,13 @@
  * closedness where a shape is closed. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <criterion/criterion.h>
 
+#include "shadelab/log.h"
 #include "shadelab/mesh.h"
+#include "shadelab/scene.h"
 
 /* Every triangle's geometric normal (counter-clockwise) points the way its
  * vertex normals do, and for closed shapes away from the centre. */
@@ -208,4 +211,33 @@ Test(mesh, flip_turns_a_box_into_a_room) {
         cr_assert(glm_vec3_dot(n, centroid) < 0.0f, "a room's faces point inwards");
     }
     mesh_free(&m);
+}
+
+/* A mesh with a non-finite vertex is refused by the scene (with its name),
+ * and the scene's bounds stay those of the other objects. */
+Test(mesh, scene_refuses_non_finite_vertices) {
+    scene_t scene = {.cpu_only = true};
+    mesh_cpu_t m;
+    mat4 t;
+    glm_mat4_identity(t);
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+    cr_assert(scene_add(&scene, "box", &m, t, (vec3){1, 1, 1}, true));
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+    m.positions[3][1] = INFINITY;
+    log_set_quiet(true);
+    cr_expect(scene_add(&scene, "broken model", &m, t, (vec3){1, 1, 1}, true) == NULL);
+    cr_expect(strstr(log_last_error(), "broken model") && strstr(log_last_error(), "not finite"), "%s",
+              log_last_error());
+    mesh_bounds_t b = scene_bounds(&scene, true);
+    cr_expect(scene.count == 1 && fabsf(b.max[1] - 0.5f) < 1e-6f && fabsf(b.min[1] + 0.5f) < 1e-6f, "bounds (%g .. %g)",
+              b.min[1], b.max[1]);
+    /* A model matrix that sends a point to infinity does not take the bounds either. */
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+    mat4 huge;
+    glm_scale_make(huge, (vec3){1.0f, 1e38f, 1.0f});
+    glm_translate(huge, (vec3){0.0f, 10.0f, 0.0f});
+    cr_assert(scene_add(&scene, "far", &m, huge, (vec3){1, 1, 1}, true));
+    b = scene_bounds(&scene, true);
+    cr_expect(isfinite(b.max[1]) && isfinite(b.min[1]), "bounds (%g .. %g)", b.min[1], b.max[1]);
+    scene_destroy(&scene);
 }
