@@ -29,14 +29,15 @@ static void check_mask(const char *preset, const char *light_type, const char *n
     cr_expect(s.agreement >= REQUIRED,
               "%s light, camera '%s': the shadow mask agrees with the ray-cast truth on %.2f%% of %d pixels "
               "(need %.0f%%): %d pixels are shadowed that the light reaches, %d are lit that are blocked. "
-              "See %s_difference.png (red: wrongly shadowed, green: wrongly lit). Check shadow_coord() and "
+              "See %s (red: wrongly shadowed, green: wrongly lit). Check shadow_coord() and "
               "shadow_lit() in shaders/shadow.glsl, and that light_matrices() covers the scene",
               light_type, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
-              name);
+              report_path(name, "difference"));
     cr_expect(oracle_found_shadows(&s, 0.005, ORACLE_SHADOWS_FOUND),
               "%s light, camera '%s': of the %d pixels in shadow here, your mask has only %.1f%% in shadow (%.0f%% "
-              "needed). See %s_difference.png (green: wrongly lit)",
-              light_type, preset, s.shadowed, 100.0 * s.shadowed_found, 100.0 * ORACLE_SHADOWS_FOUND, name);
+              "needed). See %s (green: wrongly lit)",
+              light_type, preset, s.shadowed, 100.0 * s.shadowed_found, 100.0 * ORACLE_SHADOWS_FOUND,
+              report_path(name, "difference"));
     app_close(app);
 }
 
@@ -64,9 +65,9 @@ static void check_golden(const char *preset, const char *light_type, const char 
      * pixels to differ (rasterisation on another driver, edge pixels). */
     double fraction = oracle_golden(SHADELAB_GOLDEN_DIR, golden, name, &img, 0.1, msg, sizeof msg);
     cr_expect(fraction <= 0.01,
-              "%s light, camera '%s': the final image does not match the reference: %s. See %s_difference.png, "
+              "%s light, camera '%s': the final image does not match the reference: %s. See %s, "
               "and compare the shadow_mask and light_frustum views with the README's pictures",
-              light_type, preset, msg, name);
+              light_type, preset, msg, report_path(name, "difference"));
     img_free(&img);
     app_close(app);
 }

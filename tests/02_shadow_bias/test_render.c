@@ -67,9 +67,10 @@ static void check_acne(float elevation, int size_item, const char *name) {
     cr_expect(lit > W * H / 8, "too few lit pixels to judge (%ld)", lit);
     cr_expect(fraction <= MAX_ACNE,
               "light at %g°, %s map: %.2f%% of the lit surfaces facing the light are shadowed (acne; at most %.1f%% "
-              "allowed). See %s_difference.png (red). More slope-scaled bias or normal offset in recommended_bias — "
+              "allowed). See %s (red). More slope-scaled bias or normal offset in recommended_bias — "
               "and check shadow_bias() in shaders/bias.glsl",
-              elevation, size_item == 1 ? "1024" : "2048", 100.0 * fraction, 100.0 * MAX_ACNE, name);
+              elevation, size_item == 1 ? "1024" : "2048", 100.0 * fraction, 100.0 * MAX_ACNE,
+              report_path(name, "difference"));
     free_truth(&t);
     app_close(app);
 }
@@ -124,9 +125,10 @@ static void check_leaks(float elevation, int size_item, const char *name) {
     if (worst_fraction > MAX_LEAK) oracle_compare_mask(&t.truth, &t.band, &t.mask, 2.0, name);
     cr_expect(worst_fraction <= MAX_LEAK,
               "light at %g°, %s map: light leaks in under %s: %.2f%% (at most %.1f%% allowed). See "
-              "%s_difference.png (green). Too much bias or normal offset in recommended_bias lifts shadows off "
+              "%s (green). Too much bias or normal offset in recommended_bias lifts shadows off "
               "their casters (peter-panning); so do polygon offset and front-face culling on thin objects",
-              elevation, size_item == 1 ? "1024" : "2048", worst, 100.0 * worst_fraction, 100.0 * MAX_LEAK, name);
+              elevation, size_item == 1 ? "1024" : "2048", worst, 100.0 * worst_fraction, 100.0 * MAX_LEAK,
+              report_path(name, "difference"));
     free_truth(&t);
     app_close(app);
 }
@@ -192,9 +194,9 @@ Test(render, final_matches_reference, .timeout = 60) {
     double fraction =
         oracle_golden(SHADELAB_GOLDEN_DIR, golden, "render__final_matches_reference", &img, 0.1, msg, sizeof msg);
     cr_expect(fraction <= 0.01,
-              "method slope_scaled, camera 'overview': the final image does not match the reference: %s. See "
-              "render__final_matches_reference_difference.png; compare the triptych and error views with the README",
-              msg);
+              "method slope_scaled, camera 'overview': the final image does not match the reference: %s. See %s; "
+              "compare the triptych and error views with the README",
+              msg, report_path("render__final_matches_reference", "difference"));
     img_free(&img);
     app_close(app);
 }

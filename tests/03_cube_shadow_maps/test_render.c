@@ -29,14 +29,14 @@ static void check_mask(const char *preset, const char *light, const char *extra,
     cr_expect(s.agreement >= REQUIRED,
               "light at (%s), u_far = %g, u_bias = %g, camera '%s': the shadow mask of cube_shadow_lit() agrees "
               "with the ray-cast truth on %.2f%% of %d pixels (need %.0f%%): %d wrongly shadowed, %d wrongly lit. "
-              "See %s_difference.png. The faces looked at here are the ones to check in the cube_faces and "
+              "See %s. The faces looked at here are the ones to check in the cube_faces and "
               "face_id views",
               light, far, bias, preset, 100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed,
-              s.wrongly_lit, name);
+              s.wrongly_lit, report_path(name, "difference"));
     cr_expect(oracle_found_shadows(&s, 0.005, ORACLE_SHADOWS_FOUND),
               "light at (%s), u_far = %g, camera '%s': of the %d pixels in shadow here, the mask of "
-              "cube_shadow_lit() has only %.1f%% in shadow (90%% needed). See %s_difference.png (green: wrongly lit)",
-              light, far, preset, s.shadowed, 100.0 * s.shadowed_found, name);
+              "cube_shadow_lit() has only %.1f%% in shadow (90%% needed). See %s (green: wrongly lit)",
+              light, far, preset, s.shadowed, 100.0 * s.shadowed_found, report_path(name, "difference"));
     app_close(app);
 }
 

@@ -190,8 +190,8 @@ Test(cascades, stabilised_grid_stays_fixed) {
      * fraction of a texel up to many texels) and turned (slightly, up to
      * right round). */
     static const int sizes[3] = {512, 1182, 2048};
-    static const float moves[6] = {0.013f, 0.031f, 0.4f, 1.7f, 3.3f, 8.2f}, turns[6] = {0.4f, 2.0f, 5.0f,
-                                                                                      30.0f, 90.0f, 180.0f};
+    static const float moves[6] = {0.013f, 0.031f, 0.4f, 1.7f, 3.3f, 8.2f},
+                       turns[6] = {0.4f, 2.0f, 5.0f, 30.0f, 90.0f, 180.0f};
     enum { PER_SIZE = 7 };
     static fit_case_t fits[3 * PER_SIZE];
     memset(fits, 0, sizeof fits);
@@ -317,8 +317,8 @@ static void check_lispsm(const lispsm_case_t *lc, const char *what) {
         lo = fminf(lo, t), hi = fmaxf(hi, t);
     }
     float depth = hi - lo, mid = glm_vec3_dot(centroid, axis);
-    float n_want = lc->n_override > 0.0f ? lc->n_override
-                                         : (lc->z_near + sqrtf(lc->z_near * lc->z_far)) / fmaxf(sin_g, 1e-6f);
+    float n_want =
+        lc->n_override > 0.0f ? lc->n_override : (lc->z_near + sqrtf(lc->z_near * lc->z_far)) / fmaxf(sin_g, 1e-6f);
     if (n_want <= 20.0f * depth) {
         /* A step across the axis shrinks in the image as 1 / (n + distance
          * from the body's near end): its ratio between the ends gives n. */
@@ -390,7 +390,8 @@ Test(lispsm, warp_probe) {
     };
     enum { N = sizeof cases / sizeof cases[0] };
     static lispsm_case_t lc[N];
-    for (int k = 0; k < N; k++) probe_case(&lc[k], cases[k].view, cases[k].light, cases[k].a, cases[k].b, cases[k].n_override);
+    for (int k = 0; k < N; k++)
+        probe_case(&lc[k], cases[k].view, cases[k].light, cases[k].a, cases[k].b, cases[k].n_override);
     wire_t in = {0}, out;
     wire_add(&in, "lispsm", WIRE_BYTES, lc, sizeof lc);
     judge_produce("lispsm", &in, &out);
@@ -506,9 +507,10 @@ static void check_method(const char *method) {
         mask_stats_t s = oracle_check_mask(app, ol, 3, 0.98, name);
         cr_expect(s.agreement >= 0.98,
                   "%s, light %s: the shadow mask agrees with the ray-cast truth on %.2f%% of %d pixels (need 98%%): "
-                  "%d wrongly shadowed, %d wrongly lit. See %s_difference.png, and the overview view: does each "
+                  "%d wrongly shadowed, %d wrongly lit. See %s, and the overview view: does each "
                   "light frustum cover its slice?",
-                  method, cases[k], 100.0 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit, name);
+                  method, cases[k], 100.0 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit,
+                  report_path(name, "difference"));
         app_close(app);
     }
 }

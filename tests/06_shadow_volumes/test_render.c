@@ -289,12 +289,10 @@ static void check_mask(const char *name, const char *preset, const char *const *
     img_t mask = {0};
     judge_render(app, "shadow_mask", &mask, NULL, NULL);
     mask_stats_t s = oracle_check_mask_image(app, &mask, light_of(app), 1, 0.995, name);
-    const char *dir = getenv("SHADELAB_REPORT_DIR");
     cr_expect(s.agreement >= 0.995,
               "%s: the shadow mask agrees with ray casting on %.2f%% of %d pixels (needs 99.5%%): %d wrongly in "
-              "shadow, %d wrongly lit (images: %s/%s_expected.png, _actual.png, _difference.png)",
-              name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit,
-              dir ? dir : "$SHADELAB_REPORT_DIR", name);
+              "shadow, %d wrongly lit (images: %s, _actual.png, _difference.png)",
+              name, 100 * s.agreement, s.compared, s.wrongly_shadowed, s.wrongly_lit, report_path(name, "expected"));
     cr_expect(oracle_found_shadows(&s, 0.005, ORACLE_SHADOWS_FOUND),
               "%s: of the %d pixels in shadow here, your mask has only %.1f%% in shadow (%.0f%% needed)", name,
               s.shadowed, 100.0 * s.shadowed_found, 100.0 * ORACLE_SHADOWS_FOUND);

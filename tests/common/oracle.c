@@ -8,6 +8,7 @@
 
 #include <criterion/criterion.h>
 
+#include "shadelab/dbg.h"
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
 
@@ -210,6 +211,30 @@ void report_image(const char *name, const char *suffix, const img_t *img) {
     img_write(img, path);
 }
 
+const char *report_path(const char *name, const char *suffix) {
+    static char paths[4][1024];
+    static int next;
+    char *out = paths[next++ % 4];
+    /* The grader copies the images to --out and says where (SHADELAB_REPORT_SHOWN_DIR). */
+    const char *shown = getenv("SHADELAB_REPORT_SHOWN_DIR"), *dir = shown && *shown ? shown : report_dir();
+    snprintf(out, sizeof paths[0], "%s/%s_%s.png", dir ? dir : "$SHADELAB_REPORT_DIR", name, suffix);
+    return out;
+}
+
+/* A legend of n coloured entries written along the bottom of a report
+ * image, on a darkened strip so that it reads on any picture. */
+static void legend(img_t *img, int n, const char *const *texts, const float (*colors)[3]) {
+    int h = 12;
+    for (int y = img->height - h > 0 ? img->height - h : 0; y < img->height; y++)
+        for (int x = 0; x < img->width; x++)
+            for (int c = 0; c < img->channels && c < 3; c++) img_px(img, x, y)[c] *= 0.3f;
+    int x = 3;
+    for (int i = 0; i < n; i++) {
+        dbg_img_text(img, x, img->height - h + 2, 1, colors[i], texts[i]);
+        x += 6 * (int)strlen(texts[i]) + 12; /* stb_easy_font: about 6 pixels a character */
+    }
+}
+
 /* Truth/actual as pictures: lit white, shadow black, background blue; and a
  * difference image with wrong shadow red, wrong light green, band grey. */
 static void write_mask_report(const char *name, const img_t *truth, const img_t *band, const img_t *actual) {
@@ -241,6 +266,8 @@ static void write_mask_report(const char *name, const img_t *truth, const img_t 
             else
                 pd[0] = pd[1] = pd[2] = t * 0.5f;
         }
+    legend(&d, 3, (const char *const[]){"shadowed, should be lit", "lit, should be shadowed", "edge (not judged)"},
+           (const float[][3]){{1, 0, 0}, {0, 1, 0}, {0.6f, 0.6f, 0.6f}});
     report_image(name, "expected", &e);
     report_image(name, "actual", &a);
     report_image(name, "difference", &d);
@@ -354,7 +381,11 @@ double oracle_golden(const char *golden_dir, const char *golden_name, const char
         img_t diff = {0};
         report_image(name, "expected", &g3);
         report_image(name, "actual", &rgb);
-        if (cmp.ok && img_diff(&g3, &rgb, 4.0f, &diff)) report_image(name, "difference", &diff);
+        if (cmp.ok && img_diff(&g3, &rgb, 4.0f, &diff)) {
+            legend(&diff, 4, (const char *const[]){"error x 4:", "1/12", "1/6", "1/4 or more"},
+                   (const float[][3]){{0.8f, 0.8f, 0.8f}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}});
+            report_image(name, "difference", &diff);
+        }
         img_free(&diff);
     }
     img_free(&golden);

@@ -112,5 +112,8 @@ double oracle_golden(const char *golden_dir, const char *golden_name, const char
 
 /* Writes <report dir>/<name>_<suffix>.png (no-op without a report dir). */
 void report_image(const char *name, const char *suffix, const img_t *img);
+/* Where report_image writes name's image `suffix`, for messages (one of
+ * four buffers, reused in turn). */
+const char *report_path(const char *name, const char *suffix);
 
 #endif

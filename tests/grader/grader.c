@@ -440,6 +440,9 @@ static void run_lab(Lab *lab) {
         if (null > 0) dup2(null, 0), close(null);
         dup2(out[1], 1), dup2(out[1], 2), close(out[1]);
         setenv("SHADELAB_REPORT_DIR", lab->work_dir, 1);
+        /* Where the report images end up (copied from the work dir after
+         * the run): what failure messages name. */
+        setenv("SHADELAB_REPORT_SHOWN_DIR", lab->report_dir, 1);
         if (lab->producer) setenv("SHADELAB_PRODUCER", lab->producer, 1);
         if (lab->producer_root) setenv("SHADELAB_PRODUCER_ROOT", lab->producer_root, 1);
         setenv("SHADELAB_BUDGET_FILE", lab->budget_path, 1);
