@@ -29,6 +29,7 @@ static struct {
     tex_t latlong;   /* env on the GPU, u wrapping */
     tex_t cube;      /* built from it by the student's code */
     int env_shown, size_built, convert_built;
+    unsigned prog_built; /* the conversion program the cube was built with */
 } state;
 
 const tex_t *lab08_cube(void) { return &state.cube; }
@@ -50,46 +51,57 @@ static bool upload_latlong(void) {
 
 /* A mirror-ball, angular or cross --env map as a lat-long one, through
  * the student's GLSL mappings (to_latlong.frag): as tall as the ball, or
- * twice a cross's face size. */
-static bool to_latlong(void) {
-    tex_t source, target;
-    fbo_t fbo;
-    const img_t *in = &state.env.img;
-    bool cross = state.env.layout == ENV_CROSS_H || state.env.layout == ENV_CROSS_V;
-    int h = cross ? 2 * (in->width / (state.env.layout == ENV_CROSS_V ? 3 : 4)) : in->height, w = 2 * h;
-    if (!tex_create(&source, &(tex_desc_t){.width = in->width, .height = in->height, .format = GL_RGB32F, .image = in}))
-        return false;
-    bool ok = tex_create(&target, &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F}) &&
+ * twice a cross's face size, within what GL takes. */
+static bool to_latlong(env_image_t *env) {
+    tex_t source = {0}, target = {0};
+    fbo_t fbo = {0};
+    const img_t *in = &env->img;
+    bool cross = env->layout == ENV_CROSS_H || env->layout == ENV_CROSS_V;
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+    int h = cross ? 2 * (in->width / (env->layout == ENV_CROSS_V ? 3 : 4)) : in->height;
+    if (max > 0 && 2 * h > max) h = max / 2;
+    bool ok = tex_create(&source,
+                         &(tex_desc_t){.width = in->width, .height = in->height, .format = GL_RGB32F, .image = in}) &&
+              tex_create(&target, &(tex_desc_t){.width = 2 * h, .height = h, .format = GL_RGBA32F}) &&
               fbo_create(&fbo, &(fbo_desc_t){.color = &target});
+    img_t out = {0};
     if (ok) {
         fbo_bind(&fbo);
         glDisable(GL_DEPTH_TEST);
         shd_use(&state.to_latlong_prog);
         tex_bind(&source, 0);
         shd_set_int(&state.to_latlong_prog, "u_source", 0);
-        shd_set_int(&state.to_latlong_prog, "u_layout", (int)state.env.layout);
+        shd_set_int(&state.to_latlong_prog, "u_layout", (int)env->layout);
         mesh_draw_fullscreen();
-        img_t out = {0};
         ok = tex_read(&target, 0, &out);
-        fbo_destroy(&fbo);
-        if (ok) {
-            env_image_t ll;
-            ok = env_from_image(&ll, &out, ENV_LATLONG, "the map as lat-long", 0);
-            env_free(&state.env);
-            state.env = ll;
-        }
-        img_free(&out);
     }
+    env_image_t ll = {0};
+    ok = ok && env_from_image(&ll, &out, ENV_LATLONG, "the map as lat-long", 0);
+    if (ok) {
+        env_free(env);
+        *env = ll;
+    }
+    img_free(&out);
+    fbo_destroy(&fbo);
     tex_destroy(&target);
     tex_destroy(&source);
     return ok;
 }
 
+/* Loads the environment the parameters and --env name; on failure the one
+ * shown stays. */
 static bool load_env(app_t *app) {
+    state.env_shown = par_i(app_params(app), "env"); /* tried once, whether or not it loads */
+    env_image_t next;
+    if (!lab08_load_env(app, &next)) return false;
+    if (next.layout != ENV_LATLONG && !to_latlong(&next)) {
+        env_free(&next);
+        return false;
+    }
     env_free(&state.env);
-    if (!lab08_load_env(app, &state.env)) return false;
-    if (state.env.layout != ENV_LATLONG && !to_latlong()) return false;
-    state.env_shown = par_i(app_params(app), "env");
+    state.env = next;
+    state.size_built = 0; /* the cube follows */
     return upload_latlong();
 }
 
@@ -123,7 +135,7 @@ static bool build_cube(app_t *app) {
             ok = env_render_faces(&state.cube, &state.convert_prog);
         }
     }
-    state.size_built = size, state.convert_built = convert;
+    state.size_built = size, state.convert_built = convert, state.prog_built = state.convert_prog.id;
     return ok;
 }
 
@@ -274,13 +286,14 @@ static bool init(app_t *app) {
 
 static void frame(app_t *app) {
     par_set_t *p = app_params(app);
-    if (!app_env_path(app) && par_i(p, "env") != state.env_shown) {
-        if (!load_env(app)) log_error("the environment could not be loaded; keeping the last one");
-        state.size_built = 0;
-    }
+    if (!app_env_path(app) && par_i(p, "env") != state.env_shown && !load_env(app))
+        log_error("the environment could not be loaded; the last one stays");
+    /* A hot-reloaded env_map.glsl (a new program) rebuilds the GPU cube. */
+    bool reloaded = state.convert_built == CONVERT_GPU && state.convert_prog.id != state.prog_built;
     /* --bench times the conversion every frame (at the chosen convert and
      * face_size, e.g. --set face_size=512 --set convert=gpu). */
-    if (lab08_face_size(app) != state.size_built || par_i(p, "convert") != state.convert_built || app_benching(app)) {
+    if (lab08_face_size(app) != state.size_built || par_i(p, "convert") != state.convert_built || reloaded ||
+        app_benching(app)) {
         app_pass_begin(app, "lat-long to cube");
         build_cube(app);
         app_pass_end(app);

@@ -11,18 +11,22 @@
 
 #include "shadelab/img.h"
 
-/* Lat-long (equirectangular) map. For a unit direction d: v = theta / pi
- * with theta the angle from +y (v = 0 looks straight up), and u = 1/2 +
+/* Directions passed in may have any length but zero (normalise them
+ * first where a formula needs a unit vector); directions returned are unit
+ * vectors.
+ *
+ * Lat-long (equirectangular) map. For a direction d: v = theta / pi with
+ * theta the angle from +y (v = 0 looks straight up), and u = 1/2 +
  * phi / (2 pi) with phi = atan2(d.x, -d.z): the centre column u = 1/2
  * looks along -z, u = 3/4 along +x, u = 1/4 along -x. latlong_to_dir is
- * its inverse and returns a unit vector. */
+ * its inverse. */
 void dir_to_latlong(const vec3 d, vec2 uv);
 void latlong_to_dir(const vec2 uv, vec3 d);
 
 /* Mirror ball, photographed by an orthographic camera on +z looking along
  * -z, filling the square image (image right +x, image up +y). A direction
  * d is seen where the ball's normal is halfway between d and the way back
- * to the camera, (0, 0, 1): n = normalize(d + (0, 0, 1)), at (u, v) =
+ * to the camera, (0, 0, 1): n = normalize(d / |d| + (0, 0, 1)), at (u, v) =
  * (1/2 + n.x / 2, 1/2 - n.y / 2). ball_to_dir is its inverse (a unit
  * vector); it returns false for a point outside the ball's disc. */
 void dir_to_ball(const vec3 d, vec2 uv);
@@ -48,9 +52,11 @@ void latlong_to_cube(const img_t *latlong, int size, img_t faces[6]);
 
 /* Going further (graded separately): the exact solid angle, in
  * steradians, of texel (x, y) of a cube face of size x size texels (the
- * same for every face). With (a, b) = (2s - 1, 2t - 1) the texel's corners,
- * it is F at the corners combined as the README shows, with F(a, b) =
- * atan2(a b, sqrt(a^2 + b^2 + 1)). The texels of one face add up to 4 pi / 6. */
+ * same for every face, and for either row order). With (a, b) =
+ * (2s - 1, 2t - 1) the texel's corners, a0 < a1 and b0 < b1, it is F at the
+ * corners combined as the README shows, with F(a, b) =
+ * atan2(a b, sqrt(a^2 + b^2 + 1)). Compute in double: within 1e-5 of the
+ * true value, and the texels of one face add up to 4 pi / 6 within 1e-6. */
 double cube_texel_solid_angle(int size, int x, int y);
 
 #endif

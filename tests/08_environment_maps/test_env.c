@@ -195,7 +195,7 @@ static void check_latlong_forward(const char *who, const float (*dirs)[4], const
         double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
         bool pole = fabs(d[1]) / len > 0.99999;
         double eu = pole ? 0 : u_error(got[i][0], want[0]), ev = fabs(got[i][1] - want[1]);
-        if (eu > 2e-4 || ev > 2e-4)
+        if (!(eu <= 2e-4 && ev <= 2e-4)) /* written so that NaN fails */
             cr_assert_fail("%s(%g, %g, %g) gave (u, v) = (%.5f, %.5f), the definition (%.5f, %.5f): u = 1/2 + "
                            "atan2(x, -z) / 2pi (the centre column looks along -z, u = 3/4 along +x), v = theta / pi "
                            "from +y (v = 0 looks up)",
@@ -218,7 +218,7 @@ static void check_latlong_inverse(const char *who, const float (*uvs)[4], const 
         double e = angle(want, got[i]);
         double len =
             sqrt((double)got[i][0] * got[i][0] + (double)got[i][1] * got[i][1] + (double)got[i][2] * got[i][2]);
-        if (e > 1e-4 || fabs(len - 1) > 1e-4)
+        if (!(e <= 1e-4 && fabs(len - 1) <= 1e-4))
             cr_assert_fail("%s(%.4f, %.4f) gave (%g, %g, %g), %.2g rad from the definition's (%.4f, %.4f, %.4f) "
                            "(length %g; it must be a unit vector)",
                            who, uv[0], uv[1], got[i][0], got[i][1], got[i][2], e, want[0], want[1], want[2], len);
@@ -239,7 +239,7 @@ static void check_ball_forward(const char *who, const float (*dirs)[4], const fl
         double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
         if (d[2] / len < -0.95) continue; /* near the rim, where float precision ends */
         ref_ball(d, want);
-        if (fabs(got[i][0] - want[0]) > 2e-4 || fabs(got[i][1] - want[1]) > 2e-4)
+        if (!(fabs(got[i][0] - want[0]) <= 2e-4 && fabs(got[i][1] - want[1]) <= 2e-4))
             cr_assert_fail("%s(%g, %g, %g) gave (%.5f, %.5f), the definition (%.5f, %.5f): n = normalize(d + "
                            "(0, 0, 1)), (u, v) = (1/2 + n.x / 2, 1/2 - n.y / 2) (image up is +y)",
                            who, d[0], d[1], d[2], got[i][0], got[i][1], want[0], want[1]);
@@ -269,10 +269,11 @@ static void check_ball_inverse(const char *who, const float (*uvs)[4], const flo
         if (!in || r2 > 0.98) continue; /* the last rim is too steep for float */
         inside++;
         double e = angle(want, got[i]);
-        if (e > 2e-4)
-            cr_assert_fail("%s(%.4f, %.4f) gave (%g, %g, %g), %.2g rad from the definition's (%.4f, %.4f, %.4f): the "
-                           "view ray (0, 0, -1) reflected off the ball's normal (x, y, sqrt(1 - x^2 - y^2))",
-                           who, uv[0], uv[1], got[i][0], got[i][1], got[i][2], e, want[0], want[1], want[2]);
+        double len = sqrt((double)got[i][0] * got[i][0] + (double)got[i][1] * got[i][1] + (double)got[i][2] * got[i][2]);
+        if (!(e <= 2e-4 && fabs(len - 1) <= 1e-4))
+            cr_assert_fail("%s(%.4f, %.4f) gave (%g, %g, %g), %.2g rad from the definition's (%.4f, %.4f, %.4f) "
+                           "(length %g; a unit vector): the view ray (0, 0, -1) reflected off the ball's normal",
+                           who, uv[0], uv[1], got[i][0], got[i][1], got[i][2], e, want[0], want[1], want[2], len);
     }
     cr_assert(inside > n / 2, "test setup: %d points inside", inside);
 }
@@ -298,7 +299,7 @@ static void check_faces(const char *who, const float (*dirs)[4], const float (*g
                            face_names[faces[0]], nf > 1 ? " (or another of the tied ones)" : "");
         double st[2];
         ref_face_st(face, d, st);
-        if (fabs(got[i][0] - st[0]) > 1e-4 || fabs(got[i][1] - st[1]) > 1e-4)
+        if (!(fabs(got[i][0] - st[0]) <= 1e-4 && fabs(got[i][1] - st[1]) <= 1e-4))
             cr_assert_fail("%s(%g, %g, %g) on face %s gave (s, t) = (%.5f, %.5f), the table (%.5f, %.5f): %s%s "
                            "divided by |ma|, then (x + 1) / 2",
                            who, d[0], d[1], d[2], face_names[face], got[i][0], got[i][1], st[0], st[1],
@@ -323,7 +324,7 @@ static void check_cube_dirs(const char *who, const float (*in)[4], const float (
         double e = angle(want, got[i]);
         double len =
             sqrt((double)got[i][0] * got[i][0] + (double)got[i][1] * got[i][1] + (double)got[i][2] * got[i][2]);
-        if (e > 1e-4 || fabs(len - 1) > 1e-4)
+        if (!(e <= 1e-4 && fabs(len - 1) <= 1e-4))
             cr_assert_fail("%s(%s, s %.4f, t %.4f) gave (%g, %g, %g), %.2g rad from the table's (%.4f, %.4f, %.4f) "
                            "(length %g; a unit vector)",
                            who, face_names[face], st[0], st[1], got[i][0], got[i][1], got[i][2], e, want[0], want[1],
@@ -615,7 +616,7 @@ Test(convert, gpu_cube_matches_reference, .timeout = 120) {
 /* The solid angle of a texel by integrating the projected area numerically
  * (a fine midpoint rule): no closed form, unlike the student's. */
 static double numeric_solid_angle(int size, int x, int y) {
-    const int k = size == 1 ? 400 : 64;
+    const int k = size == 1 ? 400 : 256; /* its own error: under 1e-6 relative */
     double sum = 0, da = 2.0 / size / k;
     for (int j = 0; j < k; j++)
         for (int i = 0; i < k; i++) {
@@ -637,14 +638,14 @@ Test(solid_angle, exact_and_sums_to_a_sixth_of_the_sphere, .timeout = 60) {
         cr_assert_eq(n, size * size);
         double total = 0;
         for (int i = 0; i < n; i++) total += omega[i];
-        cr_expect(fabs(total - 4 * PI / 6) < 1e-9,
+        cr_expect(fabs(total - 4 * PI / 6) < 1e-6,
                   "cube_texel_solid_angle(): the %d x %d texels of a face add up to %.10f sr, not 4 pi / 6 = %.10f",
                   size, size, total, 4 * PI / 6);
         for (int y = 0; y < size; y++)
             for (int x = 0; x < size; x++) {
                 if (size == 32 && (x % 5 || y % 7)) continue;
                 double want = numeric_solid_angle(size, x, y), got = omega[y * size + x];
-                cr_assert(fabs(got - want) < 1e-5 * want,
+                cr_assert(fabs(got - want) <= 1e-5 * want, /* NaN fails */
                           "cube_texel_solid_angle(%d, %d, %d) = %.8g, the texel's solid angle is %.8g (relative error "
                           "%.1e): F at the four corners, (1,1) - (0,1) - (1,0) + (0,0)",
                           size, x, y, got, want, fabs(got - want) / want);

@@ -16,7 +16,8 @@
  *   - Mirror ball: the ball photographed by an orthographic camera on +z
  *     looking along -z, filling the square image; image right is +x and
  *     image up is +y. A direction d reflects off the normal
- *     n = normalize(d + (0, 0, 1)) at (u, v) = (1/2 + n_x / 2, 1/2 - n_y / 2).
+ *     n = normalize(d / |d| + (0, 0, 1)) at (u, v) = (1/2 + n_x / 2,
+ *     1/2 - n_y / 2).
  *   - Angular map (Debevec's light probe format, same camera): the distance
  *     from the centre is linear in the angle from +z: with
  *     r = acos(d_z) / (pi sqrt(d_x^2 + d_y^2)), (u, v) = (1/2 + d_x r / 2,

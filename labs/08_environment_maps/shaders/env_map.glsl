@@ -2,10 +2,12 @@
 // student.h and the README). Every shader of the lab that maps directions
 // includes this file: the GPU conversion to a cube map (convert = gpu),
 // the face-id, lat-long and mirror-ball views. (u, v) are image
-// coordinates: u right, v down from the image's top row.
-// Given: ENV_PI, and Debevec's angular map as a worked example of the
-// style (env_dir_to_angular, env_angular_to_dir; lab 08 reads --env files
-// in that layout with it).
+// coordinates: u right, v down from the image's top row. Directions passed
+// in may have any length but zero; directions returned are unit vectors.
+// Given: ENV_PI, and Debevec's angular map (env_dir_to_angular,
+// env_angular_to_dir in common/shaders/env_angular.glsl, included here:
+// read it as a worked example, do not copy it in), with which lab 08 reads
+// --env files in that layout.
 #include "env_angular.glsl"
 
 vec2 env_dir_to_latlong(vec3 d) {
