@@ -74,35 +74,11 @@ static void check_counts_simulated(const char *who, const pass_record_t *calls, 
               stencil_order_names[c.order], got, c.front - c.back, draws);
 }
 
-Test(passes, stencil_two_pass) {
-    wire_t out;
-    stencil_produce_pass("stencil_pass", false, &out);
-    for (int start = 0; start < START_COUNT; start++) {
-        char who[256];
-        snprintf(who, sizeof who, "stencil_pass(false, ...) %s", start_names[start]);
-        const pass_record_t *calls;
-        int n = stencil_draws_of(&out, start, "stencil_pass()", &calls);
-        for (int i = 0; i < n; i++) check_counting_draw(who, &calls[i], i);
-        stencil_check_two_pass(who, calls, n);
-        check_counts_simulated(who, calls, n);
-    }
-    wire_free(&out);
-}
+static const stencil_pass_check_t pass_check = {"stencil_pass", "stencil_pass", check_counting_draw,
+                                                check_counts_simulated};
 
-Test(passes, stencil_single_pass) {
-    wire_t out;
-    stencil_produce_pass("stencil_pass", true, &out);
-    for (int start = 0; start < START_COUNT; start++) {
-        char who[256];
-        snprintf(who, sizeof who, "stencil_pass(true, ...) %s", start_names[start]);
-        const pass_record_t *calls;
-        int n = stencil_draws_of(&out, start, "stencil_pass()", &calls);
-        for (int i = 0; i < n; i++) check_counting_draw(who, &calls[i], i);
-        stencil_check_single_pass(who, calls, n);
-        check_counts_simulated(who, calls, n);
-    }
-    wire_free(&out);
-}
+Test(passes, stencil_two_pass) { stencil_check_pass(&pass_check, false); }
+Test(passes, stencil_single_pass) { stencil_check_pass(&pass_check, true); }
 
 Test(passes, ambient_state) {
     wire_t out;

@@ -353,35 +353,11 @@ static void check_counts_simulated(const char *who, const pass_record_t *calls, 
               c.before + c.hidden_back - c.hidden_front, draws);
 }
 
-Test(passes, zfail_two_pass) {
-    wire_t out;
-    stencil_produce_pass("zfail_pass", false, &out);
-    for (int start = 0; start < START_COUNT; start++) {
-        char who[256];
-        snprintf(who, sizeof who, "zfail_stencil(false, ...) %s", start_names[start]);
-        const pass_record_t *calls;
-        int n = stencil_draws_of(&out, start, "zfail_stencil()", &calls);
-        for (int i = 0; i < n; i++) check_zfail_draw(who, &calls[i], i);
-        stencil_check_two_pass(who, calls, n);
-        check_counts_simulated(who, calls, n);
-    }
-    wire_free(&out);
-}
+static const stencil_pass_check_t pass_check = {"zfail_pass", "zfail_stencil", check_zfail_draw,
+                                                check_counts_simulated};
 
-Test(passes, zfail_single_pass) {
-    wire_t out;
-    stencil_produce_pass("zfail_pass", true, &out);
-    for (int start = 0; start < START_COUNT; start++) {
-        char who[256];
-        snprintf(who, sizeof who, "zfail_stencil(true, ...) %s", start_names[start]);
-        const pass_record_t *calls;
-        int n = stencil_draws_of(&out, start, "zfail_stencil()", &calls);
-        for (int i = 0; i < n; i++) check_zfail_draw(who, &calls[i], i);
-        stencil_check_single_pass(who, calls, n);
-        check_counts_simulated(who, calls, n);
-    }
-    wire_free(&out);
-}
+Test(passes, zfail_two_pass) { stencil_check_pass(&pass_check, false); }
+Test(passes, zfail_single_pass) { stencil_check_pass(&pass_check, true); }
 
 /* ---- rendering ------------------------------------------------------------------------- */
 

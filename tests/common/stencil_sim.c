@@ -210,10 +210,25 @@ void stencil_check_single_pass(const char *who, const pass_record_t *calls, int 
               stencil_onoff(calls[0].gl.cull), calls[0].gl.cull_mode);
 }
 
-void stencil_produce_pass(const char *case_name, bool single_pass, wire_t *out) {
-    int s = single_pass;
-    wire_t in = {0};
-    wire_add(&in, "single", WIRE_BYTES, &s, sizeof s);
-    judge_produce(case_name, &in, out);
+void stencil_check_pass(const stencil_pass_check_t *c, bool single_pass) {
+    int single = single_pass;
+    wire_t in = {0}, out;
+    wire_add(&in, "single", WIRE_BYTES, &single, sizeof single);
+    judge_produce(c->case_name, &in, &out);
     wire_free(&in);
+    char fn[64];
+    snprintf(fn, sizeof fn, "%s()", c->fn);
+    for (int start = 0; start < START_COUNT; start++) {
+        char who[256];
+        snprintf(who, sizeof who, "%s(%s, ...) %s", c->fn, single_pass ? "true" : "false", start_names[start]);
+        const pass_record_t *calls;
+        int n = stencil_draws_of(&out, start, fn, &calls);
+        for (int i = 0; i < n; i++) c->check_draw(who, &calls[i], i);
+        if (single_pass)
+            stencil_check_single_pass(who, calls, n);
+        else
+            stencil_check_two_pass(who, calls, n);
+        c->check_counts(who, calls, n);
+    }
+    wire_free(&out);
 }

@@ -77,9 +77,19 @@ void stencil_check_counting_draw(const char *who, const pass_record_t *r, int i)
 void stencil_check_two_pass(const char *who, const pass_record_t *calls, int n);
 void stencil_check_single_pass(const char *who, const pass_record_t *calls, int n);
 
-/* Runs the producer's case for a stencil pass (prod_send_pass_draws) with
- * single_pass; out is the answer, for stencil_draws_of. */
-void stencil_produce_pass(const char *case_name, bool single_pass, wire_t *out);
+/* A lab's stencil pass, judged from every start state: the producer's case
+ * (prod_send_pass_draws) runs with single_pass, and for each start every
+ * draw goes through check_draw (the lab's own rules, after
+ * stencil_check_counting_draw if it wants them), the split through
+ * stencil_check_two_pass or _single_pass, and the draws together through
+ * check_counts (the lab's simulated pixel cases). `fn` names the
+ * student's function in messages ("stencil_pass"). */
+typedef struct stencil_pass_check_t {
+    const char *case_name, *fn;
+    void (*check_draw)(const char *who, const pass_record_t *r, int i);
+    void (*check_counts)(const char *who, const pass_record_t *calls, int n);
+} stencil_pass_check_t;
+void stencil_check_pass(const stencil_pass_check_t *check, bool single_pass);
 
 /* From a producer's answer (prod_send_pass_states / prod_send_pass_draws):
  * the state function's record from start `start`, and the pass's draws
