@@ -263,6 +263,38 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
     return true;
 }
 
+bool env_texture(tex_t *tex, const env_image_t *env) {
+    if (!tex_create(
+            tex,
+            &(tex_desc_t){.width = env->img.width, .height = env->img.height, .format = GL_RGB32F, .image = &env->img}))
+        return false;
+    /* A lat-long map wraps around in u, not in v. */
+    if (env->layout == ENV_LATLONG) {
+        GLint bound = 0;
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+        glBindTexture(GL_TEXTURE_2D, tex->id);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glBindTexture(GL_TEXTURE_2D, (GLuint)bound);
+    }
+    return true;
+}
+
+bool env_convert_cube(const tex_t *source, env_layout_t layout, const shd_t *prog, int size, tex_t *cube) {
+    if (!tex_create(cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGBA32F})) return false;
+    GLint bound = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &bound);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, (GLuint)bound);
+    shd_use(prog);
+    tex_bind(source, 0);
+    shd_set_int(prog, "u_source", 0);
+    shd_set_int(prog, "u_layout", (int)layout);
+    bool ok = env_render_faces(cube, prog);
+    if (!ok) tex_destroy(cube);
+    return ok;
+}
+
 bool env_render_faces(tex_t *cube, const shd_t *prog) {
     fbo_t fbo = {0};
     GLint viewport[4], framebuffer = 0, bound = 0;

@@ -251,35 +251,12 @@ bool env_make_cube(const env_image_t *env, int size, const char *const dirs[SHD_
     shd_desc_t d = {.vs = "fullscreen.vert", .fs = "env_convert.frag"};
     for (int i = 0; i < SHD_MAX_DIRS && dirs[i]; i++) d.dirs[i] = dirs[i];
     shd_t prog;
-    tex_t source;
+    tex_t source = {0};
     if (!shd_create(&prog, &d)) {
         log_error("converting the environment to a cube map: %s", prog.error);
         return false;
     }
-    if (!tex_create(&source,
-                    &(tex_desc_t){
-                        .width = env->img.width, .height = env->img.height, .format = GL_RGB32F, .image = &env->img})) {
-        shd_destroy(&prog);
-        return false;
-    }
-    /* A lat-long map wraps around in u, not in v. */
-    if (env->layout == ENV_LATLONG) {
-        glBindTexture(GL_TEXTURE_2D, source.id);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-        glBindTexture(GL_TEXTURE_2D, 0);
-    }
-    bool ok = tex_create(cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGBA32F});
-    if (ok) {
-        glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
-        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
-        shd_use(&prog);
-        tex_bind(&source, 0);
-        shd_set_int(&prog, "u_source", 0);
-        shd_set_int(&prog, "u_layout", (int)env->layout);
-        ok = env_render_faces(cube, &prog);
-    }
-    if (!ok) tex_destroy(cube);
+    bool ok = env_texture(&source, env) && env_convert_cube(&source, env->layout, &prog, size, cube);
     tex_destroy(&source);
     shd_destroy(&prog);
     return ok;

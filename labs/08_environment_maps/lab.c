@@ -38,15 +38,7 @@ const tex_t *lab08_cube(void) { return &state.cube; }
 
 static bool upload_latlong(void) {
     tex_destroy(&state.latlong);
-    if (!tex_create(&state.latlong, &(tex_desc_t){.width = state.env.img.width,
-                                                  .height = state.env.img.height,
-                                                  .format = GL_RGB32F,
-                                                  .image = &state.env.img}))
-        return false;
-    glBindTexture(GL_TEXTURE_2D, state.latlong.id);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    return true;
+    return env_texture(&state.latlong, &state.env);
 }
 
 /* A mirror-ball, angular or cross --env map as a lat-long one, through
@@ -61,8 +53,7 @@ static bool to_latlong(env_image_t *env) {
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
     int h = cross ? 2 * (in->width / (env->layout == ENV_CROSS_V ? 3 : 4)) : in->height;
     if (max > 0 && 2 * h > max) h = max / 2;
-    bool ok = tex_create(&source,
-                         &(tex_desc_t){.width = in->width, .height = in->height, .format = GL_RGB32F, .image = in}) &&
+    bool ok = env_texture(&source, env) &&
               tex_create(&target, &(tex_desc_t){.width = 2 * h, .height = h, .format = GL_RGBA32F}) &&
               fbo_create(&fbo, &(fbo_desc_t){.color = &target});
     img_t out = {0};
@@ -123,17 +114,7 @@ static bool build_cube(app_t *app) {
         ok = ok && env_cube_upload(&state.cube, faces);
         for (int f = 0; f < 6; f++) img_free(&faces[f]);
     } else {
-        ok = tex_create(&state.cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGBA32F});
-        if (ok) {
-            glBindTexture(GL_TEXTURE_CUBE_MAP, state.cube.id);
-            glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-            glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
-            shd_use(&state.convert_prog);
-            tex_bind(&state.latlong, 0);
-            shd_set_int(&state.convert_prog, "u_source", 0);
-            shd_set_int(&state.convert_prog, "u_layout", ENV_LATLONG);
-            ok = env_render_faces(&state.cube, &state.convert_prog);
-        }
+        ok = env_convert_cube(&state.latlong, ENV_LATLONG, &state.convert_prog, size, &state.cube);
     }
     state.size_built = size, state.convert_built = convert, state.prog_built = state.convert_prog.id;
     return ok;
@@ -146,16 +127,19 @@ static void set_display(app_t *app, const shd_t *s) {
     env_display_uniforms(s, par_f(p, "exposure"), (env_tonemap_t)par_i(p, "tonemap"));
 }
 
+/* The matte objects, depth-tested (also --bench's baseline). */
+static void draw_objects(app_t *app) {
+    glEnable(GL_DEPTH_TEST);
+    shd_use(&state.objects_prog);
+    shd_set_mat4(&state.objects_prog, "u_view_proj", (const float *)app_camera(app)->view_proj);
+    set_display(app, &state.objects_prog);
+    scene_draw(&state.scene, &state.objects_prog, false);
+}
+
 static void draw_final(app_t *app) {
     par_set_t *p = app_params(app);
     const app_camera_t *cam = app_camera(app);
-    if (par_b(p, "objects")) {
-        glEnable(GL_DEPTH_TEST);
-        shd_use(&state.objects_prog);
-        shd_set_mat4(&state.objects_prog, "u_view_proj", (const float *)cam->view_proj);
-        set_display(app, &state.objects_prog);
-        scene_draw(&state.scene, &state.objects_prog, false);
-    }
+    if (par_b(p, "objects")) draw_objects(app);
     env_sky_draw(&state.sky, &(env_sky_draw_t){.cube = &state.cube,
                                                .inv_view_proj = (const float *)cam->inv_view_proj,
                                                .exposure = par_f(p, "exposure"),
@@ -303,11 +287,7 @@ static void frame(app_t *app) {
     app_size(app, &w, &h);
     const char *view = app_view_name(app);
     if (app_baseline_begin(app)) { /* what the ratios of --bench refer to: the objects alone */
-        glEnable(GL_DEPTH_TEST);
-        shd_use(&state.objects_prog);
-        shd_set_mat4(&state.objects_prog, "u_view_proj", (const float *)app_camera(app)->view_proj);
-        set_display(app, &state.objects_prog);
-        scene_draw(&state.scene, &state.objects_prog, false);
+        draw_objects(app);
         app_baseline_end(app);
     }
     app_pass_begin(app, mode_of(view) == 0 ? "sky box and objects" : "debug view");

@@ -11,6 +11,7 @@
 #include "lab.h"
 #include "producer.h"
 #include "shadelab/gl.h"
+#include "shadelab/log.h"
 #include "shadelab/mesh.h"
 
 /* "dirs" (vec4 each, xyz used) and "uvs" (vec4: u, v, and for cube_dir the
@@ -115,17 +116,9 @@ static void cube_gpu_case(prod_t *p) {
     prod_probe_t probe;
     prod_probe_open(p, app, "env_convert.frag", 1, &probe);
     tex_t source, cube;
-    if (!tex_create(&source,
-                    &(tex_desc_t){.width = ll.width, .height = ll.height, .format = GL_RGB32F, .image = &ll}) ||
-        !tex_create(&cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGBA32F}))
-        prod_fail(p, "no textures");
-    glBindTexture(GL_TEXTURE_2D, source.id);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    shd_use(&probe.prog);
-    tex_bind(&source, 0);
-    shd_set_int(&probe.prog, "u_source", 0);
-    shd_set_int(&probe.prog, "u_layout", ENV_LATLONG);
-    if (!env_render_faces(&cube, &probe.prog)) prod_fail(p, "rendering the faces failed");
+    env_image_t env = {.img = ll, .layout = ENV_LATLONG};
+    if (!env_texture(&source, &env) || !env_convert_cube(&source, ENV_LATLONG, &probe.prog, size, &cube))
+        prod_fail(p, "converting on the GPU failed: %s", log_last_error());
     for (int f = 0; f < 6; f++) {
         img_t face = {0};
         char name[8];

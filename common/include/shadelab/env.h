@@ -156,6 +156,14 @@ bool env_sky_create(env_sky_t *sky, const char *const dirs[SHD_MAX_DIRS]);
 void env_sky_draw(const env_sky_t *sky, const env_sky_draw_t *draw);
 void env_sky_destroy(env_sky_t *sky);
 
+/* The environment as a 2D float texture (GL_RGB32F, linear; a lat-long
+ * map wraps around in u, every layout clamps in v). */
+bool env_texture(tex_t *tex, const env_image_t *env);
+/* A new cube map (GL_RGBA32F, mip-mapped) of face size `size`, rendered
+ * by `prog` (as env_convert.frag: u_source, the source bound to unit 0,
+ * and u_layout) from a source texture of that layout. */
+bool env_convert_cube(const tex_t *source, env_layout_t layout, const shd_t *prog, int size, tex_t *cube);
+
 /* Renders the six faces of `cube` (level 0, then its mips are generated)
  * with `prog`: a fragment program run over each face with the uniform
  * u_face (0..5) and v_uv in [0, 1]^2 being (s, t) on the face. The caller
