@@ -11,7 +11,10 @@
 struct rt_scene_t {
     RTCDevice device;
     RTCScene scene;
-    float diagonal; /* of the bounds: sets the shadow rays' start offset */
+    float diagonal;  /* of the bounds: sets the shadow rays' start offset */
+    mesh_cpu_t mesh; /* the world mesh, for rt_trace's interpolation */
+    int *object_of;  /* per triangle (rt_create_scene), else NULL */
+    vec3 *albedo;    /* per scene object */
 };
 
 static void on_error(void *user, enum RTCError code, const char *str) {
@@ -53,6 +56,40 @@ rt_scene_t *rt_create(const mesh_cpu_t *m) {
     s->diagonal = glm_vec3_distance(b.min, b.max);
     rtcSetSceneBuildQuality(s->scene, RTC_BUILD_QUALITY_HIGH);
     rtcCommitScene(s->scene);
+    if (!mesh_alloc(&s->mesh, m->vertex_count, m->index_count)) {
+        rt_destroy(s);
+        return NULL;
+    }
+    memcpy(s->mesh.positions, m->positions, sizeof(vec3) * (size_t)m->vertex_count);
+    memcpy(s->mesh.normals, m->normals, sizeof(vec3) * (size_t)m->vertex_count);
+    memcpy(s->mesh.indices, m->indices, sizeof(uint32_t) * (size_t)m->index_count);
+    return s;
+}
+
+rt_scene_t *rt_create_scene(const scene_t *scene, bool casters_only) {
+    mesh_cpu_t world = {0};
+    if (!scene_world_mesh(scene, casters_only, &world)) {
+        mesh_free(&world);
+        return NULL;
+    }
+    rt_scene_t *s = rt_create(&world);
+    mesh_free(&world);
+    if (!s) return NULL;
+    s->object_of = malloc(sizeof(int) * (size_t)(s->mesh.index_count / 3));
+    s->albedo = calloc(SCENE_MAX_OBJECTS, sizeof(vec3));
+    if (!s->object_of || !s->albedo) {
+        rt_destroy(s);
+        return NULL;
+    }
+    /* scene_world_mesh appends the objects in order: their triangles follow
+     * one another, each object's index_count / 3 of them. */
+    int tri = 0;
+    for (int i = 0; i < scene->count; i++) {
+        const scene_object_t *o = &scene->objects[i];
+        if (o->hidden || (casters_only && !o->caster)) continue;
+        glm_vec3_copy((float *)o->color, s->albedo[i]);
+        for (int k = 0; k < o->mesh.index_count / 3; k++) s->object_of[tri++] = i;
+    }
     return s;
 }
 
@@ -60,6 +97,9 @@ void rt_destroy(rt_scene_t *s) {
     if (!s) return;
     if (s->scene) rtcReleaseScene(s->scene);
     if (s->device) rtcReleaseDevice(s->device);
+    mesh_free(&s->mesh);
+    free(s->object_of);
+    free(s->albedo);
     free(s);
 }
 
@@ -97,6 +137,40 @@ float rt_intersect(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return INFINITY;
     if (tri) *tri = (int)rh.hit.primID;
     return rh.ray.tfar;
+}
+
+bool rt_trace(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float tfar, rt_hit_t *hit) {
+    memset(hit, 0, sizeof *hit);
+    hit->t = INFINITY;
+    hit->triangle = hit->object = -1;
+    struct RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    struct RTCRayHit rh;
+    make_ray(&rh.ray, o, d, tnear, tfar);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(s->scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    int tri = (int)rh.hit.primID;
+    hit->t = rh.ray.tfar;
+    hit->triangle = tri;
+    hit->object = s->object_of ? s->object_of[tri] : -1;
+    hit->barycentric[0] = rh.hit.u;
+    hit->barycentric[1] = rh.hit.v;
+    const uint32_t *idx = s->mesh.indices + 3 * tri;
+    float w[3] = {1.0f - rh.hit.u - rh.hit.v, rh.hit.u, rh.hit.v};
+    for (int k = 0; k < 3; k++) {
+        glm_vec3_muladds(s->mesh.positions[idx[k]], w[k], hit->position);
+        glm_vec3_muladds(s->mesh.normals[idx[k]], w[k], hit->normal);
+    }
+    glm_vec3_normalize(hit->normal);
+    vec3 e1, e2;
+    glm_vec3_sub(s->mesh.positions[idx[1]], s->mesh.positions[idx[0]], e1);
+    glm_vec3_sub(s->mesh.positions[idx[2]], s->mesh.positions[idx[0]], e2);
+    glm_vec3_cross(e1, e2, hit->face_normal);
+    glm_vec3_normalize(hit->face_normal);
+    if (hit->object >= 0) glm_vec3_copy(s->albedo[hit->object], hit->albedo);
+    return true;
 }
 
 void rt_unproject(const mat4 inv_vp, int x, int y, float depth, int w, int h, vec3 out) {

@@ -92,3 +92,51 @@ Test(rt, shadow_mask_of_a_box_over_the_ground) {
     mesh_free(&world);
     mesh_free(&box);
 }
+
+/* rt_trace on a scene: the object hit and its colour, the position rebuilt
+ * from the barycentrics, and the normal interpolated from the vertices. */
+Test(rt, trace_names_object_position_and_normal) {
+    scene_t scene = {.cpu_only = true};
+    mesh_cpu_t box, sphere;
+    cr_assert(mesh_box(&box, NULL) && mesh_sphere(&sphere, &(mesh_sphere_desc_t){.radius = 1.0f}));
+    mat4 at_box, at_sphere;
+    glm_translate_make(at_box, (vec3){0, 0, -5});
+    glm_translate_make(at_sphere, (vec3){3, 0, 0});
+    cr_assert(scene_add(&scene, "box", &box, at_box, (vec3){0.2f, 0.4f, 0.6f}, true));
+    cr_assert(scene_add(&scene, "sphere", &sphere, at_sphere, (vec3){0.9f, 0.1f, 0.1f}, false));
+    rt_scene_t *rt = rt_create_scene(&scene, false);
+    cr_assert(rt);
+    rt_hit_t hit;
+    cr_assert(rt_trace(rt, (vec3){0, 0, 0}, (vec3){0, 0, -1}, 0.0f, INFINITY, &hit), "the box is straight ahead");
+    cr_expect_eq(hit.object, 0);
+    cr_expect_float_eq(hit.t, 4.5f, 1e-5f);
+    cr_expect(glm_vec3_eqv_eps(hit.albedo, (vec3){0.2f, 0.4f, 0.6f}));
+    cr_expect(glm_vec3_eqv_eps(hit.normal, (vec3){0, 0, 1}) && glm_vec3_eqv_eps(hit.face_normal, (vec3){0, 0, 1}),
+              "the box's front face looks at the ray's origin");
+    cr_expect(fabsf(hit.position[2] + 4.5f) < 1e-5f);
+    /* Off the sphere's vertices: the interpolated normal is unit, close to
+     * the true sphere normal, and not the flat face's. */
+    vec3 dir = {1.0f, 0.23f, 0.11f};
+    glm_vec3_normalize(dir);
+    cr_assert(rt_trace(rt, (vec3){0, 0, 0}, dir, 0.0f, INFINITY, &hit), "the sphere is to the right");
+    cr_expect_eq(hit.object, 1);
+    cr_expect(glm_vec3_eqv_eps(hit.albedo, (vec3){0.9f, 0.1f, 0.1f}));
+    vec3 along, truth;
+    glm_vec3_scale(dir, hit.t, along);
+    cr_expect(glm_vec3_distance(along, hit.position) < 1e-4f, "position = origin + t dir");
+    glm_vec3_sub(hit.position, (vec3){3, 0, 0}, truth);
+    glm_vec3_normalize(truth);
+    cr_expect_float_eq(glm_vec3_norm(hit.normal), 1.0f, 1e-5f);
+    cr_expect(glm_vec3_dot(hit.normal, truth) > 0.999f, "interpolated normal near the sphere's");
+    cr_expect(!rt_trace(rt, (vec3){0, 0, 0}, (vec3){0, 1, 0}, 0.0f, INFINITY, &hit));
+    cr_expect(isinf(hit.t) && hit.object == -1 && hit.triangle == -1, "a miss says so");
+    /* Hidden objects are not there. */
+    rt_destroy(rt);
+    scene.objects[0].hidden = true;
+    rt = rt_create_scene(&scene, false);
+    cr_assert(rt_trace(rt, (vec3){0, 0, 0}, dir, 0.0f, INFINITY, &hit));
+    cr_expect_eq(hit.object, 1, "object indices stay the scene's when one is hidden");
+    cr_expect(!rt_trace(rt, (vec3){0, 0, 0}, (vec3){0, 0, -1}, 0.0f, INFINITY, &hit), "the hidden box is skipped");
+    rt_destroy(rt);
+    scene_destroy(&scene);
+}

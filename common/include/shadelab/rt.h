@@ -1,7 +1,7 @@
 /* rt — ray casting against triangle meshes (Embree 3).
  *
- * The oracles use it for ground truth (is this point in shadow?), and the AO
- * and PRT labs for their precomputation. */
+ * The oracles use it for ground truth (is this point in shadow? what does a
+ * mirror ray see?), and the AO and PRT labs for their precomputation. */
 #ifndef SHADELAB_RT_H
 #define SHADELAB_RT_H
 
@@ -9,6 +9,7 @@
 
 #include "shadelab/img.h"
 #include "shadelab/mesh.h"
+#include "shadelab/scene.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -18,6 +19,10 @@ typedef struct rt_scene_t rt_scene_t;
 
 /* Builds a scene over a world-space mesh (copied). NULL on failure. */
 rt_scene_t *rt_create(const mesh_cpu_t *world);
+/* Builds one over a scene's visible objects (casters_only: only those that
+ * cast shadows), remembering which object each triangle belongs to, so
+ * that rt_trace can name the object hit and its colour. */
+rt_scene_t *rt_create_scene(const scene_t *scene, bool casters_only);
 void rt_destroy(rt_scene_t *scene);
 
 /* True when anything lies on the segment origin + t * dir, t in (tnear, tfar). */
@@ -25,6 +30,22 @@ bool rt_occluded(rt_scene_t *scene, const vec3 origin, const vec3 dir, float tne
 
 /* Distance to the first hit (INFINITY when none); *triangle gets its index. */
 float rt_intersect(rt_scene_t *scene, const vec3 origin, const vec3 dir, float tnear, float tfar, int *triangle);
+
+/* What a ray hit (rt_trace). */
+typedef struct rt_hit_t {
+    float t;          /* distance along dir (in units of |dir|); INFINITY when nothing was hit */
+    int triangle;     /* index into the world mesh's triangles */
+    int object;       /* index into the scene's objects (rt_create_scene); -1 for rt_create */
+    vec2 barycentric; /* (b1, b2): the hit is (1 - b1 - b2) p0 + b1 p1 + b2 p2 of the triangle */
+    vec3 position;    /* world space, from the barycentrics */
+    vec3 normal;      /* the vertex normals interpolated by the barycentrics, unit length */
+    vec3 face_normal; /* the triangle's own normal (p1 - p0) x (p2 - p0), unit length */
+    vec3 albedo;      /* the object's colour (rt_create_scene); 0 otherwise */
+} rt_hit_t;
+
+/* The first hit on origin + t * dir, t in (tnear, tfar): true and *hit
+ * filled, or false (hit->t = INFINITY, hit->triangle = hit->object = -1). */
+bool rt_trace(rt_scene_t *scene, const vec3 origin, const vec3 dir, float tnear, float tfar, rt_hit_t *hit);
 
 /* World-space position of pixel (x, y) (top-left origin, pixel centre) of a
  * width x height image with window depth `depth` in [0, 1]. */
