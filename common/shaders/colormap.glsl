@@ -19,3 +19,11 @@ vec3 cmap_diverging(float t) {
     vec3 lo = vec3(0.231, 0.298, 0.753), mid = vec3(0.867, 0.867, 0.867), hi = vec3(0.706, 0.016, 0.149);
     return t < 0.5 ? mix(lo, mid, t * 2.0) : mix(mid, hi, t * 2.0 - 1.0);
 }
+
+// The six cube faces (GL order): +X red, -X dark red, +Y green, -Y dark
+// green, +Z blue, -Z dark blue; magenta for anything else.
+vec3 cmap_face(int face) {
+    const vec3 colors[6] = vec3[6](vec3(0.90, 0.30, 0.25), vec3(0.45, 0.12, 0.10), vec3(0.35, 0.80, 0.35),
+                                   vec3(0.10, 0.35, 0.12), vec3(0.30, 0.50, 0.95), vec3(0.10, 0.15, 0.45));
+    return face >= 0 && face < 6 ? colors[face] : vec3(1.0, 0.0, 1.0);
+}

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shadelab/app.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 #include "shadelab/mesh.h"
@@ -207,6 +208,10 @@ static float tonemap1(float c, env_tonemap_t t) {
 
 void env_display(const vec3 radiance, float exposure, env_tonemap_t tonemap, vec3 out) {
     float scale = exp2f(exposure);
+    if (tonemap == ENV_TONEMAP_NONE) {
+        for (int c = 0; c < 3; c++) out[c] = fmaxf(radiance[c] * scale, 0.0f);
+        return;
+    }
     for (int c = 0; c < 3; c++) out[c] = powf(tonemap1(fmaxf(radiance[c] * scale, 0.0f), tonemap), 1.0f / 2.2f);
 }
 
@@ -377,3 +382,17 @@ void env_sky_draw(const env_sky_t *sky, const env_sky_draw_t *d) {
 }
 
 void env_sky_destroy(env_sky_t *sky) { shd_destroy(&sky->prog); }
+
+bool env_load_for_lab(const app_t *app, const char *param, int max_size, env_image_t *env) {
+    const char *path = app_env_path(app);
+    env_layout_t layout = ENV_AUTO;
+    if (app_env_layout(app)) env_layout_parse(app_env_layout(app), &layout); /* checked by app_open */
+    char shipped[1024];
+    if (!path) {
+        int which = par_i(app_params((app_t *)app), param);
+        snprintf(shipped, sizeof shipped, "%s/assets/env/%s.exr", app_world(app)->root_dir,
+                 env_shipped[which >= 0 && which < ENV_SHIPPED_COUNT ? which : 0]);
+        path = shipped;
+    }
+    return env_load(env, &(env_desc_t){.path = path, .layout = layout, .max_size = max_size});
+}

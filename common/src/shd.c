@@ -354,6 +354,10 @@ void shd_set_vec3(const shd_t *s, const char *n, const float v[3]) {
 void shd_set_vec4(const shd_t *s, const char *n, const float v[4]) {
     glUniform4fv(glGetUniformLocation(s->id, n), 1, v);
 }
+void shd_set_mat3(const shd_t *s, const char *n, const float m[9]) {
+    glUniformMatrix3fv(glGetUniformLocation(s->id, n), 1, GL_FALSE, m);
+}
+
 void shd_set_mat4(const shd_t *s, const char *n, const float m[16]) {
     glUniformMatrix4fv(glGetUniformLocation(s->id, n), 1, GL_FALSE, m);
 }

@@ -69,19 +69,10 @@ static bool build_scene(app_t *app, scene_t *scene) {
 int lab08_face_size(const app_t *app) { return 64 << par_i(app_params((app_t *)app), "face_size"); }
 
 bool lab08_load_env(const app_t *app, env_image_t *env) {
-    const char *path = app_env_path(app);
-    env_layout_t layout = ENV_AUTO;
-    if (app_env_layout(app)) env_layout_parse(app_env_layout(app), &layout); /* checked by app_open */
-    char shipped[1024];
-    if (!path) {
-        snprintf(shipped, sizeof shipped, "%s/assets/env/%s.exr", app_world(app)->root_dir,
-                 env_shipped[par_i(app_params((app_t *)app), "env")]);
-        path = shipped;
-    }
     /* As large as GL takes (the map becomes a 2D texture), at most 8192. */
     GLint max = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
-    return env_load(env, &(env_desc_t){.path = path, .layout = layout, .max_size = max > 0 && max < 8192 ? max : 8192});
+    return env_load_for_lab(app, "env", max > 0 && max < 8192 ? max : 8192, env);
 }
 
 LAB_WORLD(.name = "08_environment_maps", .title = "Lab 08 - Environment maps",

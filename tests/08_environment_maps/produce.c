@@ -56,15 +56,8 @@ static void glsl_functions_case(prod_t *p) {
     app_t *app = prod_open_plain(p, 64, 64);
     prod_probe_t probe;
     prod_probe_open(p, app, "probe_env.frag", n, &probe);
-    img_t img = {0};
-    if (!img_alloc(&img, n, 1, 4)) prod_fail(p, "no memory");
-    memcpy(img.data, in, sizeof *in * (size_t)n);
     tex_t input;
-    if (!tex_create(&input,
-                    &(tex_desc_t){.width = n, .height = 1, .format = GL_RGBA32F, .nearest = true, .image = &img}))
-        prod_fail(p, "no input texture");
-    img_free(&img);
-    tex_bind(&input, 0);
+    prod_probe_inputs(p, in, n, &input);
     shd_set_int(&probe.prog, "u_in", 0);
     shd_set_int(&probe.prog, "u_mode", prod_in_int(p, "mode"));
     prod_probe_send(p, &probe, n);

@@ -247,6 +247,17 @@ void prod_probe_draw(prod_t *p, prod_probe_t *probe, int n, float (*results)[4])
     img_free(&out);
 }
 
+void prod_probe_inputs(prod_t *p, const float (*inputs)[4], int n, tex_t *tex) {
+    img_t img = {0};
+    if (!img_alloc(&img, n, 1, 4)) prod_fail(p, "no memory");
+    memcpy(img.data, inputs, sizeof *inputs * (size_t)n);
+    bool ok =
+        tex_create(tex, &(tex_desc_t){.width = n, .height = 1, .format = GL_RGBA32F, .nearest = true, .image = &img});
+    img_free(&img);
+    if (!ok) prod_fail(p, "no input texture: %s", log_last_error());
+    tex_bind(tex, 0);
+}
+
 void prod_probe_close(prod_probe_t *probe) {
     shd_destroy(&probe->prog);
     fbo_destroy(&probe->fbo);

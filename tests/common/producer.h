@@ -115,6 +115,9 @@ void prod_probe_open(prod_t *p, app_t *app, const char *frag, int width, prod_pr
  * (vec4 each); the probe stays open for the next draw. */
 void prod_probe_draw(prod_t *p, prod_probe_t *probe, int n, float (*results)[4]);
 void prod_probe_close(prod_probe_t *probe);
+/* An n x 1 RGBA32F texture (nearest) of the inputs, bound to unit 0, for a
+ * probe that reads them with texelFetch; fails the case when GL refuses. */
+void prod_probe_inputs(prod_t *p, const float (*inputs)[4], int n, tex_t *tex);
 /* Draws it once, sends the first n results as "results" and closes it. */
 void prod_probe_send(prod_t *p, prod_probe_t *probe, int n);
 

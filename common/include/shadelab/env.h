@@ -111,17 +111,27 @@ void env_bilinear(const img_t *img, float x, float y, int x0, int y0, int x1, in
 #define ENV_SHIPPED_COUNT 5
 extern const char *const env_shipped[ENV_SHIPPED_COUNT]; /* the first is the default */
 
+/* The environment a lab shows: the --env file (in the layout --env-layout
+ * names, or its shape says), else the shipped map that the lab's enum
+ * parameter `param` picks (items in env_shipped's order); read by
+ * env_load with max_size. False, with the message logged, when it cannot
+ * be used. */
+struct app_t;
+bool env_load_for_lab(const struct app_t *app, const char *param, int max_size, env_image_t *env);
+
 /* ---- display (env.c, common/shaders/env_display.glsl) ------------------------ */
 
 typedef enum env_tonemap_t {
     ENV_TONEMAP_CLAMP,
     ENV_TONEMAP_REINHARD,
     ENV_TONEMAP_FILMIC,
+    ENV_TONEMAP_NONE, /* radiance times 2^exposure, no tone map, no gamma: for float targets that keep radiance */
     ENV_TONEMAP_COUNT
 } env_tonemap_t;
 
 /* Radiance to display value, exactly as env_display.glsl does it: times
- * 2^exposure, the tone map, then the display's gamma (1/2.2). */
+ * 2^exposure, the tone map, then the display's gamma (1/2.2); with
+ * ENV_TONEMAP_NONE only the exposure. */
 void env_display(const vec3 radiance, float exposure, env_tonemap_t tonemap, vec3 out);
 /* Sets env_display.glsl's uniforms u_exposure and u_tonemap on shd. */
 void env_display_uniforms(const shd_t *shd, float exposure, env_tonemap_t tonemap);

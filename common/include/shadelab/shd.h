@@ -79,6 +79,7 @@ void shd_set_float(const shd_t *shd, const char *name, float v);
 void shd_set_vec2(const shd_t *shd, const char *name, const float v[2]);
 void shd_set_vec3(const shd_t *shd, const char *name, const float v[3]);
 void shd_set_vec4(const shd_t *shd, const char *name, const float v[4]);
+void shd_set_mat3(const shd_t *shd, const char *name, const float m[9]); /* column-major, as cglm's mat3 */
 void shd_set_mat4(const shd_t *shd, const char *name, const float m[16]);
 
 #ifdef __cplusplus

@@ -46,9 +46,6 @@ vec3 cross_cell_dir(int face, vec2 ab) {
     return vec3(p.x, -p.y, -1.0);
 }
 
-const vec3 face_colors[6] = vec3[6](vec3(0.90, 0.30, 0.25), vec3(0.45, 0.12, 0.10), vec3(0.35, 0.80, 0.35),
-                                    vec3(0.10, 0.35, 0.12), vec3(0.30, 0.50, 0.95), vec3(0.10, 0.15, 0.45));
-
 void main() {
     vec3 background = vec3(0.12, 0.13, 0.16);
     if (u_mode == 1) { // the cube cross
@@ -100,7 +97,7 @@ void main() {
     if (u_mode == 2) { // face id, with the lines where two components tie
         vec2 st;
         int face = env_cube_face(d, st);
-        vec3 c = face >= 0 && face < 6 ? face_colors[face] : vec3(1.0, 0.0, 1.0);
+        vec3 c = cmap_face(face);
         c *= 0.75 + 0.25 * step(0.5, fract(st.x * 4.0)) * step(0.5, fract(st.y * 4.0)); // the (s, t) grid
         vec3 a = abs(d);
         float m = max(a.x, max(a.y, a.z));

@@ -1,0 +1,144 @@
+/* Lab 09 — the producer of the graded tests (see tests/common/producer.h):
+ * what the student's code computes, handed to the judge as data: the GLSL
+ * functions on batches of inputs through a probe, normal_matrix() and
+ * cube_face_camera() on the judge's inputs, the mirror rendered by the lab
+ * with the student's shaders, and a cube map rendered through the
+ * student's face cameras. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cases.h"
+#include "lab.h"
+#include "producer.h"
+#include "shadelab/gl.h"
+#include "shadelab/log.h"
+
+/* "pairs" (2n vec4: a0, b0, a1, b1, ...), "mode" and the uniforms
+ * "matrix" (mat3), "box_min", "box_max", "probe", "centre", "half" (vec3):
+ * the GLSL function on each pair, "results". */
+static void functions_case(prod_t *p) {
+    int n2;
+    const float(*pairs)[4] = prod_in_array(p, "pairs", sizeof(float[4]), &n2);
+    int n = n2 / 2;
+    if (n < 1 || n > PROBE_INPUTS_MAX || n2 % 2) prod_fail(p, "1 to %d pairs of inputs", PROBE_INPUTS_MAX);
+    app_t *app = prod_open_plain(p, 64, 64);
+    prod_probe_t probe;
+    prod_probe_open(p, app, "probe_reflect.frag", n, &probe);
+    tex_t input;
+    prod_probe_inputs(p, pairs, n2, &input);
+    float m[9], v[3];
+    PROD_IN(p, "matrix", m);
+    shd_set_mat3(&probe.prog, "u_matrix", m);
+    static const char *const vecs[5][2] = {{"box_min", "u_box_min"},
+                                           {"box_max", "u_box_max"},
+                                           {"probe", "u_probe"},
+                                           {"centre", "u_centre"},
+                                           {"half", "u_half"}};
+    for (int k = 0; k < 5; k++) {
+        PROD_IN(p, vecs[k][0], v);
+        shd_set_vec3(&probe.prog, vecs[k][1], v);
+    }
+    shd_set_int(&probe.prog, "u_in", 0);
+    shd_set_int(&probe.prog, "u_mode", prod_in_int(p, "mode"));
+    prod_probe_send(p, &probe, n);
+    tex_destroy(&input);
+}
+
+/* "models" (mat4 each): normal_matrix() of each, "normals" (mat3 each). */
+static void normal_matrix_case(prod_t *p) {
+    int n;
+    const mat4 *models = prod_in_array(p, "models", sizeof(mat4), &n);
+    if (n < 1 || n > 1024) prod_fail(p, "1 to 1024 models");
+    mat3 *out = calloc((size_t)n, sizeof *out);
+    if (!out) prod_fail(p, "no memory");
+    for (int i = 0; i < n; i++) normal_matrix(models[i], out[i]);
+    prod_out(p, "normals", out, sizeof *out * (size_t)n);
+    free(out);
+}
+
+/* "centre" (vec3), "near", "far": cube_face_camera() for the six faces,
+ * "views" and "projs" (6 mat4 each). */
+static void face_cameras_case(prod_t *p) {
+    vec3 centre;
+    PROD_IN(p, "centre", centre);
+    float near = prod_in_float(p, "near"), far = prod_in_float(p, "far");
+    mat4 views[6], projs[6];
+    memset(views, 0, sizeof views);
+    memset(projs, 0, sizeof projs);
+    for (int f = 0; f < 6; f++) cube_face_camera(f, centre, near, far, views[f], projs[f]);
+    prod_out(p, "views", views, sizeof views);
+    prod_out(p, "projs", projs, sizeof projs);
+}
+
+/* The direction cube of cases.h. */
+static void direction_cube(prod_t *p, tex_t *cube) {
+    img_t faces[6] = {{0}};
+    for (int f = 0; f < 6; f++) {
+        if (!img_alloc(&faces[f], DIRECTION_CUBE_SIZE, DIRECTION_CUBE_SIZE, 3)) prod_fail(p, "no memory");
+        for (int y = 0; y < DIRECTION_CUBE_SIZE; y++)
+            for (int x = 0; x < DIRECTION_CUBE_SIZE; x++) {
+                /* tex_read's rows: row 0 is t = 1 */
+                vec2 st = {((float)x + 0.5f) / DIRECTION_CUBE_SIZE, 1.0f - ((float)y + 0.5f) / DIRECTION_CUBE_SIZE};
+                vec3 d;
+                env_cube_dir(f, st, d);
+                float *px = img_px(&faces[f], x, y);
+                for (int c = 0; c < 3; c++) px[c] = d[c] * 0.5f + 0.5f;
+            }
+    }
+    if (!env_cube_upload(cube, faces)) prod_fail(p, "no direction cube: %s", log_last_error());
+    for (int f = 0; f < 6; f++) img_free(&faces[f]);
+}
+
+/* The lab opened as the judge asked; "view_proj" (mat4), "eye" (vec3),
+ * "width", "height", "output" (lab.h's OUTPUT_*): the mirror alone drawn by
+ * the lab with the student's shaders into a float target (alpha 0 where
+ * it is not), looking up the direction cube at mip level 0: "image". */
+static void mirror_case(prod_t *p) {
+    app_t *app = prod_open_lab(p);
+    lab09_camera_t cam;
+    PROD_IN(p, "view_proj", cam.view_proj);
+    PROD_IN(p, "eye", cam.eye);
+    glm_mat4_inv(cam.view_proj, cam.inv_view_proj);
+    int w = prod_in_int(p, "width"), h = prod_in_int(p, "height");
+    if (w < 1 || h < 1 || w > MIRROR_SIZE_MAX || h > MIRROR_SIZE_MAX)
+        prod_fail(p, "a target of 1 to %d", MIRROR_SIZE_MAX);
+    tex_t cube, color, depth;
+    fbo_t fbo;
+    direction_cube(p, &cube);
+    if (!tex_create(&color, &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) ||
+        !tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h}) ||
+        !fbo_create(&fbo, &(fbo_desc_t){.color = &color, .depth = &depth}))
+        prod_fail(p, "no target: %s", log_last_error());
+    fbo_bind(&fbo);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    lab09_draw_mirror(app, &cam, &cube, prod_in_int(p, "output"), 0.0f);
+    img_t out = {0};
+    if (!tex_read(&color, 0, &out)) prod_fail(p, "reading the image failed: %s", log_last_error());
+    prod_out_image(p, "image", &out);
+    img_free(&out);
+}
+
+/* The cube of cases.h's scene rendered through the student's face
+ * cameras: "face0" .. "face5" (RGBA, radiance, rows as tex_read gives). */
+static void cube_faces_case(prod_t *p) {
+    app_t *app = prod_open_lab(p);
+    scene_t scene = {0};
+    if (!cube_test_scene(&scene)) prod_fail(p, "no test scene");
+    tex_t cube = {0};
+    if (!lab09_render_cube(app, &scene, cube_test_centre, CUBE_TEST_SIZE, false, &cube))
+        prod_fail(p, "rendering the cube failed: %s", log_last_error());
+    for (int f = 0; f < 6; f++) {
+        img_t face = {0};
+        char name[8];
+        snprintf(name, sizeof name, "face%d", f);
+        if (!tex_read(&cube, f, &face)) prod_fail(p, "reading face %d failed", f);
+        prod_out_image(p, name, &face);
+        img_free(&face);
+    }
+    tex_destroy(&cube);
+    scene_destroy(&scene);
+}
+
+PRODUCER_CASES({"functions", functions_case}, {"normal_matrix", normal_matrix_case},
+               {"face_cameras", face_cameras_case}, {"mirror", mirror_case}, {"cube_faces", cube_faces_case});
