@@ -460,18 +460,28 @@ static void frame(app_t *app) {
         app_baseline_end(app);
     }
     int view = app_view(app);
-    app_pass_begin(app,
-                   view == VIEW_REFERENCE || view == VIEW_ERROR ? "ray-traced reference (CPU)" : "scene and mirror");
     static const int outputs[] = {OUTPUT_DISPLAY, OUTPUT_REFLECTION_COLOR, OUTPUT_DISPLAY, OUTPUT_FACE,
                                   OUTPUT_VERTEX_VS_PIXEL};
-    if (view == VIEW_REFERENCE || view == VIEW_ERROR) {
+    if (view == VIEW_REFERENCE || view == VIEW_ERROR || view == VIEW_VECTORS) {
+        app_pass_begin(app, view == VIEW_VECTORS ? "vectors" : "ray-traced reference (CPU)");
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        draw_reference(app, view == VIEW_ERROR, w, h);
-    } else if (view != VIEW_VECTORS) {
-        draw_scene(app, &c, outputs[view]);
+        if (view == VIEW_VECTORS)
+            draw_vectors(app, w, h);
+        else
+            draw_reference(app, view == VIEW_ERROR, w, h);
+    } else { /* draw_scene's three parts, each timed by --bench */
+        app_pass_begin(app, "courtyard");
+        glClearColor(0.05f, 0.05f, 0.07f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw_objects(app, &state.scene, (const float *)c.view_proj, ENV_TONEMAP_FILMIC);
+        app_pass_end(app);
+        app_pass_begin(app, "mirror");
+        lab09_draw_mirror(app, &c, NULL, outputs[view], -1.0f);
+        app_pass_end(app);
+        app_pass_begin(app, "sky box and labels");
+        draw_sky(app, (const float *)c.inv_view_proj, ENV_TONEMAP_FILMIC);
     }
     dbg_t *dbg = app_dbg(app);
-    if (view == VIEW_VECTORS) draw_vectors(app, w, h);
     if (view == VIEW_REFLECTION)
         dbg_text(dbg, 12, h - 28, 1.5f, (vec3){1, 1, 1}, "r * 0.5 + 0.5: +x red, +y green, +z blue, 0 grey");
     if (view == VIEW_VERTEX_VS_PIXEL)

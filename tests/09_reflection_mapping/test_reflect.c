@@ -625,7 +625,28 @@ Test(mirror, per_vertex_interpolates_vertex_reflections) {
               "shading=per_vertex on the fine sphere (96 x 48): %.1f%% of the pixels within 0.25 "
               "degrees of the interpolated vertex reflections (mean %.2f)",
               100 * share, mean);
-    img_free(&img);
+    app_close(app);
+    /* Fine, per pixel: the two modes agree (the vertices are close enough
+     * that interpolating r or n makes no visible difference). */
+    static const char *const fine_pixel[] = {
+        "spin=0", "object=sphere", "density=fine", "shading=per_pixel", "source=environment", NULL};
+    img_t pixel = {0};
+    render_mirror(fine_pixel, vp, eye, OUT_REFLECTION, &app, &pixel);
+    double sum = 0, worst = 0;
+    int both = 0;
+    for (int i = 0; i < MIRROR_PX * MIRROR_PX; i++) {
+        const float *a = &img.data[4 * i], *b = &pixel.data[4 * i];
+        if (a[3] < 0.5f || b[3] < 0.5f) continue;
+        double da[3] = {a[0], a[1], a[2]}, deg = angle_to(da, b) * 57.29577951308232;
+        sum += deg, both++;
+        worst = fmax(worst, deg);
+    }
+    cr_assert(both > 2000, "test setup: the fine sphere covers %d pixels in both modes", both);
+    cr_expect(sum / both < 0.15,
+              "on the fine sphere the per-vertex and per-pixel reflections are %.3f degrees apart on average (at "
+              "most %.2f; 0.15 allowed): with vertices this close both modes must agree",
+              sum / both, worst);
+    img_free(&img), img_free(&pixel);
     app_close(app);
     free(truth), free(hit);
 }
