@@ -798,23 +798,36 @@ static void draw_reference(app_t *app) {
     dbg_text(app->dbg, 20, h - 40, 1.5f, (vec3){1, 1, 1}, "difference to the reference x4 (D): black = equal");
 }
 
+/* The help overlay: every view, parameter (with its key and help) and
+ * common key, wrapped and split into columns to fit the window. */
 static void draw_help(app_t *app) {
     const lab_world_t *lab = app->world;
-    char text[8192];
-    int used = snprintf(text, sizeof text, "%s\n\nviews (keys):\n", lab->title);
-    for (int i = 0; i < lab->view_count && used < (int)sizeof text; i++)
-        used += snprintf(text + used, sizeof text - (size_t)used, " %d  %s\n", i + 1, lab->views[i].name);
-    used += snprintf(text + used, sizeof text - (size_t)used, "\nparameters (panel, --set):\n");
-    for (int i = 0; i < lab->param_count && used < (int)sizeof text; i++) {
+    enum { LINES = 3 * 64 + 16, LINE = 320 };
+    static char text[LINES][LINE];
+    const char *lines[LINES];
+    int n = 0;
+#define HELP_LINE(...)                                                                                                 \
+    do {                                                                                                               \
+        if (n < LINES) snprintf(text[n], LINE, __VA_ARGS__), lines[n] = text[n], n++;                                  \
+    } while (0)
+    HELP_LINE("%s", lab->title);
+    HELP_LINE("%s", "");
+    HELP_LINE("views (keys):");
+    for (int i = 0; i < lab->view_count; i++) HELP_LINE(" %d  %s: %s", i + 1, lab->views[i].name, lab->views[i].help);
+    HELP_LINE("%s", "");
+    HELP_LINE("parameters (panel, --set):");
+    for (int i = 0; i < lab->param_count; i++) {
         char key[16] = "";
         if (lab->params[i].key) snprintf(key, sizeof key, " [%c]", lab->params[i].key);
-        used += snprintf(text + used, sizeof text - (size_t)used, " %s%s: %.60s\n", lab->params[i].name, key,
-                         lab->params[i].help ? lab->params[i].help : "");
+        HELP_LINE(" %s%s: %s", lab->params[i].name, key, lab->params[i].help ? lab->params[i].help : "");
     }
-    snprintf(text + used, sizeof text - (size_t)used,
-             "\n H help  P screenshot  C next camera\n R reference  D difference  Esc quit\n"
-             " mouse drag: orbit  scroll: zoom");
-    dbg_text(app->dbg, 440, 20, 1.3f, (vec3){1, 1, 1}, text);
+    HELP_LINE("%s", "");
+    HELP_LINE(" H help  P screenshot  C next camera  R reference  D difference  Esc quit");
+    HELP_LINE(" mouse drag: orbit  scroll: zoom");
+#undef HELP_LINE
+    int w, h;
+    app_size(app, &w, &h);
+    dbg_text_block(app->dbg, lines, n, (dbg_rect_t){12, 12, w - 24, h - 24}, 1.3f, (vec3){1, 1, 1});
 }
 
 static void handle_keys(app_t *app, GLFWwindow *w) {
@@ -898,7 +911,7 @@ static int run_window(app_t *app) {
         if (app->reference_mode) draw_reference(app);
         if (app->show_help) draw_help(app);
         ui_frame_begin();
-        draw_panel(app);
+        if (!app->show_help) draw_panel(app); /* the help takes the whole window */
         ui_frame_end();
         ctx_swap_and_poll(app->ctx);
         if (app->opts.frames && ++frame >= app->opts.frames) break;

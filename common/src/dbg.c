@@ -243,6 +243,89 @@ void dbg_text(dbg_t *d, int x, int y, float scale, const vec3 color, const char 
     free(v);
 }
 
+/* ---- text blocks --------------------------------------------------------------- */
+
+#define BLOCK_GAP      14 /* pixels between columns */
+#define BLOCK_INDENT   "    "
+#define BLOCK_LINE_MAX 512
+
+/* The next row of `line` from *pos that fits `width` pixels at `scale`
+ * (broken at the last space that fits, or mid-word when one word is too
+ * long), copied into row with the continuation indent when *pos > 0;
+ * *pos moves past it. False at the end of the line. */
+static bool next_row(const char *line, size_t *pos, int width, float scale, char row[BLOCK_LINE_MAX]) {
+    size_t len = strlen(line), start = *pos;
+    if (start > 0)
+        while (start < len && line[start] == ' ') start++; /* continuations start at a word */
+    if (start > len || (start == len && *pos > 0)) return false;
+    const char *indent = *pos ? BLOCK_INDENT : "";
+    size_t cut = start, hard = start; /* the longest prefix that fits ending at a word's end; at all */
+    for (size_t end = start + 1; end <= len && end - start < BLOCK_LINE_MAX - 8; end++) {
+        snprintf(row, BLOCK_LINE_MAX, "%s%.*s", indent, (int)(end - start), line + start);
+        if ((float)stb_easy_font_width(row) * scale > (float)width) break;
+        hard = end;
+        if (end == len || line[end] == ' ') cut = end;
+    }
+    if (cut == start) cut = hard > start ? hard : start + 1; /* a word wider than the column is broken */
+    if (cut > len) cut = len;
+    snprintf(row, BLOCK_LINE_MAX, "%s%.*s", indent, (int)(cut - start), line + start);
+    *pos = cut > 0 ? cut : 1; /* an empty line: one empty row */
+    return true;
+}
+
+static int line_height(float scale) { return (int)ceilf(((float)stb_easy_font_height("X") + 2.0f) * scale); }
+
+/* Counts the rows at a scale and column width; the widest row in *widest. */
+static int count_rows(const char *const *lines, int count, int width, float scale, int *widest) {
+    int rows = 0;
+    *widest = 0;
+    char row[BLOCK_LINE_MAX];
+    for (int i = 0; i < count; i++)
+        for (size_t pos = 0; next_row(lines[i], &pos, width, scale, row);) {
+            rows++;
+            int w = (int)ceilf((float)stb_easy_font_width(row) * scale);
+            if (w > *widest) *widest = w;
+        }
+    return rows;
+}
+
+dbg_text_layout_t dbg_text_block_layout(const char *const *lines, int count, dbg_rect_t r, float max_scale) {
+    dbg_text_layout_t best = {0};
+    for (float scale = max_scale; scale >= 0.749f; scale -= 0.125f) {
+        int per_column = (r.h - 8) / line_height(scale);
+        for (int cols = 1; cols <= 4 && per_column > 0; cols++) {
+            int width = (r.w - 8 - BLOCK_GAP * (cols - 1)) / cols, widest;
+            if (width < 40) break;
+            int rows = count_rows(lines, count, width, scale, &widest);
+            best = (dbg_text_layout_t){scale, cols, rows, per_column, widest, width, rows <= per_column * cols};
+            if (best.fits) return best;
+        }
+    }
+    return best; /* the smallest scale, the most columns: what fits is drawn */
+}
+
+void dbg_text_block(dbg_t *d, const char *const *lines, int count, dbg_rect_t r, float max_scale, const vec3 color) {
+    dbg_text_layout_t l = dbg_text_block_layout(lines, count, r, max_scale);
+    if (l.columns < 1) return;
+    int used_cols = (l.rows + l.rows_per_column - 1) / l.rows_per_column;
+    if (used_cols > l.columns) used_cols = l.columns;
+    int rows_shown = l.rows < l.rows_per_column ? l.rows : l.rows_per_column;
+    dbg_fill(d,
+             (dbg_rect_t){r.x, r.y, used_cols * l.column_width + (used_cols - 1) * BLOCK_GAP + 8,
+                          rows_shown * line_height(l.scale) + 8},
+             (vec4){0.0f, 0.0f, 0.0f, 0.72f});
+    char row[BLOCK_LINE_MAX];
+    int k = 0;
+    for (int i = 0; i < count; i++)
+        for (size_t pos = 0; next_row(lines[i], &pos, l.column_width, l.scale, row); k++) {
+            int col = k / l.rows_per_column, at = k % l.rows_per_column;
+            if (col >= l.columns) return;
+            if (row[0])
+                dbg_text(d, r.x + 4 + col * (l.column_width + BLOCK_GAP), r.y + 4 + at * line_height(l.scale), l.scale,
+                         color, row);
+        }
+}
+
 void dbg_legend(dbg_t *d, dbg_rect_t r, dbg_cmap_t cmap, float min, float max, const char *label) {
     enum { STEPS = 64 };
     overlay_vertex_t v[(STEPS + 1) * 6];

@@ -190,3 +190,22 @@ void fbo_bind(const fbo_t *f) {
     glBindFramebuffer(GL_FRAMEBUFFER, f->id);
     glViewport(0, 0, f->width, f->height);
 }
+
+bool fbo_draw_to_image(int w, int h, void (*draw)(void *user), void *user, img_t *out) {
+    tex_t color = {0}, depth = {0};
+    fbo_t fbo = {0};
+    bool ok = tex_create(&color, &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) &&
+              tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h}) &&
+              fbo_create(&fbo, &(fbo_desc_t){.color = &color, .depth = &depth});
+    if (ok) {
+        fbo_bind(&fbo);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw(user);
+        ok = tex_read(&color, 0, out);
+    }
+    fbo_destroy(&fbo);
+    tex_destroy(&depth);
+    tex_destroy(&color);
+    return ok;
+}

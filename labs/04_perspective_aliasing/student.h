@@ -35,8 +35,14 @@ void fit_cascade(const vec3 *points, int count, const vec3 light_dir, int resolu
  * frustum whose axis is perpendicular to the light direction, along the
  * view direction projected into the light's image plane, with near distance
  *     n_opt = (z_near + sqrt(z_near * z_far)) / sin(gamma)
- * (gamma: angle between view and light directions), or `n_override` when it
- * is > 0. As gamma -> 0 the warp must fade to a uniform (orthographic) map. */
+ * (gamma: angle between the view direction and light_dir, the direction
+ * towards the light), or `n_override` when it is > 0. z_near and z_far are
+ * those of the body: the eye's for the whole view, the slice's per cascade.
+ * n runs along the warp's axis from the projection centre to the near side
+ * of the body's light-space box; the centre sits sideways on the eye's line
+ * and at the box's middle along the light; the far plane is the box's far
+ * side (README, LiSPSM). As gamma -> 0 the warp must fade to a uniform
+ * (orthographic) map. */
 void lispsm_matrix(const vec3 *body, int count, const vec3 light_dir, const vec3 eye, const vec3 view_dir, float z_near,
                    float z_far, float n_override, mat4 out);
 

@@ -83,8 +83,10 @@ static bool build_scene(app_t *app, scene_t *scene) {
 
 void lab04_light(const par_set_t *p, vec3 dir) {
     switch (par_i(p, "light_case")) {
-    case L_BEHIND: light_direction(175.0f, 30.0f, dir); break;  /* behind the camera (it looks along -z) */
-    case L_FACING: light_direction(5.0f, 25.0f, dir); break;    /* ahead, towards the camera */
+    /* The default camera looks along -z, and light_direction() gives the
+     * direction towards the light (azimuth 0 = +z). */
+    case L_BEHIND: light_direction(5.0f, 25.0f, dir); break;    /* behind the camera, shining the way it looks */
+    case L_FACING: light_direction(175.0f, 30.0f, dir); break;  /* ahead, shining towards the camera */
     case L_PARALLEL: light_direction(180.0f, 8.0f, dir); break; /* almost along the view direction */
     default: light_direction(par_f(p, "light_azimuth"), par_f(p, "light_elevation"), dir); break;
     }

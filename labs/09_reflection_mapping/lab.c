@@ -34,6 +34,8 @@ static struct {
     env_sky_t sky;
     env_image_t env;
     tex_t env_cube, probe_cube, dynamic_cube;
+    tex_t cube_depth; /* the cubes' depth buffer, and their framebuffer */
+    fbo_t cube_fbo;
     int env_shown, mirror_object, mirror_density;
     /* What the probe was captured with: it is captured again when one changes. */
     int probe_size, probe_env;
@@ -99,16 +101,22 @@ static bool update_mirror(app_t *app) {
 
 /* ---- passes ------------------------------------------------------------------------ */
 
-static void set_display(app_t *app, const shd_t *s, env_tonemap_t tonemap) {
-    env_display_uniforms(s, par_f(app_params(app), "exposure"), tonemap);
+/* How the passes write colour: for the display (the exposure, the filmic
+ * tone map, gamma), or as radiance into a cube map, which the mirror then
+ * shows for display as it shows the environment's. */
+static void set_display(app_t *app, const shd_t *s, bool to_cube) {
+    if (to_cube)
+        env_display_uniforms(s, 0.0f, ENV_TONEMAP_NONE);
+    else
+        env_display_uniforms(s, par_f(app_params(app), "exposure"), ENV_TONEMAP_FILMIC);
 }
 
 /* The ordinary objects and the courtyard: everything but the mirror. */
-static void draw_objects(app_t *app, const scene_t *scene, const float *view_proj, env_tonemap_t tonemap) {
+static void draw_objects(app_t *app, const scene_t *scene, const float *view_proj, bool to_cube) {
     glEnable(GL_DEPTH_TEST);
     shd_use(&state.objects_prog);
     shd_set_mat4(&state.objects_prog, "u_view_proj", view_proj);
-    set_display(app, &state.objects_prog, tonemap);
+    set_display(app, &state.objects_prog, to_cube);
     scene_t *s = (scene_t *)scene;
     bool hidden = scene == &state.scene && s->objects[LAB09_MIRROR].hidden;
     if (scene == &state.scene) s->objects[LAB09_MIRROR].hidden = true;
@@ -116,36 +124,39 @@ static void draw_objects(app_t *app, const scene_t *scene, const float *view_pro
     if (scene == &state.scene) s->objects[LAB09_MIRROR].hidden = hidden;
 }
 
-static void draw_sky(app_t *app, const float *inv_view_proj, env_tonemap_t tonemap) {
-    if (!par_b(app_params(app), "sky")) return;
+/* The environment behind everything drawn (the `sky` parameter decides
+ * only for the display: the cubes always hold it). */
+static void draw_sky(app_t *app, const float *inv_view_proj, bool to_cube) {
     env_sky_draw(&state.sky, &(env_sky_draw_t){.cube = &state.env_cube,
                                                .inv_view_proj = inv_view_proj,
-                                               .exposure = par_f(app_params(app), "exposure"),
-                                               .tonemap = tonemap});
+                                               .exposure = to_cube ? 0.0f : par_f(app_params(app), "exposure"),
+                                               .tonemap = to_cube ? ENV_TONEMAP_NONE : ENV_TONEMAP_FILMIC});
 }
 
 bool lab09_render_cube(app_t *app, const scene_t *scene, const vec3 centre, int size, bool sky, tex_t *cube) {
     if (cube->id && cube->width != size) tex_destroy(cube);
     if (!cube->id && !tex_create(cube, &(tex_desc_t){.kind = TEX_CUBE, .width = size, .format = GL_RGBA16F}))
         return false;
-    tex_t depth = {0};
-    fbo_t fbo = {0};
-    bool ok = tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = size, .height = size}) &&
-              fbo_create(&fbo, &(fbo_desc_t){.color = cube, .depth = &depth});
+    /* One depth buffer and framebuffer per face size, kept between updates. */
+    bool ok = state.cube_depth.id && state.cube_depth.width == size;
+    if (!ok) {
+        fbo_destroy(&state.cube_fbo);
+        tex_destroy(&state.cube_depth);
+        ok = tex_create(&state.cube_depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = size, .height = size}) &&
+             fbo_create(&state.cube_fbo, &(fbo_desc_t){.color = cube, .depth = &state.cube_depth});
+    }
     for (int f = 0; ok && f < 6; f++) {
-        ok = fbo_attach(&fbo, &(fbo_desc_t){.color = cube, .depth = &depth, .face = f});
-        fbo_bind(&fbo);
+        ok = fbo_attach(&state.cube_fbo, &(fbo_desc_t){.color = cube, .depth = &state.cube_depth, .face = f});
+        fbo_bind(&state.cube_fbo);
         glClearColor(0.02f, 0.02f, 0.03f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         mat4 view, proj, vp, inv;
         cube_face_camera(f, centre, CUBE_NEAR, CUBE_FAR, view, proj);
         glm_mat4_mul(proj, view, vp);
         glm_mat4_inv(vp, inv);
-        draw_objects(app, scene, (const float *)vp, ENV_TONEMAP_NONE);
-        if (sky) draw_sky(app, (const float *)inv, ENV_TONEMAP_NONE);
+        draw_objects(app, scene, (const float *)vp, true);
+        if (sky) draw_sky(app, (const float *)inv, true);
     }
-    fbo_destroy(&fbo);
-    tex_destroy(&depth);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
@@ -217,7 +228,7 @@ void lab09_draw_mirror(app_t *app, const lab09_camera_t *cam, const tex_t *cube,
     shd_set_vec3(s, "u_probe", lab09_probe);
     shd_set_int(s, "u_output", output);
     shd_set_float(s, "u_gain", par_f(p, "gain"));
-    set_display(app, s, ENV_TONEMAP_FILMIC);
+    set_display(app, s, false);
     mesh_draw(&o->gpu);
     glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 }
@@ -227,35 +238,33 @@ void lab09_draw_mirror(app_t *app, const lab09_camera_t *cam, const tex_t *cube,
 static void draw_scene(app_t *app, const lab09_camera_t *c, int output) {
     glClearColor(0.05f, 0.05f, 0.07f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    draw_objects(app, &state.scene, (const float *)c->view_proj, ENV_TONEMAP_FILMIC);
+    draw_objects(app, &state.scene, (const float *)c->view_proj, false);
     lab09_draw_mirror(app, c, NULL, output, -1.0f);
-    draw_sky(app, (const float *)c->inv_view_proj, ENV_TONEMAP_FILMIC);
+    if (par_b(app_params(app), "sky")) draw_sky(app, (const float *)c->inv_view_proj, false);
 }
 
 /* ---- off-screen frames ------------------------------------------------------------- */
 
+typedef struct offscreen_t {
+    app_t *app;
+    const lab09_camera_t *camera;
+    bool whole;
+    int output;
+} offscreen_t;
+
+static void draw_offscreen(void *user) {
+    const offscreen_t *o = user;
+    if (o->whole)
+        draw_scene(o->app, o->camera, o->output);
+    else
+        lab09_draw_mirror(o->app, o->camera, NULL, o->output, -1.0f);
+}
+
 /* The frame (whole: objects, mirror, sky; else the mirror alone on a
  * zero background) at w x h through camera c, read back. */
 static bool render_offscreen(app_t *app, const lab09_camera_t *c, int w, int h, bool whole, int output, img_t *out) {
-    tex_t color = {0}, depth = {0};
-    fbo_t fbo = {0};
-    bool ok = tex_create(&color, &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) &&
-              tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h}) &&
-              fbo_create(&fbo, &(fbo_desc_t){.color = &color, .depth = &depth});
-    if (ok) {
-        fbo_bind(&fbo);
-        if (whole) {
-            draw_scene(app, c, output);
-        } else {
-            glClearColor(0, 0, 0, 0);
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            lab09_draw_mirror(app, c, NULL, output, -1.0f);
-        }
-        ok = tex_read(&color, 0, out);
-    }
-    fbo_destroy(&fbo);
-    tex_destroy(&depth);
-    tex_destroy(&color);
+    offscreen_t o = {app, c, whole, output};
+    bool ok = fbo_draw_to_image(w, h, draw_offscreen, &o, out);
     app_bind_target(app);
     return ok;
 }
@@ -303,7 +312,7 @@ static void trace(rt_scene_t *rt, const vec3 o, const vec3 d, int bounces, vec3 
     glm_vec3_scale(hit.normal, 2.0f * nv, r);
     glm_vec3_sub(r, v, r);
     glm_vec3_copy(hit.position, from);
-    glm_vec3_muladds(hit.face_normal, glm_vec3_dot(hit.face_normal, v) >= 0 ? 1e-3f : -1e-3f, from);
+    glm_vec3_muladds(hit.face_normal, glm_vec3_dot(hit.face_normal, r) >= 0 ? 1e-3f : -1e-3f, from);
     trace(rt, from, r, bounces + 1, out);
 }
 
@@ -456,7 +465,7 @@ static void frame(app_t *app) {
     camera_of(app, &c);
     if (app_baseline_begin(app)) { /* what the ratios of --bench refer to: the courtyard alone */
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        draw_objects(app, &state.scene, (const float *)c.view_proj, ENV_TONEMAP_FILMIC);
+        draw_objects(app, &state.scene, (const float *)c.view_proj, false);
         app_baseline_end(app);
     }
     int view = app_view(app);
@@ -473,13 +482,13 @@ static void frame(app_t *app) {
         app_pass_begin(app, "courtyard");
         glClearColor(0.05f, 0.05f, 0.07f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        draw_objects(app, &state.scene, (const float *)c.view_proj, ENV_TONEMAP_FILMIC);
+        draw_objects(app, &state.scene, (const float *)c.view_proj, false);
         app_pass_end(app);
         app_pass_begin(app, "mirror");
         lab09_draw_mirror(app, &c, NULL, outputs[view], -1.0f);
         app_pass_end(app);
         app_pass_begin(app, "sky box and labels");
-        draw_sky(app, (const float *)c.inv_view_proj, ENV_TONEMAP_FILMIC);
+        if (par_b(p, "sky")) draw_sky(app, (const float *)c.inv_view_proj, false);
     }
     dbg_t *dbg = app_dbg(app);
     if (view == VIEW_REFLECTION)
@@ -522,6 +531,8 @@ static void cleanup(app_t *app) {
     tex_destroy(&state.env_cube);
     tex_destroy(&state.probe_cube);
     tex_destroy(&state.dynamic_cube);
+    fbo_destroy(&state.cube_fbo);
+    tex_destroy(&state.cube_depth);
     tex_destroy(&state.shown);
     env_free(&state.env);
     for (int f = 0; f < 6; f++) img_free(&state.env_faces[f]);

@@ -26,6 +26,8 @@ static const par_def_t params[] = {
      .help = "the dynamic cube is rendered every N-th frame (1 = every frame)"},
     {"spin", PAR_FLOAT, .def = 15.0f, .min = -180.0f, .max = 180.0f,
      .help = "the mirror turns about its vertical axis, degrees per second"},
+    {"orbit", PAR_FLOAT, .def = 40.0f, .min = -180.0f, .max = 180.0f,
+     .help = "the moon circles above the mirror, degrees per second (the dynamic cube follows it; the probe does not)"},
     {"builtin", PAR_BOOL, .def = 0, .key = 'B',
      .help = "use your mirror_direction_builtin() (GLSL's reflect) instead of mirror_direction()"},
     {"sky", PAR_BOOL, .def = 1, .key = 'S', .help = "the sky box behind the scene (off: a dark background)"},
@@ -151,7 +153,8 @@ static bool build_scene(app_t *app, scene_t *scene) {
         mesh_free(&m);
     }
     lab09_mirror_model(app, 0.0, model);
-    bool ok = lab09_mirror_mesh(app, &m) && scene_add(scene, "mirror", &m, model, (vec3){1, 1, 1}, false);
+    if (!lab09_mirror_mesh(app, &m)) return false;
+    bool ok = scene_add(scene, "mirror", &m, model, (vec3){1, 1, 1}, false);
     mesh_plane(&m, &(mesh_plane_desc_t){.size = {8.0f, 8.0f}, .segments = 8});
     ok = ok && add(scene, "floor", &m, (vec3){0, 0, 0}, (vec3){0.50f, 0.48f, 0.45f});
     for (int i = 0; i < 4; i++) {
@@ -166,7 +169,17 @@ static bool build_scene(app_t *app, scene_t *scene) {
     ok = ok && add(scene, "pillar", &m, (vec3){0.0f, 0.7f, 0.55f}, (vec3){0.20f, 0.62f, 0.62f});
     mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.3f, .slices = 32, .stacks = 16});
     ok = ok && add(scene, "ball", &m, (vec3){1.35f, 0.3f, 0.8f}, (vec3){0.58f, 0.32f, 0.78f});
+    mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 0.16f, .slices = 24, .stacks = 12});
+    ok = ok && add(scene, "moon", &m, (vec3){0, 0, 0}, (vec3){0.92f, 0.90f, 0.80f});
     return ok;
+}
+
+/* The moon at time `seconds`: on a circle of radius 0.8 around the mirror,
+ * 0.85 above its centre (clear of the pillar and the crate). */
+static void moon_model(const app_t *app, double seconds, mat4 model) {
+    float a = glm_rad((float)fmod((double)par_f(app_params((app_t *)app), "orbit") * seconds, 360.0));
+    glm_translate_make(model, (vec3){lab09_mirror_centre[0] + 0.8f * cosf(a), lab09_mirror_centre[1] + 0.85f,
+                                     lab09_mirror_centre[2] + 0.8f * sinf(a)});
 }
 
 void lab09_room(const app_t *app, mat3 axes) {
@@ -184,6 +197,7 @@ static void update_world(app_t *app, scene_t *scene) {
     glm_rotate_make(turn, glm_rad(par_f(app_params(app), "room_yaw")), (vec3){0, 1, 0});
     glm_mat4_copy(turn, scene->objects[1].model);
     for (int i = 0; i < 4; i++) glm_translate_to(turn, (float *)walls[i].at, scene->objects[2 + i].model);
+    moon_model(app, app_time(app), scene->objects[LAB09_MOON].model);
 }
 
 int lab09_cube_size(const app_t *app) { return 64 << par_i(app_params((app_t *)app), "cube_size"); }

@@ -15,6 +15,7 @@ enum { DENSITY_COARSE, DENSITY_MEDIUM, DENSITY_FINE };
  * the others are the courtyard (floor, four walls) and the ordinary objects
  * near the mirror. */
 #define LAB09_MIRROR 0
+#define LAB09_MOON   9 /* the last: it circles the mirror (`orbit`) */
 
 /* Where the mirror stands, its size, and the probe: the point at the
  * courtyard's centre that the `probe` and `box` sources were captured

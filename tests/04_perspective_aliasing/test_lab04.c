@@ -361,8 +361,8 @@ Test(lispsm, warp_probe) {
      * floats: the projected axis is exactly zero. */
     vec3 ahead = {0.0f, 0.0f, -1.0f}, behind_z = {0.0f, 0.0f, 1.0f};
     light_direction(120.0f, 35.0f, custom);
-    light_direction(175.0f, 30.0f, behind);
-    light_direction(5.0f, 25.0f, facing);
+    light_direction(5.0f, 25.0f, behind);   /* towards +z: behind the eye, which looks along -z */
+    light_direction(175.0f, 30.0f, facing); /* ahead of the eye, shining back at it */
     light_direction(180.0f, 8.0f, grazing);
     /* Half a degree off the view direction. */
     glm_vec3_copy(view, off);
@@ -450,7 +450,9 @@ static void check_better(const char *method) {
     alias_t u = measure("uniform"), m = measure(method);
     cr_expect(m.median * 2.0 <= u.median && m.p95 * 2.0 <= u.p95,
               "%s at equal total texels: one texel covers %.2f pixels (median) / %.2f (95th percentile) of lit "
-              "ground, the uniform map %.2f / %.2f; at least 2x smaller expected. Look at the aliasing view",
+              "ground, the uniform map %.2f / %.2f; at least 2x smaller expected. Measured at 480 x 270, the "
+              "avenue camera, stabilize off (the README's table is at 640 x 360, so its numbers are larger). Look "
+              "at the aliasing view",
               method, m.median, m.p95, u.median, u.p95);
 }
 

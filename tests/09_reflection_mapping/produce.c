@@ -89,6 +89,18 @@ static void direction_cube(prod_t *p, tex_t *cube) {
     for (int f = 0; f < 6; f++) img_free(&faces[f]);
 }
 
+typedef struct mirror_draw_t {
+    app_t *app;
+    const lab09_camera_t *camera;
+    int output;
+    tex_t cube;
+} mirror_draw_t;
+
+static void draw_mirror(void *user) {
+    mirror_draw_t *d = user;
+    lab09_draw_mirror(d->app, d->camera, &d->cube, d->output, 0.0f);
+}
+
 /* The lab opened as the judge asked; "view_proj" (mat4), "eye" (vec3),
  * "width", "height", "output" (lab.h's OUTPUT_*): the mirror alone drawn by
  * the lab with the student's shaders into a float target (alpha 0 where
@@ -102,19 +114,11 @@ static void mirror_case(prod_t *p) {
     int w = prod_in_int(p, "width"), h = prod_in_int(p, "height");
     if (w < 1 || h < 1 || w > MIRROR_SIZE_MAX || h > MIRROR_SIZE_MAX)
         prod_fail(p, "a target of 1 to %d", MIRROR_SIZE_MAX);
-    tex_t cube, color, depth;
-    fbo_t fbo;
-    direction_cube(p, &cube);
-    if (!tex_create(&color, &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) ||
-        !tex_create(&depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h}) ||
-        !fbo_create(&fbo, &(fbo_desc_t){.color = &color, .depth = &depth}))
-        prod_fail(p, "no target: %s", log_last_error());
-    fbo_bind(&fbo);
-    glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    lab09_draw_mirror(app, &cam, &cube, prod_in_int(p, "output"), 0.0f);
+    mirror_draw_t draw = {app, &cam, prod_in_int(p, "output")};
+    direction_cube(p, &draw.cube);
     img_t out = {0};
-    if (!tex_read(&color, 0, &out)) prod_fail(p, "reading the image failed: %s", log_last_error());
+    if (!fbo_draw_to_image(w, h, draw_mirror, &draw, &out))
+        prod_fail(p, "drawing or reading the image failed: %s", log_last_error());
     prod_out_image(p, "image", &out);
     img_free(&out);
 }

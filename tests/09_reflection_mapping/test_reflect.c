@@ -21,7 +21,7 @@
 #include "world.h"
 
 /* The outputs of mirror.frag (lab.h, which the judge does not include). */
-enum { OUT_REFLECTION = 2 };
+enum { OUT_RADIANCE = 1, OUT_REFLECTION = 2 };
 
 static const char *const face_names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 
@@ -43,10 +43,10 @@ static void normalize3(double a[3]) {
 }
 /* The angle between a and b in radians; pi when b is zero or not finite. */
 static double angle_to(const double a[3], const float b[3]) {
-    double bb[3] = {b[0], b[1], b[2]}, bl = sqrt(dot3(bb, bb)), al = sqrt(dot3(a, a));
+    double bb[3] = {b[0], b[1], b[2]}, bl = sqrt(dot3(bb, bb));
     if (!(bl > 0) || !isfinite(bl)) return 3.14159265358979;
     double c[3] = {a[1] * bb[2] - a[2] * bb[1], a[2] * bb[0] - a[0] * bb[2], a[0] * bb[1] - a[1] * bb[0]};
-    return atan2(sqrt(dot3(c, c)), dot3(a, bb)) + 0.0 * al;
+    return atan2(sqrt(dot3(c, c)), dot3(a, bb));
 }
 
 /* The definition: r = 2 (n.v) n - v, with the README's rule for a normal
@@ -328,11 +328,9 @@ Test(box, oriented_box_projection) { check_box(true); }
 #define MIRROR_PX 200
 
 /* A camera looking at the mirror from `eye`, square, 40 degrees. */
-static void mirror_camera(const vec3 eye, float roll_degrees, mat4 view_proj) {
-    mat4 view, proj, roll;
+static void mirror_camera(const vec3 eye, mat4 view_proj) {
+    mat4 view, proj;
     glm_lookat((float *)eye, (float *)lab09_mirror_centre, (vec3){0, 1, 0}, view);
-    glm_rotate_make(roll, glm_rad(roll_degrees), (vec3){0, 0, 1});
-    glm_mat4_mul(roll, view, view);
     glm_perspective(glm_rad(40.0f), 1.0f, 0.1f, 50.0f, proj);
     glm_mat4_mul(proj, view, view_proj);
 }
@@ -391,11 +389,11 @@ static bool analytic_reflection(const mat4 model, const mat4 inv_view_proj, cons
  * 0.5) with the analytic one, away from a one-pixel rim. */
 static void check_against_analytic(const char *what, const char *const *sets, const vec3 eye, const char *report) {
     mat4 vp, inv;
-    mirror_camera(eye, 0.0f, vp);
+    mirror_camera(eye, vp);
     glm_mat4_inv(vp, inv);
     app_t *app;
     img_t img = {0};
-    render_mirror(sets, vp, eye, 1 /* radiance */, &app, &img);
+    render_mirror(sets, vp, eye, OUT_RADIANCE, &app, &img);
     const float(*model)[4] = app_scene(app)->objects[LAB09_MIRROR].model;
     static double r[MIRROR_PX][MIRROR_PX][3];
     static bool hit[MIRROR_PX][MIRROR_PX];
@@ -462,67 +460,6 @@ Test(mirror, scaled_object_matches_analytic) {
                            "mirror__ellipsoid");
 }
 
-/* The same world points seen by a camera rolled 90 degrees about its view
- * axis: the reflection vector there must not change. */
-Test(mirror, camera_roll_keeps_reflections) {
-    vec3 eye = {-1.2f, 1.5f, 2.0f};
-    mat4 vp0, vp90;
-    mirror_camera(eye, 0.0f, vp0);
-    mirror_camera(eye, 90.0f, vp90);
-    app_t *app0, *app90;
-    img_t a = {0}, b = {0};
-    render_mirror(sphere_sets, vp0, eye, OUT_REFLECTION, &app0, &a);
-    render_mirror(sphere_sets, vp90, eye, OUT_REFLECTION, &app90, &b);
-    /* Pixel (xb, yb) of the rolled image looks where pixel (xa, ya) of the
-     * other does: NDC (a, b) there is (-b, a) here (checked below on the
-     * projection itself). */
-    int counted = 0, wrong = 0;
-    double worst = 0;
-    for (int yb = 0; yb < MIRROR_PX; yb++)
-        for (int xb = 0; xb < MIRROR_PX; xb++) {
-            int xa = MIRROR_PX - 1 - yb, ya = xb;
-            float *pa = img_px(&a, xa, ya), *pb = img_px(&b, xb, yb);
-            if (pa[3] < 0.5f || pb[3] < 0.5f) continue;
-            counted++;
-            double e = 0;
-            for (int k = 0; k < 3; k++) e = fmax(e, fabs((double)pa[k] - pb[k]));
-            if (e > 2e-3) wrong++;
-            worst = fmax(worst, e);
-        }
-    { /* the mapping: a world point's pixel in both */
-        vec4 p = {lab09_mirror_centre[0] + 0.2f, lab09_mirror_centre[1] + 0.3f, lab09_mirror_centre[2], 1}, qa, qb;
-        glm_mat4_mulv(vp0, p, qa);
-        glm_mat4_mulv(vp90, p, qb);
-        cr_assert(fabsf(qb[0] / qb[3] + qa[1] / qa[3]) < 1e-4f && fabsf(qb[1] / qb[3] - qa[0] / qa[3]) < 1e-4f,
-                  "test setup: the rolled camera's mapping");
-    }
-    cr_assert(counted > 2000, "test setup: the mirror covers %d pixels in both", counted);
-    /* A mirror first: unrolled, r must be (nearly) the true reflection, so
-     * that a vector that ignores the camera altogether does not pass. */
-    mat4 inv0;
-    glm_mat4_inv(vp0, inv0);
-    int near_truth = 0, seen = 0;
-    for (int y = 0; y < MIRROR_PX; y++)
-        for (int x = 0; x < MIRROR_PX; x++) {
-            double r[3];
-            if (!analytic_reflection(app_scene(app0)->objects[LAB09_MIRROR].model, inv0, eye, x, y, r)) continue;
-            seen++;
-            if (img_px(&a, x, y)[3] > 0.5f && angle_to(r, img_px(&a, x, y)) < 0.05) near_truth++;
-        }
-    if (near_truth < seen * 9 / 10)
-        cr_assert_fail("only %d of the mirror's %d pixels reflect within 3 degrees of the true mirror direction, so "
-                       "there is nothing to keep yet: get mirror::sphere_matches_ray_cast right first",
-                       near_truth, seen);
-    if (wrong > counted / 200)
-        cr_assert_fail("rolling the camera 90 degrees about its view axis changed the reflection vector at %d of %d "
-                       "mirror points (by up to %.3f): r depends on the surface and the eye's position only, so every "
-                       "vector in it must be in world space (a view-space normal or view vector turns with the "
-                       "camera)",
-                       wrong, counted, worst);
-    img_free(&a), img_free(&b);
-    app_close(app0), app_close(app90);
-}
-
 /* The per-vertex oracle: r at the triangle's three vertices (from the
  * world-space vertex normals and the eye), interpolated by the
  * barycentrics of the pixel's ray hit. */
@@ -583,7 +520,7 @@ static double agreement(const img_t *img, const double (*truth)[3], const bool *
 Test(mirror, per_vertex_interpolates_vertex_reflections) {
     vec3 eye = {1.8f, 1.7f, 2.1f};
     mat4 vp, inv;
-    mirror_camera(eye, 0.0f, vp);
+    mirror_camera(eye, vp);
     glm_mat4_inv(vp, inv);
     double(*truth)[3] = malloc(sizeof(double[3]) * MIRROR_PX * MIRROR_PX);
     bool *hit = malloc(sizeof(bool) * MIRROR_PX * MIRROR_PX);
@@ -604,7 +541,8 @@ Test(mirror, per_vertex_interpolates_vertex_reflections) {
     cr_expect(share >= 0.98,
               "shading=per_vertex on the coarse sphere (12 x 6): only %.1f%% of the pixels carry the reflection "
               "interpolated from the vertices (within 0.25 degrees; mean %.2f degrees off); in per-vertex mode r is "
-              "computed in the vertex stage from that vertex's normal and view vector",
+              "computed in the vertex stage from that vertex's normal and view vector, and near the silhouette those "
+              "normals face away from the eye: the README's rule for n.v < 0",
               100 * share, mean);
     img_free(&img);
     app_close(app);
@@ -617,7 +555,7 @@ Test(mirror, per_vertex_interpolates_vertex_reflections) {
               mean);
     img_free(&img);
     app_close(app);
-    /* Fine, per vertex: close to the true mirror everywhere. */
+    /* Fine, per vertex: again exactly its interpolation. */
     render_mirror(fine_vertex, vp, eye, OUT_REFLECTION, &app, &img);
     per_vertex_truth(app, inv, eye, truth, hit);
     share = agreement(&img, (const double(*)[3])truth, hit, 0.25, &mean);

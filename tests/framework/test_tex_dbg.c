@@ -146,3 +146,37 @@ Test(dbg, contact_sheet_tiles_and_labels) {
     img_free(&sheet);
     cr_expect(!dbg_contact_sheet(imgs, labels, 0, 2, &sheet));
 }
+
+/* The help overlay's text block: a lab's worth of long lines fits an
+ * 800 x 450 window (wrapped, in columns), no row is wider than its column,
+ * and a word longer than a column is broken rather than spilling over. */
+Test(dbg, text_block_wraps_and_fits_small_windows) {
+    enum { N = 30 }; /* as many lines as the largest lab's help: 7 views, 14 parameters, the keys */
+    static char text[N][200];
+    const char *lines[N];
+    for (int i = 0; i < N; i++) {
+        if (i % 9 == 0)
+            snprintf(text[i], sizeof text[i], "%s", i ? "" : "Lab 99 - A lab with many parameters");
+        else
+            snprintf(text[i], sizeof text[i],
+                     " parameter_%d [K]: what this parameter does, in a sentence long enough to need wrapping at "
+                     "small sizes (%d to %d)",
+                     i, i, 10 * i);
+        lines[i] = text[i];
+    }
+    static const int sizes[3][2] = {{800, 450}, {1100, 620}, {1920, 1080}};
+    for (int s = 0; s < 3; s++) {
+        dbg_rect_t r = {12, 12, sizes[s][0] - 24, sizes[s][1] - 24};
+        dbg_text_layout_t l = dbg_text_block_layout(lines, N, r, 1.3f);
+        cr_expect(l.fits, "%dx%d: %d rows do not fit %d columns of %d rows", sizes[s][0], sizes[s][1], l.rows,
+                  l.columns, l.rows_per_column);
+        cr_expect(l.widest <= l.column_width, "%dx%d: a row %d px wide in a %d px column", sizes[s][0], sizes[s][1],
+                  l.widest, l.column_width);
+        cr_expect(l.scale >= 0.75f && l.scale <= 1.3f);
+        if (s == 2) cr_expect(l.scale == 1.3f, "a large window keeps the largest scale (got %g)", l.scale);
+    }
+    const char *word[] = {"Supercalifragilisticexpialidocious_and_then_some_more_letters_without_any_space"};
+    dbg_text_layout_t l = dbg_text_block_layout(word, 1, (dbg_rect_t){0, 0, 120, 200}, 1.0f);
+    cr_expect(l.fits && l.widest <= l.column_width && l.rows > 1,
+              "a word wider than the column is broken: %d rows, widest %d of %d", l.rows, l.widest, l.column_width);
+}

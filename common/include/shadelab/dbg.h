@@ -81,6 +81,22 @@ void dbg_flush_lines(dbg_t *dbg, const mat4 view_proj, bool depth_test);
 /* Text at a pixel position (top-left), scale 1 = 7 px high glyphs, on a dark
  * box so it reads over any image. */
 void dbg_text(dbg_t *dbg, int x, int y, float scale, const vec3 color, const char *text);
+/* Many lines of text in a rectangle (the help overlay): each line wrapped
+ * at spaces to its column (continuations indented), in as many columns (up
+ * to 4) as the height needs, at the largest scale up to max_scale (down to
+ * 0.75) at which everything fits; on a dark panel. The layout alone (no GL,
+ * for tests): what scale and columns were chosen, the rows per column, the
+ * widest row in pixels against the column's width, and whether all fit. */
+typedef struct dbg_text_layout_t {
+    float scale;
+    int columns, rows, rows_per_column;
+    int widest, column_width; /* pixels */
+    bool fits;
+} dbg_text_layout_t;
+dbg_text_layout_t dbg_text_block_layout(const char *const *lines, int count, dbg_rect_t rect, float max_scale);
+void dbg_text_block(dbg_t *dbg, const char *const *lines, int count, dbg_rect_t rect, float max_scale,
+                    const vec3 color);
+
 /* A colour bar with its range printed at both ends and the middle. */
 void dbg_legend(dbg_t *dbg, dbg_rect_t rect, dbg_cmap_t cmap, float min, float max, const char *label);
 /* A filled rectangle (for swatches in legends), colour with alpha. */

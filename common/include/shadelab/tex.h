@@ -61,6 +61,12 @@ void fbo_destroy(fbo_t *fbo);
 /* Binds and sets the viewport to the attachments' size. */
 void fbo_bind(const fbo_t *fbo);
 
+/* Draws off screen: a new width x height float target (GL_RGBA32F,
+ * nearest, with a depth buffer), cleared to transparent black and the far
+ * plane, bound while draw(user) runs, then read back into *out (RGBA, rows
+ * top first) and destroyed. The caller binds its own framebuffer again. */
+bool fbo_draw_to_image(int width, int height, void (*draw)(void *user), void *user, img_t *out);
+
 #ifdef __cplusplus
 }
 #endif

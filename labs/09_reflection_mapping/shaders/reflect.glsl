@@ -16,7 +16,7 @@ vec3 view_vector(vec3 eye, vec3 p) {
 }
 
 // The mirror direction r of the unit view vector v about the unit normal n,
-// written out from the law of reflection (README, The reflection vector),
+// written out from the law of reflection (README, The law of reflection),
 // unit length. When n and v are more than 90 degrees apart (n . v < 0),
 // follow the README's rule for normals that face away from the eye.
 vec3 mirror_direction(vec3 v, vec3 n) {
