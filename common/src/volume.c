@@ -100,14 +100,16 @@ scene_object_t *vol_caster_object(scene_t *scene, int i) {
     return NULL;
 }
 
-bool vol_casters_init(vol_caster_t casters[VOL_CASTERS], scene_t *scene, vol_adjacency_fn build) {
+bool vol_casters_init(vol_caster_t casters[VOL_CASTERS], scene_t *scene, const char *model_path,
+                      vol_adjacency_fn build) {
     for (int i = 0; i < VOL_CASTERS; i++) {
         scene_object_t *o = vol_caster_object(scene, i);
         if (!o) {
             log_error("the scene has no caster '%s' (build it with vol_add_caster_objects)", vol_caster_names[i]);
             return false;
         }
-        if (!vol_caster_init(&casters[i], vol_caster_names[i], &o->mesh, o->model, build)) return false;
+        const char *name = i == VOL_CASTERS - 1 && model_path ? model_path : vol_caster_names[i];
+        if (!vol_caster_init(&casters[i], name, &o->mesh, o->model, build)) return false;
         casters[i].object = o;
     }
     return true;
@@ -233,6 +235,10 @@ void vol_draw_counts(dbg_t *dbg, dbg_rect_t rect, vol_flat_fn draw_flat, void *u
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         draw_flat(user, count_classes[k].rgba);
         vol_default_state();
+    }
+    /* The legend after every class is drawn: an overlay drawn after it
+     * would tint it with the surface beneath. */
+    for (int k = 0; k < n; k++) {
         dbg_rect_t r = {rect.x + 16 + k * 104, rect.y + rect.h - 34, 16, 16};
         dbg_fill(dbg, r, (vec4){count_classes[k].rgba[0], count_classes[k].rgba[1], count_classes[k].rgba[2], 1.0f});
         dbg_text(dbg, r.x + 22, r.y + 2, 1.5f, (vec3){1, 1, 1}, count_classes[k].label);

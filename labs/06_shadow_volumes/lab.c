@@ -350,7 +350,8 @@ static void probe_view(app_t *app) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
-    if (!app_build_scene(app, &state.scene) || !vol_casters_init(state.casters, &state.scene, build_adjacency))
+    if (!app_build_scene(app, &state.scene) ||
+        !vol_casters_init(state.casters, &state.scene, app_model_path(app), build_adjacency))
         return false;
     /* Room for every edge of every caster on the silhouette at once. */
     int capacity = 0;

@@ -17,8 +17,9 @@
  * adj->edge_count). edge.tri[0] must run through the edge from edge.v[0] to
  * edge.v[1]. A mesh that is not closed — an edge used by one triangle only,
  * or by more than two — is refused: return false and write into `why` how
- * many such edges there are, in digits (at most why_size bytes, the
- * terminating NUL included: cut a longer message). */
+ * many such edges there are, in digits: their total, or both the number of
+ * edges with one triangle and the number with more than two (at most
+ * why_size bytes, the terminating NUL included: cut a longer message). */
 bool build_adjacency(const mesh_cpu_t *mesh, vol_adjacency_t *adj, char *why, int why_size);
 
 /* (2a) Whether triangle `triangle` faces the light (REFERENCE: n·(l − v0) > 0
@@ -50,7 +51,11 @@ int extrude_silhouette(const mesh_cpu_t *mesh, const vol_segment_t *edges, int c
  *             in two draws with face culling (single_pass false) or in one
  *             draw with separate front/back operations that wrap (true).
  *   lit:      only where the stencil is 0, only the visible surfaces (depth
- *             equal), added to the ambient image. */
+ *             equal), added to the ambient image; the stencil left as the
+ *             stencil pass made it (the counts view reads it afterwards).
+ *
+ * The lab clears the stencil to 0 before the stencil pass, so a pixel's count
+ * starts at 0 (8 bits: 0..255). */
 void ambient_pass_state(void);
 void stencil_pass(bool single_pass, vol_draw_fn draw_volumes, void *user);
 void lit_pass_state(void);

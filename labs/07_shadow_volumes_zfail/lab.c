@@ -238,7 +238,8 @@ static void caps_view(app_t *app) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
-    if (!app_build_scene(app, &state.scene) || !vol_casters_init(state.casters, &state.scene, vol_build_adjacency))
+    if (!app_build_scene(app, &state.scene) ||
+        !vol_casters_init(state.casters, &state.scene, app_model_path(app), vol_build_adjacency))
         return false;
     int capacity = 0;
     for (int i = 0; i < VOL_CASTERS; i++) /* sides for every edge, and each cap may claim every triangle */

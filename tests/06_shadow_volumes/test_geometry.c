@@ -147,7 +147,7 @@ Test(refusal, open_and_non_manifold_meshes) {
     wire_free(&out);
 }
 
-/* The lab itself refuses a --model that is not closed, naming the caster. */
+/* The lab itself refuses a --model that is not closed, naming the file. */
 Test(refusal, lab_refuses_open_model) {
     wire_t out;
     judge_produce("open_model", NULL, &out);
@@ -155,8 +155,8 @@ Test(refusal, lab_refuses_open_model) {
     JUDGE_GET(&out, "opened", opened);
     cr_assert(!opened, "the lab started with an open mesh (a box without its top) as a caster");
     const char *msg = judge_get_text(&out, "message");
-    cr_expect(strstr(msg, "bunny") && names_count(msg, 4, 4, 0),
-              "the message should name the caster and the 4 open edges; it says \"%s\"", msg);
+    cr_expect(strstr(msg, "open_box.gltf") && names_count(msg, 4, 4, 0),
+              "the message should name the --model file (open_box.gltf) and the 4 open edges; it says \"%s\"", msg);
 }
 
 /* ---- facing --------------------------------------------------------------------- */

@@ -137,6 +137,14 @@ Test(passes, lit_state) {
                   "lit_pass_state() %s: the light is added to the ambient image: blending on, one times the source "
                   "plus one times the destination (blending %s)",
                   from, stencil_onoff(s->blend));
+        /* The counts must come through the lit pass as the stencil pass
+         * left them (the counts view, and every further light, read them). */
+        bool keeps = (f.write_mask & 0xff) == 0 || (f.sfail == GL_KEEP && f.zfail == GL_KEEP && f.zpass == GL_KEEP);
+        cr_expect(keeps,
+                  "lit_pass_state() %s: the lit pass changes the stencil (operations 0x%x, 0x%x, 0x%x where the "
+                  "stencil test fails, the depth test fails and both pass; write mask 0x%x): it must leave the "
+                  "counts as the stencil pass made them",
+                  from, f.sfail, f.zfail, f.zpass, f.write_mask);
     }
     wire_free(&out);
 }
@@ -152,8 +160,10 @@ static oracle_light_t light_of(app_t *app) {
     return oracle_light(l.directional, l.vector);
 }
 
-/* Counts of 0, 1, 2, 3+ and wrapped, as the report images show them. */
-static void count_image(const img_t *counts, img_t *out) {
+/* Counts of 0, 1, 2, 3+ and wrapped, as the report images show them;
+ * where the truth has no surface (the sky) both pictures show the
+ * background alike. */
+static void count_image(const img_t *counts, const img_t *truth, img_t *out) {
     static const float colors[5][3] = {{0.25f, 0.45f, 0.85f},
                                        {0.98f, 0.80f, 0.20f},
                                        {0.96f, 0.45f, 0.12f},
@@ -163,7 +173,7 @@ static void count_image(const img_t *counts, img_t *out) {
     for (int i = 0; i < counts->width * counts->height; i++) {
         float v = counts->data[i];
         float *o = out->data + 3 * i;
-        if (v < 0) {
+        if (v < 0 || truth->data[i] < 0) {
             o[0] = 0.16f, o[1] = 0.18f, o[2] = 0.26f;
             continue;
         }
@@ -198,8 +208,8 @@ static int check_counts(const char *name, const char *preset, const char *const 
     double frac = compared ? (double)agree / compared : 0;
     if (frac < 0.995) {
         img_t e = {0}, a = {0};
-        count_image(&truth, &e);
-        count_image(&stencil, &a);
+        count_image(&truth, &truth, &e);
+        count_image(&stencil, &truth, &a);
         report_image(name, "expected", &e);
         report_image(name, "actual", &a);
         img_free(&e);

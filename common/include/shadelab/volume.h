@@ -120,8 +120,11 @@ bool vol_add_caster_objects(scene_t *scene, const vol_placement_t place[VOL_CAST
 scene_object_t *vol_caster_object(scene_t *scene, int i);
 
 /* Prepares each caster of the scene for its volume with `build` (refusing
- * open meshes, see vol_caster_init): the lab's part, in its init. */
-bool vol_casters_init(vol_caster_t casters[VOL_CASTERS], scene_t *scene, vol_adjacency_fn build);
+ * open meshes, see vol_caster_init): the lab's part, in its init.
+ * model_path: the --model file in the bunny's place (NULL: the bunny), so
+ * that a refusal names the file the user gave. */
+bool vol_casters_init(vol_caster_t casters[VOL_CASTERS], scene_t *scene, const char *model_path,
+                      vol_adjacency_fn build);
 
 /* Shows the casters whose boolean parameter (named as the caster) is on and
  * hides the others. */
