@@ -54,8 +54,8 @@ static void check_counting_draw(const char *who, const pass_record_t *r, int i) 
     const draw_state_t *s = &r->gl;
     stencil_check_counting_draw(who, r, i);
     cr_expect(s->depth_test && (s->depth_func == GL_LESS || s->depth_func == GL_LEQUAL),
-              "%s, draw %d: the depth test must be on with GL_LESS: z-pass counts only the faces in front of the "
-              "visible surface (depth test %s, function 0x%x)",
+              "%s, draw %d: z-pass counts only the faces in front of the visible surface, so the depth test must "
+              "be on and pass for those alone (depth test %s, function 0x%x)",
               who, i, stencil_onoff(s->depth_test), s->depth_func);
 }
 
@@ -93,7 +93,7 @@ Test(passes, ambient_state) {
                   "against it",
                   from);
         cr_expect(s->depth_test && (s->depth_func == GL_LESS || s->depth_func == GL_LEQUAL),
-                  "ambient_pass_state() %s: the ambient pass keeps the nearest surface: depth test on, GL_LESS "
+                  "ambient_pass_state() %s: the ambient pass keeps the nearest surface: which depth test does that? "
                   "(depth test %s, function 0x%x)",
                   from, stencil_onoff(s->depth_test), s->depth_func);
         cr_expect(stencil_inert(&r),
@@ -128,8 +128,8 @@ Test(passes, lit_state) {
                       "function a count of %d %s",
                       from, wrong, wrong ? "is lit too" : "is not lit");
         cr_expect(s->depth_test && (s->depth_func == GL_EQUAL || s->depth_func == GL_LEQUAL),
-                  "lit_pass_state() %s: the lit pass shades the surfaces the ambient pass left: depth test on, "
-                  "GL_EQUAL (depth test %s, function 0x%x)",
+                  "lit_pass_state() %s: the lit pass shades exactly the surfaces the ambient pass left: the depth "
+                  "test must pass for the depth already there and nothing else (depth test %s, function 0x%x)",
                   from, stencil_onoff(s->depth_test), s->depth_func);
         /* The scene shader writes alpha 1, so GL_SRC_ALPHA is GL_ONE here. */
         cr_expect(s->blend && r.blend_equation == GL_FUNC_ADD &&
@@ -292,7 +292,7 @@ static void check_mask(const char *name, const char *preset, const char *const *
     }
     cr_expect(replaced <= lit / 100,
               "%s: %d of %d lit pixels hold the lit pass's 0.75 instead of 0.25 + 0.75: the lit pass replaces the "
-              "ambient image instead of adding to it (glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE))",
+              "ambient image instead of adding to it: which blending adds the two?",
               name, replaced, lit);
     img_free(&mask);
     app_close(app);
