@@ -300,6 +300,26 @@ void app_reference_name(const app_t *app, int view, char *out, int size) {
 
 /* What app_open and app_open_world share: the options checked against the
  * world, the parameters, the camera and the context. */
+/* The keys every lab's window uses (handle_keys): the views' digits, H, P,
+ * R, D and C. A parameter's key must be none of them and no other
+ * parameter's, or one press would do two things. */
+static bool keys_are_free(const lab_world_t *lab) {
+    for (int i = 0; i < lab->param_count; i++) {
+        int key = lab->params[i].key;
+        if (!key) continue;
+        const char *other = NULL;
+        for (int j = 0; j < i && !other; j++)
+            if (lab->params[j].key == key) other = lab->params[j].name;
+        if ((key >= '1' && key <= '9') || strchr("HPRDC", key) || other) {
+            log_error("lab %s: parameter %s's key '%c' is already taken by %s%s (the kit's keys are 1-9, H, P, R, D "
+                      "and C): give it another in the world's parameter table",
+                      lab->name, lab->params[i].name, key, other ? "parameter " : "the kit", other ? other : "");
+            return false;
+        }
+    }
+    return true;
+}
+
 static app_t *open_common(const lab_def_t *def, const lab_world_t *lab, const app_opts_t *opts) {
     app_t *app = calloc(1, sizeof *app);
     if (!app) return NULL;
@@ -312,6 +332,7 @@ static app_t *open_common(const lab_def_t *def, const lab_world_t *lab, const ap
         log_error("lab %s declares no views or no frame function", lab->name);
         goto fail;
     }
+    if (!keys_are_free(lab)) goto fail;
     /* Everything the user typed is checked before any window opens. */
     if (!par_init(&app->params, lab->params, lab->param_count)) goto fail;
     for (int i = 0; i < opts->set_count; i++)

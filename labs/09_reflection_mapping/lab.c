@@ -13,8 +13,8 @@
  * shaders/reflect.glsl (normal, view vector, reflection, box projection).
  *
  * Controls: 1-7 views, O next mirror, M mesh density, V per-vertex /
- * per-pixel, C next source, B built-in reflect, S sky, E next environment,
- * mouse orbits, H help. */
+ * per-pixel, L next look-up source, B built-in reflect, S sky, E next
+ * environment, C next camera, mouse orbits, H help. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

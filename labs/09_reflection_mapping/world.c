@@ -17,7 +17,7 @@ static const par_def_t params[] = {
      .help = "the mirror's tessellation: 12 x 6, 32 x 16 or 96 x 48 for the spheres (the model keeps its own)"},
     {"shading", PAR_ENUM, .def = SHADING_PER_PIXEL, .key = 'V', .items = {"per_pixel", "per_vertex"},
      .help = "where the reflection vector is computed: per pixel, or per vertex and interpolated"},
-    {"source", PAR_ENUM, .def = SOURCE_DYNAMIC, .key = 'C', .items = {"environment", "probe", "box", "dynamic"},
+    {"source", PAR_ENUM, .def = SOURCE_DYNAMIC, .key = 'L', .items = {"environment", "probe", "box", "dynamic"},
      .help = "what the mirror reflects: the distant environment, a cube captured at the courtyard's centre, the "
              "same box-projected, or a cube rendered from the mirror's centre"},
     {"cube_size", PAR_ENUM, .def = 1, .items = {"64", "128", "256", "512"},

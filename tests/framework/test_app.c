@@ -349,3 +349,27 @@ Test(world, bad_options_are_refused_as_by_the_lab) {
     app_close(app);
     cr_expect(strstr(log_last_error(), "0..1") != NULL, "%s", log_last_error());
 }
+
+/* A parameter's key may not be one the kit uses (a view's digit, H, P, R,
+ * D, C) or another parameter's: the lab is refused, naming the key. */
+Test(world, parameter_keys_must_be_free) {
+    static const char keys[][2] = {{'C', 0}, {'3', 0}, {'X', 'X'}};
+    for (int k = 0; k < 3; k++) {
+        par_def_t defs[2] = {params[0], params[1]};
+        defs[0].key = keys[k][0];
+        defs[1].key = keys[k][1];
+        lab_world_t w = test_world;
+        w.params = defs;
+        app_t *app = app_open_world(&w, &(app_opts_t){.width = 16, .height = 16, .quiet = true});
+        cr_expect(app == NULL, "key '%c' was accepted", keys[k][0]);
+        cr_expect(strstr(log_last_error(), "key '") != NULL, "the refusal names the key: %s", log_last_error());
+        app_close(app);
+    }
+    par_def_t defs[2] = {params[0], params[1]};
+    defs[0].key = 'X', defs[1].key = 'Y';
+    lab_world_t w = test_world;
+    w.params = defs;
+    app_t *app = app_open_world(&w, &(app_opts_t){.width = 16, .height = 16, .quiet = true});
+    cr_expect(app != NULL, "two free keys were refused: %s", log_last_error());
+    app_close(app);
+}
