@@ -126,15 +126,20 @@ bool rt_occluded(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float t
     return r.tfar == -INFINITY; /* Embree marks a hit this way */
 }
 
-float rt_intersect(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float tfar, int *tri) {
+/* The first hit of the ray, as Embree reports it; false when none. */
+static bool first_hit(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float tfar, struct RTCRayHit *rh) {
     struct RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
+    make_ray(&rh->ray, o, d, tnear, tfar);
+    rh->hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh->hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(s->scene, &ctx, rh);
+    return rh->hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+float rt_intersect(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float tfar, int *tri) {
     struct RTCRayHit rh;
-    make_ray(&rh.ray, o, d, tnear, tfar);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(s->scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return INFINITY;
+    if (!first_hit(s, o, d, tnear, tfar, &rh)) return INFINITY;
     if (tri) *tri = (int)rh.hit.primID;
     return rh.ray.tfar;
 }
@@ -143,14 +148,8 @@ bool rt_trace(rt_scene_t *s, const vec3 o, const vec3 d, float tnear, float tfar
     memset(hit, 0, sizeof *hit);
     hit->t = INFINITY;
     hit->triangle = hit->object = -1;
-    struct RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
     struct RTCRayHit rh;
-    make_ray(&rh.ray, o, d, tnear, tfar);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(s->scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    if (!first_hit(s, o, d, tnear, tfar, &rh)) return false;
     int tri = (int)rh.hit.primID;
     hit->t = rh.ray.tfar;
     hit->triangle = tri;

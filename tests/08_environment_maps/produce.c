@@ -112,14 +112,7 @@ static void cube_gpu_case(prod_t *p) {
     env_image_t env = {.img = ll, .layout = ENV_LATLONG};
     if (!env_texture(&source, &env) || !env_convert_cube(&source, ENV_LATLONG, &probe.prog, size, &cube))
         prod_fail(p, "converting on the GPU failed: %s", log_last_error());
-    for (int f = 0; f < 6; f++) {
-        img_t face = {0};
-        char name[8];
-        snprintf(name, sizeof name, "face%d", f);
-        if (!tex_read(&cube, f, &face)) prod_fail(p, "reading face %d failed", f);
-        prod_out_image(p, name, &face);
-        img_free(&face);
-    }
+    prod_out_cube(p, &cube);
     prod_probe_close(&probe);
     tex_destroy(&source), tex_destroy(&cube);
     img_free(&ll);

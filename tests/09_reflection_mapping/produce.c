@@ -132,14 +132,7 @@ static void cube_faces_case(prod_t *p) {
     tex_t cube = {0};
     if (!lab09_render_cube(app, &scene, cube_test_centre, CUBE_TEST_SIZE, false, &cube))
         prod_fail(p, "rendering the cube failed: %s", log_last_error());
-    for (int f = 0; f < 6; f++) {
-        img_t face = {0};
-        char name[8];
-        snprintf(name, sizeof name, "face%d", f);
-        if (!tex_read(&cube, f, &face)) prod_fail(p, "reading face %d failed", f);
-        prod_out_image(p, name, &face);
-        img_free(&face);
-    }
+    prod_out_cube(p, &cube);
     tex_destroy(&cube);
     scene_destroy(&scene);
 }

@@ -65,6 +65,17 @@ void prod_out_image(prod_t *p, const char *name, const img_t *img) {
     wire_free(&one);
 }
 
+void prod_out_cube(prod_t *p, const tex_t *cube) {
+    for (int f = 0; f < 6; f++) {
+        img_t face = {0};
+        char name[8];
+        snprintf(name, sizeof name, "face%d", f);
+        if (!tex_read(cube, f, &face)) prod_fail(p, "reading cube face %d failed: %s", f, log_last_error());
+        prod_out_image(p, name, &face);
+        img_free(&face);
+    }
+}
+
 void prod_fail(prod_t *p, const char *fmt, ...) {
     char msg[4096];
     va_list ap;

@@ -69,6 +69,9 @@ void prod_out(prod_t *p, const char *name, const void *data, size_t size);
 #define PROD_OUT(p, name, value) prod_out(p, name, &(value), sizeof(value))
 void prod_out_text(prod_t *p, const char *name, const char *text);
 void prod_out_image(prod_t *p, const char *name, const img_t *img);
+/* A cube map's six faces (level 0, GL order, rows as tex_read gives them)
+ * as images "face0" .. "face5"; fails the case when one cannot be read. */
+void prod_out_cube(prod_t *p, const tex_t *cube);
 
 /* Says why the case cannot be done (the judge's test fails with the message)
  * and ends the producer. */
