@@ -12,10 +12,10 @@
 # time along the variant's search path (variant dir, lab dir, common/shaders).
 
 # Answers: a lab's exercise solved by the kit, as a library that the labs
-# after it build on (DESIGN, "Answers in the framework"). For each, the lab
-# it answers (whose solution it is, and whose student build never links it)
-# and the labs that use it. A tree without the library (a handout of the lab
-# it answers) skips the labs that use it.
+# after it build on (DESIGN, "Answers in the framework"), built from that
+# lab's solution (common/CMakeLists.txt). For each, the lab it answers
+# (whose builds never link it) and the labs that use it. A tree without the
+# library (a handout of the lab it answers) skips the labs that use it.
 set(SHADELAB_ANSWER_LIBS shadelab_volume shadelab_env)
 set(SHADELAB_ANSWER_OF_shadelab_volume 06_shadow_volumes)
 set(SHADELAB_ANSWER_OF_shadelab_env 08_environment_maps)
@@ -49,10 +49,9 @@ endfunction()
 # objects and the variant's student files: STUDENT_SOURCES, the C files among
 # them, and DIR, where its shaders are found at run time (the variant's
 # shaders/ first, then the lab's, then common/shaders). Options: NO_PROGRAM
-# (the producer only), ANSWERS (link the kit's answers of this lab, as the
-# solution does), EXCLUDE_FROM_ALL (built only when asked for).
+# (the producer only), EXCLUDE_FROM_ALL (built only when asked for).
 function(shadelab_lab_variant lab suffix variant_dir is_solution student_sources)
-    cmake_parse_arguments(V "NO_PROGRAM;ANSWERS;EXCLUDE_FROM_ALL" "PRODUCER_DIR" "" ${ARGN})
+    cmake_parse_arguments(V "NO_PROGRAM;EXCLUDE_FROM_ALL" "PRODUCER_DIR" "" ${ARGN})
     if(NOT V_PRODUCER_DIR)
         set(V_PRODUCER_DIR "${CMAKE_BINARY_DIR}/tests")
     endif()
@@ -80,12 +79,9 @@ const lab_variant_t lab_variant = {.dir = \"${variant_dir}\", .is_solution = ${i
         # student code (the kit's own code stays -Werror in CI).
         target_compile_options(${lab}${suffix}_student PRIVATE -Wno-error)
     endif()
+    # Never the lab's own answers: its solution is self-contained, as a
+    # student's submission must be.
     target_link_libraries(${lab}${suffix}_student PUBLIC shadelab_common ${SHADELAB_USES_${lab}})
-    foreach(answer IN LISTS SHADELAB_ANSWER_LIBS)
-        if((is_solution OR V_ANSWERS) AND TARGET ${answer} AND SHADELAB_ANSWER_OF_${answer} STREQUAL lab)
-            target_link_libraries(${lab}${suffix}_student PUBLIC ${answer})
-        endif()
-    endforeach()
 
     if(NOT V_NO_PROGRAM)
         add_executable(${lab}${suffix} $<TARGET_OBJECTS:${lab}_objects>)
@@ -155,8 +151,9 @@ function(shadelab_add_lab lab)
     endif()
     foreach(answer IN LISTS SHADELAB_USES_${lab})
         if(NOT TARGET ${answer})
+            string(SUBSTRING "${SHADELAB_ANSWER_OF_${answer}}" 0 2 number)
             message(STATUS "lab ${lab} skipped: it builds on ${SHADELAB_ANSWER_OF_${answer}}'s answers, which this "
-                           "tree does not hold (./lab handout DIR --with-lab06-answers keeps them)")
+                           "tree does not hold (./lab handout DIR --with-lab${number}-answers keeps them)")
             return()
         endif()
     endforeach()

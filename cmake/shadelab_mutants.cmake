@@ -49,7 +49,7 @@ function(shadelab_add_mutants lab)
                     -P "${CMAKE_SOURCE_DIR}/cmake/apply_mutant.cmake"
             DEPENDS ${deps} ${inputs} "${CMAKE_SOURCE_DIR}/cmake/apply_mutant.cmake"
             COMMENT "Applying tests/${lab}/mutants/${stem}.patch" VERBATIM)
-        shadelab_lab_variant(${lab} "__${stem}" "${out}" OFF "${c_sources}" NO_PROGRAM ANSWERS EXCLUDE_FROM_ALL
+        shadelab_lab_variant(${lab} "__${stem}" "${out}" OFF "${c_sources}" NO_PROGRAM EXCLUDE_FROM_ALL
                              PRODUCER_DIR "${CMAKE_BINARY_DIR}/tests/mutants/${lab}")
         # The shaders are read at run time: the producer needs them in place too.
         add_custom_target(${lab}__${stem}_files DEPENDS ${outputs})

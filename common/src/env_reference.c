@@ -1,8 +1,11 @@
-/* env_reference — the kit's implementation of lab 08's exercise (library
- * shadelab_env): the mappings between directions and the layouts of an
- * environment map, the cube-map face selection, and the conversion to a
- * cube map. Lab 08 asks students to write these; the labs after it link
- * this library. The conventions are env.h's. */
+/* env_reference — the kit's part of lab 08's answers (library shadelab_env):
+ * the angular map, the crosses, the lookup in any layout and the
+ * conversion to a cube map on the CPU and the GPU. The mappings they build
+ * on (lat-long, mirror ball, cube-map faces, texel solid angles) are lab
+ * 08's solution itself, solutions/08_environment_maps/student.c, compiled
+ * into the same library with env_ names (common/CMakeLists.txt). Lab 08
+ * asks students to write those; the labs after it link this library. The
+ * conventions are env.h's. */
 #include <math.h>
 #include <string.h>
 
@@ -14,53 +17,14 @@ static const float PI = 3.14159265358979f;
 
 static float clampf(float x, float lo, float hi) { return x < lo ? lo : x > hi ? hi : x; }
 
-/* ---- lat-long, mirror ball, angular ------------------------------------------ */
-
-void env_dir_to_latlong(const vec3 d, vec2 uv) {
-    float len = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    float y = len > 0 ? d[1] / len : 1.0f;
-    uv[0] = 0.5f + atan2f(d[0], -d[2]) / (2.0f * PI);
-    uv[1] = acosf(clampf(y, -1.0f, 1.0f)) / PI;
-}
-
-void env_latlong_to_dir(const vec2 uv, vec3 d) {
-    float phi = 2.0f * PI * (uv[0] - 0.5f), theta = PI * uv[1];
-    d[0] = sinf(theta) * sinf(phi);
-    d[1] = cosf(theta);
-    d[2] = -sinf(theta) * cosf(phi);
-}
-
-void env_dir_to_ball(const vec3 d, vec2 uv) {
-    vec3 n = {d[0], d[1], d[2]};
-    glm_vec3_normalize(n);
-    n[2] += 1.0f;
-    float len = glm_vec3_norm(n);
-    /* Straight away from the camera: every point of the rim; take one. */
-    if (len < 1e-6f)
-        glm_vec3_copy((vec3){1.0f, 0.0f, 0.0f}, n);
-    else
-        glm_vec3_scale(n, 1.0f / len, n);
-    uv[0] = 0.5f + 0.5f * n[0];
-    uv[1] = 0.5f - 0.5f * n[1];
-}
-
-bool env_ball_to_dir(const vec2 uv, vec3 d) {
-    float x = 2.0f * uv[0] - 1.0f, y = 1.0f - 2.0f * uv[1], r2 = x * x + y * y;
-    if (r2 > 1.0f) return false;
-    /* The view ray (0, 0, -1) reflected off the ball's normal (x, y, nz). */
-    float nz = sqrtf(1.0f - r2);
-    d[0] = 2.0f * nz * x;
-    d[1] = 2.0f * nz * y;
-    d[2] = 2.0f * nz * nz - 1.0f;
-    return true;
-}
+/* ---- angular map ------------------------------------------------------------------ */
 
 void env_dir_to_angular(const vec3 d, vec2 uv) {
     vec3 n = {d[0], d[1], d[2]};
     if (glm_vec3_norm2(n) > 0)
         glm_vec3_normalize(n);
     else
-        n[2] = 1.0f; /* no direction: the centre, as env_map_reference.glsl */
+        n[2] = 1.0f; /* no direction: the centre, as env_angular.glsl */
     float rho = sqrtf(n[0] * n[0] + n[1] * n[1]), theta = acosf(clampf(n[2], -1.0f, 1.0f));
     if (rho < 1e-7f) {
         uv[0] = n[2] > 0 ? 0.5f : 1.0f; /* backwards: a point of the rim */
@@ -84,63 +48,6 @@ bool env_angular_to_dir(const vec2 uv, vec3 d) {
     d[1] = y * s;
     d[2] = cosf(theta);
     return true;
-}
-
-/* ---- cube maps ------------------------------------------------------------------ */
-
-/* The spec's table: for each face, the major axis and the signs that make
- * (sc, tc) from the direction's components. */
-int env_cube_face(const vec3 d, vec2 st) {
-    float ax = fabsf(d[0]), ay = fabsf(d[1]), az = fabsf(d[2]);
-    int face;
-    float sc, tc, ma;
-    /* Ties go to x, then y: the spec leaves them to the implementation. */
-    if (ax >= ay && ax >= az) {
-        face = d[0] >= 0 ? 0 : 1;
-        ma = ax;
-        sc = d[0] >= 0 ? -d[2] : d[2];
-        tc = -d[1];
-    } else if (ay >= az) {
-        face = d[1] >= 0 ? 2 : 3;
-        ma = ay;
-        sc = d[0];
-        tc = d[1] >= 0 ? d[2] : -d[2];
-    } else {
-        face = d[2] >= 0 ? 4 : 5;
-        ma = az;
-        sc = d[2] >= 0 ? d[0] : -d[0];
-        tc = -d[1];
-    }
-    if (ma <= 0) { /* the zero vector: no direction; the centre of +X */
-        st[0] = st[1] = 0.5f;
-        return 0;
-    }
-    st[0] = 0.5f * (sc / ma + 1.0f);
-    st[1] = 0.5f * (tc / ma + 1.0f);
-    return face;
-}
-
-void env_cube_dir(int face, const vec2 st, vec3 d) {
-    float a = 2.0f * st[0] - 1.0f, b = 2.0f * st[1] - 1.0f;
-    switch (face) {
-    case 0: glm_vec3_copy((vec3){1.0f, -b, -a}, d); break;
-    case 1: glm_vec3_copy((vec3){-1.0f, -b, a}, d); break;
-    case 2: glm_vec3_copy((vec3){a, 1.0f, b}, d); break;
-    case 3: glm_vec3_copy((vec3){a, -1.0f, -b}, d); break;
-    case 4: glm_vec3_copy((vec3){a, -b, 1.0f}, d); break;
-    default: glm_vec3_copy((vec3){-a, -b, -1.0f}, d); break;
-    }
-    glm_vec3_normalize(d);
-}
-
-/* The solid angle of the part of a face from its centre to (a, b), in
- * face coordinates [-1, 1]^2 (the face at distance 1). */
-static double corner_area(double a, double b) { return atan2(a * b, sqrt(a * a + b * b + 1.0)); }
-
-double env_texel_solid_angle(int size, int x, int y) {
-    double a0 = 2.0 * x / size - 1.0, a1 = 2.0 * (x + 1) / size - 1.0;
-    double b0 = 2.0 * y / size - 1.0, b1 = 2.0 * (y + 1) / size - 1.0;
-    return corner_area(a1, b1) - corner_area(a0, b1) - corner_area(a1, b0) + corner_area(a0, b0);
 }
 
 /* ---- crosses ---------------------------------------------------------------------- */

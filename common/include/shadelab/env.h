@@ -35,8 +35,9 @@
  *
  * Loading, checking and showing environments (env.c) is framework code.
  * The mappings, the face selection and the conversion between layouts
- * (env_reference.c, library shadelab_env) are lab 08's answers: lab 08's
- * students write them; the labs after it link that library. */
+ * (library shadelab_env: lab 08's solution, compiled with env_ names, and
+ * env_reference.c) are lab 08's answers: lab 08's students write them; the
+ * labs after it link that library. */
 #ifndef SHADELAB_ENV_H
 #define SHADELAB_ENV_H
 
@@ -181,7 +182,7 @@ bool env_convert_cube(const tex_t *source, env_layout_t layout, const shd_t *pro
  * turns off are restored. The cube must be colour-renderable (RGBA). */
 bool env_render_faces(tex_t *cube, const shd_t *prog);
 
-/* ---- mappings: lab 08's answers (env_reference.c, library shadelab_env) ------ */
+/* ---- mappings: lab 08's answers (library shadelab_env) ----------------------- */
 
 /* Lat-long: direction (unit) to (u, v) in [0, 1]^2, and back. */
 void env_dir_to_latlong(const vec3 d, vec2 uv);
@@ -201,6 +202,9 @@ void env_cube_dir(int face, const vec2 st, vec3 d);
 /* The exact solid angle of texel (x, y) of a size x size face (any face,
  * either row order: it is symmetric). */
 double env_texel_solid_angle(int size, int x, int y);
+/* Six N x N face images (GL order, allocated by the caller) resampled from
+ * a lat-long image: lab 08's latlong_to_cube(). */
+void env_latlong_to_cube(const img_t *latlong, int size, img_t faces[6]);
 /* A cross's pixel for (face, s, t), as (u, v) of the cross image. */
 void env_cross_uv(env_layout_t cross, int face, const vec2 st, vec2 uv);
 

@@ -169,14 +169,14 @@ typedef void (*vol_flat_fn)(void *user, const vec4 rgba);
  * `rect` and a title above it. */
 void vol_draw_counts(dbg_t *dbg, dbg_rect_t rect, vol_flat_fn draw_flat, void *user, const char *title);
 
-/* ---- the kit's implementation (library shadelab_volume) ----------------- */
+/* ---- the kit's implementation (library shadelab_volume) -----------------
+ * Lab 06's solution (solutions/06_shadow_volumes/student.c), compiled with
+ * these names: what lab 06's students write, for the labs after it. */
 
 bool vol_build_adjacency(const mesh_cpu_t *mesh, vol_adjacency_t *adj, char *why, int why_size);
 bool vol_faces_light(const mesh_cpu_t *mesh, int triangle, const vol_light_t *light);
 int vol_find_silhouette(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light,
                         vol_segment_t *out);
-/* The point `v` moved `distance` away from the light. */
-void vol_extrude_point(const vec3 v, const vol_light_t *light, float distance, vec3 out);
 int vol_extrude_silhouette(const mesh_cpu_t *mesh, const vol_segment_t *edges, int count, const vol_light_t *light,
                            float distance, vec3 *out);
 void vol_ambient_pass_state(void);
