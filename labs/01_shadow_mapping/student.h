@@ -25,7 +25,7 @@
  * proj: a projection whose clip volume contains every corner of `bounds`
  *       (so every vertex of the scene lands inside the shadow map and inside
  *       [near, far]), and is tight: the box should fill the map, not a corner
- *       of it.
+ *       of it (README, How it is graded, gives the margins).
  *       DIRECTIONAL: orthographic, from the box's extent in light view space.
  *       SPOT: symmetric perspective (aspect 1) along the spot's axis, with the
  *       field of view wide enough for every corner, near > 0 and far beyond

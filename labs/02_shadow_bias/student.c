@@ -10,8 +10,9 @@ float shadow_texel_world(const mat4 light_proj, int resolution) {
     (void)light_proj;
     (void)resolution;
     /* TODO(lab): recover the projection's width and height from the matrix
-     * (glm_ortho puts 2 / (right - left) in [0][0] and 2 / (top - bottom) in
-     * [1][1]) and divide the larger by the resolution. */
+     * and divide the larger by the resolution. An orthographic projection
+     * maps [left, right] and [bottom, top] onto [-1, 1]: where in the matrix
+     * (cglm: m[column][row]) does that leave each side's length? */
     return 0.0f;
 }
 

@@ -19,8 +19,8 @@ typedef struct bias_settings_t {
     float slope;         /* u_bias_slope: k of the slope-scaled term k * tan(theta) */
     float slope_max;     /* u_bias_slope_max: the slope term is clamped to [0, slope_max] */
     float normal_offset; /* u_normal_offset: s, move the lookup point s texels along the normal */
-    float offset_factor; /* glPolygonOffset factor in the depth pass */
-    float offset_units;  /* glPolygonOffset units in the depth pass */
+    float offset_factor; /* polygon offset in the depth pass: multiple of the depth slope DZ */
+    float offset_units;  /* polygon offset in the depth pass: multiple of the depth step r */
     bool cull_front;     /* draw only back faces into the shadow map */
 } bias_settings_t;
 
@@ -30,17 +30,22 @@ typedef struct bias_settings_t {
 extern const bias_settings_t recommended_bias;
 
 /* The world-space width of one shadow-map texel for an orthographic light
- * projection (glm_ortho) of `resolution` x `resolution` texels: the larger
- * of the projection's width and height, divided by the resolution. The lab
- * passes it to the shaders as u_texel_world (used by the normal offset). */
+ * projection (as glm_ortho builds it: column major, GL clip space, any
+ * left/right/bottom/top, not necessarily centred) of `resolution` x
+ * `resolution` texels: the larger of the projection's width and height in
+ * world units, divided by the resolution. The lab passes it to the shaders
+ * as u_texel_world (used by the normal offset). */
 float shadow_texel_world(const mat4 light_proj, int resolution);
 
 /* Sets the GL state of the depth pass for `s`:
- * - polygon offset: glPolygonOffset(offset_factor, offset_units) with
- *   GL_POLYGON_OFFSET_FILL enabled when either is non-zero, disabled otherwise;
- * - culling: with cull_front, GL_CULL_FACE enabled culling GL_FRONT faces;
- *   otherwise GL_CULL_FACE disabled.
- * The lab resets both after the pass. */
+ * - polygon offset: the filled polygons of the depth pass get the offset
+ *   offset_factor * DZ + offset_units * r (README, Background) when either is
+ *   non-zero, and no offset otherwise;
+ * - culling: with cull_front, front faces (counter-clockwise, the meshes'
+ *   winding) are not drawn; otherwise no face is culled.
+ * Each call sets both from `s` alone, whatever state GL was left in: the lab
+ * resets them after its pass, but the tests call this several times in a
+ * row in one context. */
 void depth_pass_state(const bias_settings_t *s);
 
 #endif

@@ -18,12 +18,15 @@ void split_distances(float n, float f, int m, float lambda, float *c);
 
 /* A light camera for one slice: looks along -light_dir, orthographic, and
  * contains all `count` points of the slice's body (world space: the lab
- * passes the slice's cross-sections clipped to the scene); its depth range
- * reaches LAB04_CASTER_REACH units further towards the light, so casters
- * outside the slice still throw their shadows into it. With `stabilize`,
- * the box's size must not depend on the camera's orientation (use the
- * points' bounding sphere) and its position must move in whole texels of a
- * `resolution`-texel map, so shadows do not shimmer when the camera moves. */
+ * passes the slice's cross-sections clipped to the scene), tightly unless
+ * stabilised; its depth range reaches LAB04_CASTER_REACH units further
+ * towards the light (and not the other way instead), so casters outside the
+ * slice still throw their shadows into it. light_dir may be anything from
+ * grazing to exactly (0, 1, 0). With `stabilize`, the box's size must not
+ * depend on the camera's orientation (use the points' bounding sphere) and
+ * its position must move in whole texels of a `resolution`-texel map, in a
+ * light view that does not turn with the camera, so shadows do not shimmer
+ * when the camera moves. */
 void fit_cascade(const vec3 *points, int count, const vec3 light_dir, int resolution, bool stabilize, mat4 view,
                  mat4 proj);
 

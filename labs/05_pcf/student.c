@@ -5,5 +5,5 @@
 
 void configure_compare_sampler(unsigned sampler) {
     (void)sampler;
-    /* TODO(lab): glSamplerParameteri(sampler, ...) for comparison and linear filtering. */
+    /* TODO(lab): the sampler parameters hardware PCF relies on (student.h). */
 }

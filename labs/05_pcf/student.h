@@ -3,13 +3,16 @@
 #ifndef LAB05_STUDENT_H
 #define LAB05_STUDENT_H
 
-/* Configures a GL sampler object for hardware PCF: depth comparison
- * (GL_TEXTURE_COMPARE_MODE = GL_COMPARE_REF_TO_TEXTURE, GL_TEXTURE_COMPARE_FUNC
- * = GL_LEQUAL: 1 where the reference is not farther than the stored depth)
- * and linear filtering (GL_LINEAR for minification and magnification), so
- * that one texture() through a sampler2DShadow returns the bilinear
- * weighting of the 2x2 comparisons around the lookup. The lab binds the
- * shadow map through this sampler for u_shadow_cmp. */
+/* Configures a GL sampler object for hardware PCF. The lab binds the shadow
+ * map (a depth texture of a single level, no mipmaps) through this sampler
+ * for u_shadow_cmp, a sampler2DShadow; one texture() through it must then
+ * return the bilinear weighting of the 2x2 comparisons around the lookup,
+ * each comparison 1 where the reference depth is not farther than the
+ * stored depth (lit) and 0 where it is. Set every parameter that relies on
+ * — whether and how the sampler compares, and how it filters when
+ * minifying and when magnifying — whatever the sampler held before. The
+ * wrap modes and the border colour (outside the map is lit) are the lab's:
+ * it sets them before this call. */
 void configure_compare_sampler(unsigned sampler);
 
 #endif

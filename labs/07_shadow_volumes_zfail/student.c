@@ -17,13 +17,14 @@ void point_at_infinity(const vec3 v, const vol_light_t *light, vec4 out) {
 int extrude_to_infinity(const mesh_cpu_t *mesh, const vol_segment_t *edges, int count, const vol_light_t *light,
                         vec4 *out) {
     (void)mesh, (void)edges, (void)count, (void)light, (void)out;
-    /* TODO(lab): two triangles per edge, (b, a, a_inf) and (b, a_inf, b_inf), as in lab 06. */
+    /* TODO(lab): two triangles per edge, tiling the side from the edge to its ends at infinity and facing
+     * out of the volume, as lab 06's quads do. */
     return 0;
 }
 
 int near_cap(const mesh_cpu_t *mesh, const vol_light_t *light, vec4 *out) {
     (void)mesh, (void)light, (void)out;
-    /* TODO(lab): the light-facing triangles (vol_faces_light), w = 1. */
+    /* TODO(lab): the light-facing triangles, w = 1. */
     return 0;
 }
 

@@ -28,8 +28,10 @@ int extrude_to_infinity(const mesh_cpu_t *mesh, const vol_segment_t *edges, int 
 /* (1) The caps that close the volume: the near cap is the caster's
  * light-facing triangles as they are (w = 1); the far cap is every other
  * triangle with its vertices at infinity. Both keep the mesh's winding, so
- * they face out of the volume. 3 vertices per triangle; each returns how
- * many it wrote (out has room for all the mesh's triangles). */
+ * they face out of the volume. "Light-facing" must mean what it means for
+ * the silhouette (the kit's vol_faces_light(), lab 06's test), or caps and
+ * sides do not meet. 3 vertices per triangle; each returns how many it
+ * wrote (out has room for all the mesh's triangles). */
 int near_cap(const mesh_cpu_t *mesh, const vol_light_t *light, vec4 *out);
 int far_cap(const mesh_cpu_t *mesh, const vol_light_t *light, vec4 *out);
 

@@ -46,8 +46,8 @@ void cube_dir(int face, const vec2 st, vec3 d) {
 
 void latlong_to_cube(const img_t *latlong, int size, img_t faces[6]) {
     (void)latlong, (void)size, (void)faces;
-    /* TODO(lab): for every texel of every face, its direction, then the
-     * lat-long map there. Until then the faces stay grey. */
+    /* TODO(lab): every texel of every face holds the panorama in the
+     * direction through the texel's centre. Until then the faces stay grey. */
 }
 
 double cube_texel_solid_angle(int size, int x, int y) {

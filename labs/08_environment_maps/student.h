@@ -44,10 +44,12 @@ void cube_dir(int face, const vec2 st, vec3 d);
 /* Fills the six faces of a cube map from a lat-long image: faces[k] is
  * already allocated, size x size, 3 channels (grey until you fill it),
  * and holds face k. Row 0 of a face image is uploaded last: it is the row
- * at t = 1 (texel (x, y) has its centre at s = (x + 1/2) / size,
- * t = 1 - (y + 1/2) / size). Look the lat-long image up with
- * env_bilinear() (shadelab/env.h) at pixel coordinates (u * width,
- * v * height), wrapping around in u. */
+ * at t = 1; column 0 is at s = 0. Each texel holds the panorama in the
+ * direction through the texel's centre, interpolated bilinearly between
+ * the panorama's pixels and wrapping around in u (its left and right edges
+ * meet). The kit's env_bilinear() (shadelab/env.h) interpolates an image
+ * at pixel coordinates x = u * width, y = v * height, pixel centres at
+ * + 0.5, and can wrap in x. */
 void latlong_to_cube(const img_t *latlong, int size, img_t faces[6]);
 
 /* Going further (graded separately): the exact solid angle, in

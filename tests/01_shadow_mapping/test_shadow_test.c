@@ -46,7 +46,7 @@ static void check_coords(const mat4 m, const char *what) {
         for (int k = 0; k < 3; k++) ok = ok && isfinite(got[i][k]) && fabsf(got[i][k] - want[k]) < 1e-4f;
         cr_expect(ok,
                   "%s: shadow_coord(%.1f, %.1f, %.1f) = (%.4f, %.4f, %.4f), expected (%.4f, %.4f, %.4f) — "
-                  "transform by u_light_view_proj, divide by w, then map [-1,1] to [0,1]",
+                  "shadow_coord() in shaders/shadow.glsl must give (s, t, d) as README, Background defines them",
                   what, pts[i][0], pts[i][1], pts[i][2], got[i][0], got[i][1], got[i][2], want[0], want[1], want[2]);
     }
 }

@@ -261,19 +261,19 @@ Test(depth_pass, gl_state, .timeout = 30) {
         float factor = st[i].offset_fill ? st[i].factor : 0.0f, units = st[i].offset_fill ? st[i].units : 0.0f;
         cr_expect(factor == settings[i].offset_factor && units == settings[i].offset_units,
                   "depth_pass_state() call %d of %d (%s): the depth pass would get a polygon offset of factor %g, "
-                  "units %g (GL_POLYGON_OFFSET_FILL %s, glPolygonOffset(%g, %g)), expected factor %g, units %g",
+                  "units %g (offset of filled polygons %s, factor %g and units %g set), expected factor %g, units %g",
                   i + 1, N, asked, factor, units, st[i].offset_fill ? "enabled" : "disabled", st[i].factor, st[i].units,
                   settings[i].offset_factor, settings[i].offset_units);
         if (settings[i].cull_front)
             cr_expect(culls_front_faces(&st[i]),
-                      "depth_pass_state() call %d of %d (%s): front faces must be culled, but GL_CULL_FACE is %s "
-                      "with glCullFace(%s) and glFrontFace(%s)",
+                      "depth_pass_state() call %d of %d (%s): front faces must be culled, but face culling is %s, "
+                      "culling %s with %s as the front winding",
                       i + 1, N, asked, st[i].cull ? "enabled" : "disabled", gl_name(st[i].cull_mode),
                       gl_name(st[i].front_face));
         else
             cr_expect(!st[i].cull,
-                      "depth_pass_state() call %d of %d (%s): without cull_front GL_CULL_FACE must be disabled; it "
-                      "was left enabled",
+                      "depth_pass_state() call %d of %d (%s): without cull_front no face may be culled, but face "
+                      "culling was left on",
                       i + 1, N, asked);
     }
 }

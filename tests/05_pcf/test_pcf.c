@@ -391,13 +391,17 @@ Test(pcf, grid_profile_across_an_edge, .timeout = 60) { check_profile(M_GRID, "p
 
 static void expect_sampler(const sampler_state_t *st, const char *which) {
     cr_expect(st->mode == GL_COMPARE_REF_TO_TEXTURE,
-              "configure_compare_sampler(), %s: GL_TEXTURE_COMPARE_MODE is 0x%x, expected GL_COMPARE_REF_TO_TEXTURE",
+              "configure_compare_sampler(), %s: the comparison mode is 0x%x, which does not compare: lookups "
+              "through u_shadow_cmp must return comparison results, not depths",
               which, st->mode);
     cr_expect(st->func == GL_LEQUAL,
-              "configure_compare_sampler(), %s: GL_TEXTURE_COMPARE_FUNC is 0x%x, expected GL_LEQUAL", which, st->func);
+              "configure_compare_sampler(), %s: the comparison function is 0x%x: a texel must give 1 exactly where "
+              "the reference depth is not farther than the stored depth (lit)",
+              which, st->func);
     cr_expect(st->min == GL_LINEAR && st->mag == GL_LINEAR,
-              "configure_compare_sampler(), %s: the filters (min / mag) are 0x%x / 0x%x: hardware PCF needs GL_LINEAR "
-              "for both (GL_NEAREST compares one texel)",
+              "configure_compare_sampler(), %s: the filters (min / mag) are 0x%x / 0x%x: for hardware PCF both must "
+              "interpolate between the four texels around the lookup, within the map's single level (nearest "
+              "filtering compares one texel)",
               which, st->min, st->mag);
 }
 
@@ -411,7 +415,7 @@ Test(pcf, hardware_sampler_state, .timeout = 30) {
     expect_sampler(&lab, "the lab's sampler");
     /* Every parameter is set, whatever the sampler held before: a sampler
      * whose state was the opposite, and a second one after it. */
-    expect_sampler(&preset[0], "a sampler preset to GL_NONE, GL_GEQUAL and GL_NEAREST");
+    expect_sampler(&preset[0], "a sampler preset to other values for all four parameters");
     expect_sampler(&preset[1], "a second preset sampler, configured after the first");
 }
 
@@ -432,8 +436,8 @@ Test(pcf, hardware_matches_bilinear_comparisons, .timeout = 60) {
         }
     cr_assert(penumbra > 20, "too few penumbra pixels to judge (%d)", penumbra);
     cr_expect(fractional > penumbra / 3,
-              "pcf_hardware() returns only 0 or 1 at shadow edges: look it up through u_shadow_cmp "
-              "(sampler2DShadow with a reference depth), with the linear filtering of configure_compare_sampler()");
+              "pcf_hardware() returns only 0 or 1 at shadow edges: is it one lookup through u_shadow_cmp with a "
+              "reference depth, and does configure_compare_sampler() make that lookup weight four comparisons?");
     cr_expect((double)good / penumbra >= 0.9,
               "pcf_hardware(): %.1f%% of edge pixels match the bilinear weighting of the 2x2 comparisons (the "
               "sampler of configure_compare_sampler(), reference s.z - u_bias)",

@@ -68,8 +68,8 @@ static void check_counts_simulated(const char *who, const pass_record_t *calls, 
     stencil_describe_draws(calls, n, draws, sizeof draws);
     cr_expect(false,
               "%s: at a pixel where the eye ray enters %d volume%s and leaves %d in front of the surface (%d front "
-              "and %d back faces behind it; %s), the stencil ends at %d, not %d (8 bits: a saturating GL_DECR stops "
-              "at 0, GL_INCR at 255; only the wrapping operations undo each other in any order)%s",
+              "and %d back faces behind it; %s), the stencil ends at %d, not %d (8 bits: a count that saturates "
+              "stops at 0 or 255; which operations undo each other in any order?)%s",
               who, c.front, c.front == 1 ? "" : "s", c.back, c.hidden_front, c.hidden_back,
               stencil_order_names[c.order], got, c.front - c.back, draws);
 }

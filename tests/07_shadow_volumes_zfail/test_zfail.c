@@ -274,8 +274,8 @@ Test(projection, infinite_far_plane) {
                 if (!(fabsf(p[c][r] - ref[c][r]) < 1e-4f * (1.0f + fabsf(ref[c][r]))) && wrong++ == 0)
                     cr_expect(false,
                               "infinite_perspective(fovy %g deg, aspect %g, near %g): element [column %d][row %d] is "
-                              "%g; the limit of the perspective matrix as far -> infinity has %g (REFERENCE: third "
-                              "row (0, 0, -1, -2n), fourth (0, 0, -1, 0))",
+                              "%g; the limit of the perspective matrix as far -> infinity has %g (take each "
+                              "element's limit as f grows; the near plane must still map to -1)",
                               projections[i][0], aspect, n, c, r, p[c][r], ref[c][r]);
         /* The near plane maps to depth -1, points at infinity to +1 (never beyond). */
         vec4 near = {0.0f, 0.0f, -n, 1.0f}, inf = {0.3f, -0.2f, -1.0f, 0.0f}, cn, ci;
@@ -347,8 +347,8 @@ static void check_counts_simulated(const char *who, const pass_record_t *calls, 
     cr_expect(false,
               "%s: at a pixel with %d front and %d back faces of the volumes behind the visible surface (%d and %d in "
               "front of it; %s), starting from %d the stencil ends at %d, not %d: z-fail counts where the depth test "
-              "fails, back faces +1 and front faces -1, and nothing in front of the surface (8 bits: a saturating "
-              "GL_DECR stops at 0; only the wrapping operations undo each other in any order)%s",
+              "fails, back faces +1 and front faces -1, and nothing in front of the surface (8 bits: a decrement "
+              "that saturates stops at 0; which operations undo each other in any order?)%s",
               who, c.hidden_front, c.hidden_back, c.front, c.back, stencil_order_names[c.order], c.before, got,
               c.before + c.hidden_back - c.hidden_front, draws);
 }

@@ -543,8 +543,9 @@ static void check_cube(const char *name, const char *who, img_t got[6], img_t wa
                            "it holds face %s %s",
                            who, face_names[f], f, 100 * e, face_names[best_face], transform_names[best_t]);
         cr_assert_fail("%s: face %s (GL_TEXTURE_CUBE_MAP_POSITIVE_X + %d) differs from the reference by %.1f%% on "
-                       "average (1%% allowed); it is no other face, mirrored or turned, either: each texel centre's "
-                       "direction (cube_dir), then the lat-long map there (env_bilinear at u * width, v * height)",
+                       "average (1%% allowed); it is no other face, mirrored or turned, either: does each texel hold "
+                       "the panorama in the direction through the texel's centre, interpolated between the "
+                       "panorama's pixels (where are their centres)?",
                        who, face_names[f], f, 100 * e);
     }
 }

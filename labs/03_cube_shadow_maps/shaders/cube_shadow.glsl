@@ -15,8 +15,11 @@ float stored_distance(vec3 world_pos) {
 }
 
 // Lighting pass: 1.0 when the light reaches world_pos, 0.0 when something
-// nearer to the light lies on the way. Look the cube map up along the
-// direction from the light to the point, and allow u_bias.
+// nearer to the light lies on the way. The cube map is indexed by the
+// direction from the light to the point and holds what stored_distance()
+// wrote; the point is in shadow only when it is farther from the light than
+// the stored surface by more than u_bias, a distance in world units
+// (whatever u_far and u_bias are).
 float cube_shadow_lit(vec3 world_pos) {
     // TODO(lab)
     return 1.0;
