@@ -160,6 +160,7 @@ typedef struct {
     char *name;   /* suite::test */
     char *prefix; /* suite__test: how render tests name their report files */
     double points;
+    int extra;    /* "going further": `+N` in the rubric, points above the lab's maximum */
     char *hint;
     int reported; /* results Criterion gave (a parameterized test gives several) */
     int failed;   /* whether one was not a pass; after finish_lab: whether the test scored 0 */
@@ -187,7 +188,7 @@ typedef struct {
      * TAP report, how many reported tests the rubric lacks. */
     int status, exec_errno, reported, unknown;
     Buf log; /* the binary's stdout and stderr */
-    double score, max;
+    double score, max, extra_max; /* max: the lab's points without the extra ones */
     int passed, failed;
 } Lab;
 
@@ -300,7 +301,10 @@ static void parse_args(int argc, char **argv) {
     if (cfg.nlabs == 0) die("give at least one --lab NAME BINARY RUBRIC\n%s", usage);
 }
 
-/* Rubric lines are `suite::test | points | hint`; '#' starts a comment line. */
+/* Rubric lines are `suite::test | points | hint`; '#' starts a comment line.
+ * Points written `+N` are extra (the lab's "going further" task): earned
+ * like any others, but not part of the lab's maximum, so a lab is out of
+ * the sum of its other tests and a stretch task can only add. */
 static void load_rubric(Lab *lab) {
     FILE *f = fopen(lab->rubric, "r");
     if (!f) die("cannot read the rubric of lab %s, %s: %s", lab->name, lab->rubric, strerror(errno));
@@ -318,13 +322,16 @@ static void load_rubric(Lab *lab) {
         if (!sep || !is_ident(name, (size_t)(sep - name)) || !is_ident(sep + 2, strlen(sep + 2)))
             die("%s:%d: \"%s\" is not a test name: write suite::test, as in Criterion's Test(suite, test)", lab->rubric,
                 lineno, name);
-        double p = strtod(pts, &end);
-        if (end == pts || *end || !(p > 0 && p <= 1e6))
-            die("%s:%d: points \"%s\" must be a positive number such as 2 or 0.5", lab->rubric, lineno, pts);
+        int extra = *pts == '+';
+        double p = strtod(pts + extra, &end);
+        if (end == pts + extra || *end || !(p > 0 && p <= 1e6))
+            die("%s:%d: points \"%s\" must be a positive number such as 2 or 0.5 (or +2 for extra points)", lab->rubric,
+                lineno, pts);
         if (find_test(lab, name)) die("%s:%d: %s is listed twice: keep one line per test", lab->rubric, lineno, name);
         lab->tests = xrealloc(lab->tests, (lab->ntests + 1) * sizeof *lab->tests);
         lab->tests[lab->ntests++] = (Test){.name = xasprintf("%s", name),
                                            .points = p,
+                                           .extra = extra,
                                            .hint = xasprintf("%s", hint),
                                            .prefix = xasprintf("%.*s__%s", (int)(sep - name), name, sep + 2)};
     }
@@ -632,7 +639,10 @@ static void finish_lab(Lab *lab) {
     for (size_t i = 0; i < lab->ntests; i++) {
         Test *t = &lab->tests[i];
         Buf *o = &t->output;
-        lab->max += t->points;
+        if (t->extra)
+            lab->extra_max += t->points;
+        else
+            lab->max += t->points;
         if (t->unselected) {
             buf_free(o), t->failed = 1;
             continue;
@@ -660,16 +670,18 @@ static void print_lab(const Lab *lab) {
     printf("\n%s\n", lab->name);
     for (size_t i = 0; i < lab->ntests; i++) {
         const Test *t = &lab->tests[i];
-        printf("  %s  %-*s  %.10g/%.10g\n", t->unselected ? "----" : t->failed ? "FAIL" : "PASS", width, t->name,
-               t->failed ? 0 : t->points, t->points);
+        printf("  %s  %-*s  %.10g/%s%.10g\n", t->unselected ? "----" : t->failed ? "FAIL" : "PASS", width, t->name,
+               t->failed ? 0 : t->points, t->extra ? "+" : "", t->points);
         for (const char *p = str(&t->output); t->failed && *p;) {
             size_t len = strcspn(p, "\n");
             printf("        %.*s\n", (int)len, p);
             p += len + (p[len] == '\n');
         }
     }
-    printf("  %s: %.10g / %.10g (%d passed, %d failed%s)\n", lab->name, lab->score, lab->max, lab->passed, lab->failed,
-           lab->nonly ? "; the others were not run: --only" : "");
+    char extra[64] = "";
+    if (lab->extra_max > 0) snprintf(extra, sizeof extra, ", up to %.10g extra for going further", lab->extra_max);
+    printf("  %s: %.10g / %.10g%s (%d passed, %d failed%s)\n", lab->name, lab->score, lab->max, extra, lab->passed,
+           lab->failed, lab->nonly ? "; the others were not run: --only" : "");
 }
 
 /* --summary: a line per test, tab-separated, for scripts (the known-bug
@@ -753,10 +765,11 @@ static void write_json(double total) {
     for (size_t l = 0; l < cfg.nlabs; l++)
         for (size_t i = 0; i < cfg.labs[l].ntests; i++, sep = ",\n") {
             const Test *t = &cfg.labs[l].tests[i];
-            char *name = xasprintf("%s: %s", cfg.labs[l].name, t->name);
+            /* Extra points are a score above a maximum of 0: Gradescope's extra credit. */
+            char *name = xasprintf("%s: %s%s", cfg.labs[l].name, t->name, t->extra ? " (going further, extra)" : "");
             fprintf(f, "%s    {\"name\": ", sep), json_str(f, name);
             fprintf(f, ", \"score\": %.10g, \"max_score\": %.10g, \"status\": \"%s\", \"output\": ",
-                    t->failed ? 0 : t->points, t->points, t->failed ? "failed" : "passed");
+                    t->failed ? 0 : t->points, t->extra ? 0 : t->points, t->failed ? "failed" : "passed");
             json_str(f, str(&t->output)), fputs(", \"visibility\": \"visible\"}", f);
             free(name);
         }
