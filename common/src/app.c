@@ -465,7 +465,12 @@ const char *app_asset(const app_t *app, const char *name) {
 }
 
 bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const char *defines) {
+    return app_shader_gs(app, shd, vs, NULL, fs, defines);
+}
+
+bool app_shader_gs(app_t *app, shd_t *shd, const char *vs, const char *gs, const char *fs, const char *defines) {
     shd_desc_t d = {.vs = vs,
+                    .gs = gs,
                     .fs = fs,
                     .defines = defines,
                     .dirs = {app->dirs_storage[0], app->dirs_storage[1], app->dirs_storage[2]}};

@@ -254,7 +254,7 @@ static GLuint compile_stage(GLenum type, const char *name, const shd_desc_t *d, 
         snprintf(shd->error, sizeof shd->error, "%s", log_last_error());
         return 0;
     }
-    for (int i = 0; i < src.file_count && shd->file_count < 2 * SHD_MAX_FILES; i++) {
+    for (int i = 0; i < src.file_count && shd->file_count < 3 * SHD_MAX_FILES; i++) {
         struct stat st;
         snprintf(shd->files[shd->file_count], SHD_PATH_MAX, "%s", src.files[i]);
         shd->mtimes[shd->file_count++] = stat(src.files[i], &st) == 0 ? st.st_mtime : 0;
@@ -281,13 +281,16 @@ static GLuint build(shd_t *shd, const shd_desc_t *d) {
     shd->file_count = 0;
     shd->error[0] = '\0';
     GLuint vs = compile_stage(GL_VERTEX_SHADER, d->vs, d, shd);
-    GLuint fs = vs ? compile_stage(GL_FRAGMENT_SHADER, d->fs, d, shd) : 0;
+    GLuint gs = vs && d->gs ? compile_stage(GL_GEOMETRY_SHADER, d->gs, d, shd) : 0;
+    GLuint fs = vs && (gs || !d->gs) ? compile_stage(GL_FRAGMENT_SHADER, d->fs, d, shd) : 0;
     if (!vs || !fs) {
         if (vs) glDeleteShader(vs);
+        if (gs) glDeleteShader(gs);
         return 0;
     }
     GLuint p = glCreateProgram();
     glAttachShader(p, vs);
+    if (gs) glAttachShader(p, gs);
     glAttachShader(p, fs);
     /* Fixed attribute slots shared with mesh_upload(). */
     glBindAttribLocation(p, 0, "a_position");
@@ -295,13 +298,15 @@ static GLuint build(shd_t *shd, const shd_desc_t *d) {
     glBindAttribLocation(p, 2, "a_uv");
     glLinkProgram(p);
     glDeleteShader(vs);
+    if (gs) glDeleteShader(gs);
     glDeleteShader(fs);
     GLint ok = 0;
     glGetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
         char log[4096] = "";
         glGetProgramInfoLog(p, sizeof log, NULL, log);
-        snprintf(shd->error, sizeof shd->error, "%s + %s: link failed: %s", d->vs, d->fs, log);
+        snprintf(shd->error, sizeof shd->error, "%s%s%s + %s: link failed: %s", d->vs, d->gs ? " + " : "",
+                 d->gs ? d->gs : "", d->fs, log);
         log_error("%s", shd->error);
         glDeleteProgram(p);
         return 0;

@@ -3,6 +3,7 @@
  * and headless rendering of a tiny lab. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -279,6 +280,54 @@ Test(render, main_exit_codes) {
     cr_expect_eq(app_main(&test_lab, 2, unknown), 2, "unknown options exit 2");
     char *help[] = {"lab", "--help"};
     cr_expect_eq(app_main(&test_lab, 2, help), 0);
+}
+
+/* A program with a geometry stage: it runs between the two others, and its
+ * errors name its own file and line. */
+Test(render, geometry_stage_runs_and_names_its_errors) {
+    char dir[] = "/tmp/shadelab_geom_XXXXXX";
+    cr_assert(mkdtemp(dir));
+    char path[128];
+    snprintf(path, sizeof path, "%s/tint.geom", dir);
+    FILE *f = fopen(path, "w");
+    fputs("#version 330 core\nlayout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\n"
+          "out vec3 g_colour;\nvoid main() {\n    for (int i = 0; i < 3; i++) {\n"
+          "        gl_Position = gl_in[i].gl_Position;\n        g_colour = vec3(0.25, 0.5, 0.75);\n"
+          "        EmitVertex();\n    }\n    EndPrimitive();\n}\n",
+          f);
+    fclose(f);
+    snprintf(path, sizeof path, "%s/tint.frag", dir);
+    f = fopen(path, "w");
+    fputs("#version 330 core\nin vec3 g_colour;\nout vec4 o;\nvoid main() { o = vec4(g_colour, 1.0); }\n", f);
+    fclose(f);
+    ctx_t *c = ctx_create(&(ctx_desc_t){.backend = CTX_HEADLESS, .width = 8, .height = 8});
+    cr_assert(c);
+    char common[512];
+    snprintf(common, sizeof common, "%s/common/shaders", SHADELAB_ROOT_DIR);
+    shd_t s;
+    cr_assert(shd_create(&s, &(shd_desc_t){.vs = "fullscreen.vert", .gs = "tint.geom", .fs = "tint.frag",
+                                          .dirs = {dir, common}}),
+              "%s", s.error);
+    glViewport(0, 0, 8, 8);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    shd_use(&s);
+    mesh_draw_fullscreen();
+    unsigned char px[4];
+    glReadPixels(4, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    cr_expect(abs(px[0] - 64) <= 1 && abs(px[1] - 128) <= 1 && abs(px[2] - 191) <= 1,
+              "the geometry stage's colour should reach the frame: got %d %d %d", px[0], px[1], px[2]);
+    shd_destroy(&s);
+    snprintf(path, sizeof path, "%s/tint.geom", dir);
+    f = fopen(path, "w");
+    fputs("#version 330 core\nlayout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\n"
+          "void main() { EmitVertex(oops); }\n",
+          f);
+    fclose(f);
+    cr_expect(!shd_create(&s, &(shd_desc_t){.vs = "fullscreen.vert", .gs = "tint.geom", .fs = "tint.frag",
+                                           .dirs = {dir, common}}));
+    cr_expect(strstr(s.error, "tint.geom:4:") != NULL, "the error names the geometry file and line: %s", s.error);
+    ctx_destroy(c);
 }
 
 Test(render, error_in_included_file_names_that_file) {

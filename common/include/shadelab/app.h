@@ -212,6 +212,9 @@ cam_t *app_cam(app_t *app);
 /* Builds a program from the lab's shader search path (variant, lab, common)
  * and registers it for hot reload in window mode. */
 bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const char *defines);
+/* The same with a geometry stage `gs` between the two (layered rendering,
+ * extrusion on the GPU). */
+bool app_shader_gs(app_t *app, shd_t *shd, const char *vs, const char *gs, const char *fs, const char *defines);
 
 /* The lab's shader search path (variant, lab, common), NULL-ended, for
  * framework calls that build their own programs (env_make_cube). */

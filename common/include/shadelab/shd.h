@@ -27,6 +27,7 @@ extern "C" {
 
 typedef struct shd_desc_t {
     const char *vs, *fs;            /* file names looked up along dirs */
+    const char *gs;                 /* optional geometry stage between them (NULL: none) */
     const char *dirs[SHD_MAX_DIRS]; /* search path; NULL entries end it */
     const char *defines;            /* optional text put after #version, e.g. "#define X 1\n" */
 } shd_desc_t;
@@ -59,8 +60,8 @@ typedef struct shd_t {
     char error[4096]; /* the last failure, mapped to file:line ("" when none) */
     shd_desc_t desc;  /* copied; strings must outlive the shd_t */
     int file_count;
-    char files[2 * SHD_MAX_FILES][SHD_PATH_MAX];
-    time_t mtimes[2 * SHD_MAX_FILES];
+    char files[3 * SHD_MAX_FILES][SHD_PATH_MAX]; /* every stage's files, watched by shd_reload */
+    time_t mtimes[3 * SHD_MAX_FILES];
 } shd_t;
 
 /* Builds the program. On failure logs the mapped error and returns false;
