@@ -1,4 +1,5 @@
-/* Lab 01 — shadow mapping: the functions you write in student.c.
+/* Lab 01 — shadow mapping: the functions you write in student.c (and,
+ * going further, spot_cone.c).
  *
  * Conventions: right-handed world, y up, matrices as in cglm/GLM (column
  * major, GL clip space with z in [-1, 1]). */
@@ -33,5 +34,24 @@
  *
  * bounds: the world-space box around everything that casts or receives. */
 void light_matrices(const light_t *light, const mesh_bounds_t *bounds, mat4 view, mat4 proj);
+
+/* Going further (spot_cone.c, graded separately): the spot light's camera
+ * fitted to its cone instead of to the scene (the lab's spot_fit=cone).
+ *
+ * light: a LIGHT_SPOT (position, target: the cone's apex and its axis).
+ * cone_angle_deg: the cone's full opening angle in degrees, 0 < angle < 180
+ *       (the lab's spot_angle parameter); the light reaches only the points
+ *       whose direction from the spot is within half this angle of the axis.
+ * view: as light_matrices() for a spot: from position, looking at target.
+ * proj: symmetric perspective, aspect 1, whose field of view is the smallest
+ *       that holds the whole cone, whatever the scene: the cone's edge must
+ *       touch the map's inscribed circle (within 5 % of the distance from the
+ *       centre to the edge, never beyond it). near and far as light_matrices()
+ *       chooses them for a spot, from the corners of `bounds` (near > 0 and at
+ *       least half the nearest corner's depth, far past the farthest corner
+ *       but not twice as far), so every point of the box inside the cone is in
+ *       the map. Texels outside the cone are wasted: the light adds nothing
+ *       there (lighting.glsl). */
+void spot_cone_matrices(const light_t *light, float cone_angle_deg, const mesh_bounds_t *bounds, mat4 view, mat4 proj);
 
 #endif

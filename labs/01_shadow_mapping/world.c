@@ -19,8 +19,11 @@ static const par_def_t params[] = {
     {"spot_position", PAR_VEC3, .def3 = {3.5f, 6.0f, 3.0f}, .min = -10.0f, .max = 10.0f,
      .help = "spot light: position in world units (it aims at the scene's centre)"},
     {"spot_angle", PAR_FLOAT, .def = 70.0f, .min = 10.0f, .max = 150.0f,
-     .help = "spot light: full cone angle in degrees (illumination only)"},
+     .help = "spot light: full cone angle in degrees (its illumination, and its map with spot_fit=cone)"},
     {"casters", PAR_BOOL, .def = 1, .key = 'K', .help = "show the shadow casters (off: only the ground)"},
+    {"spot_fit", PAR_ENUM, .def = 0, .items = {"scene", "cone"}, .key = 'F',
+     .help = "spot light: fit the shadow map's field of view to the scene (light_matrices) or to the cone "
+             "(spot_cone_matrices)"},
 };
 
 static const dbg_view_def_t views[] = {
@@ -30,6 +33,7 @@ static const dbg_view_def_t views[] = {
     {"shadow_mask", "1 = lit, 0 = in shadow: what the grader checks"},
     {"depth_difference", "fragment depth - stored depth in light space (red: behind an occluder)"},
     {"light_frustum", "the eye view with the light's frustum drawn in"},
+    {"spot_cone", "the shadow map with the spot's cone edge (yellow): texels outside it light nothing"},
 };
 
 static const cam_preset_t presets[] = {

@@ -338,3 +338,140 @@ Test(light_matrices, spot_looks_at_target) {
         check_target(&l, &b, what);
     }
 }
+
+/* ---- going further: the spot's camera fitted to its cone ------------------- */
+
+#define WHERE_CONE "(spot_cone_matrices() in spot_cone.c)"
+
+/* What the student's spot_cone_matrices() gives for one spot light and cone. */
+static void cone_matrices(const light_t *light, float angle_deg, const mesh_bounds_t *bounds, mat4 view, mat4 proj) {
+    wire_t in = {0}, out;
+    wire_add(&in, "lights", WIRE_BYTES, light, sizeof *light);
+    wire_add(&in, "angles", WIRE_BYTES, &angle_deg, sizeof angle_deg);
+    wire_add(&in, "bounds", WIRE_BYTES, bounds, sizeof *bounds);
+    judge_produce("spot_cone_matrices", &in, &out);
+    int nv, np;
+    const mat4 *v, *p;
+    judge_get_array(&out, "views", sizeof(mat4), &v, &nv);
+    judge_get_array(&out, "projs", sizeof(mat4), &p, &np);
+    cr_assert(nv == 1 && np == 1, "the lab's process sent %d / %d matrices for 1 light", nv, np);
+    glm_mat4_copy((vec4 *)v[0], view);
+    glm_mat4_copy((vec4 *)p[0], proj);
+    wire_free(&in), wire_free(&out);
+}
+
+/* The cone's edge must land on the map's inscribed circle: at a distance
+ * from the centre between CONE_EDGE_MIN and 1 (plus rounding) of the way to
+ * the map's edge, in every direction around the axis. */
+#define CONE_EDGE_MIN 0.95f
+
+static void check_cone(const light_t *light, float angle_deg, const mesh_bounds_t *b, const char *what) {
+    mat4 view, proj;
+    cone_matrices(light, angle_deg, b, view, proj);
+    cr_assert(finite_matrix(view) && finite_matrix(proj),
+              "%s, cone of %g°: the matrices contain NaN or infinity — is the up vector parallel to the viewing "
+              "direction? " WHERE_CONE,
+              what, angle_deg);
+    const float(*P)[4] = (const float(*)[4])proj;
+    cr_assert(P[2][3] < -0.999f && P[2][3] > -1.001f && fabsf(P[0][0] / P[1][1] - 1.0f) < 1e-3f &&
+                  fabsf(P[2][0]) < 1e-4f && fabsf(P[2][1]) < 1e-4f,
+              "%s, cone of %g°: the projection is not a symmetric perspective with aspect 1 (w = %.3f z, expected "
+              "-z; x scale %.3f, y scale %.3f, off-centre %.3f, %.3f) — the cone is round and the shadow map is "
+              "square " WHERE_CONE,
+              what, angle_deg, P[2][3], P[0][0], P[1][1], P[2][0], P[2][1]);
+
+    /* A look-at: a rotation (orthonormal rows) and a translation. */
+    float worst = 0.0f;
+    for (int r = 0; r < 3; r++)
+        for (int q = 0; q < 3; q++) {
+            float dot = view[0][r] * view[0][q] + view[1][r] * view[1][q] + view[2][r] * view[2][q];
+            worst = fmaxf(worst, fabsf(dot - (r == q ? 1.0f : 0.0f)));
+        }
+    cr_assert(worst < 1e-3f,
+              "%s, cone of %g°: the view matrix is not a rotation and a translation (its rows are off orthonormal by "
+              "%.3f) — is the up vector parallel to the viewing direction? " WHERE_CONE,
+              what, angle_deg, worst);
+
+    /* The axis: the target at the centre of the map. */
+    vec4 ct;
+    to_clip(view, proj, light->target, ct);
+    cr_assert(ct[3] > 0.0f && fabsf(ct[0] / ct[3]) < 1e-3f && fabsf(ct[1] / ct[3]) < 1e-3f,
+              "%s, cone of %g°: the spot's target should map to the centre of the shadow map (the cone's axis), "
+              "but lands at NDC (%.3f, %.3f) with w = %.3f: look from position at target " WHERE_CONE,
+              what, angle_deg, ct[0] / ct[3], ct[1] / ct[3], ct[3]);
+
+    /* The cone's edge, from the definition: directions at half the angle
+     * from the axis, all the way round, at several distances. */
+    vec3 axis, u, v;
+    glm_vec3_sub((float *)light->target, (float *)light->position, axis);
+    float dist = glm_vec3_norm(axis);
+    glm_vec3_normalize(axis);
+    glm_vec3_cross(axis, fabsf(axis[1]) < 0.9f ? (vec3){0.0f, 1.0f, 0.0f} : (vec3){1.0f, 0.0f, 0.0f}, u);
+    glm_vec3_normalize(u);
+    glm_vec3_cross(axis, u, v);
+    double half = 0.5 * (double)angle_deg * GLM_PI / 180.0;
+    float lo = INFINITY, hi = 0.0f;
+    for (int i = 0; i < 72; i++) {
+        double phi = 2.0 * GLM_PI * i / 72.0;
+        float s = dist * (0.6f + 0.4f * (float)(i % 3));
+        vec3 p;
+        for (int k = 0; k < 3; k++)
+            p[k] =
+                light->position[k] + s * (float)(cos(half) * axis[k] + sin(half) * (cos(phi) * u[k] + sin(phi) * v[k]));
+        vec4 c;
+        to_clip(view, proj, p, c);
+        float r = c[3] > 0.0f ? hypotf(c[0] / c[3], c[1] / c[3]) : INFINITY;
+        lo = fminf(lo, r), hi = fmaxf(hi, r);
+    }
+    double fov = 2.0 * atan(1.0 / (double)P[1][1]) * 180.0 / GLM_PI;
+    cr_expect(lo >= CONE_EDGE_MIN && hi <= 1.0f + 2e-3f,
+              "%s, cone of %g°: the cone's edge lands at %.3f to %.3f of the way from the map's centre to its edge "
+              "(expected %.2f to 1: the map's inscribed circle, so that the whole cone is in the map and fills it). "
+              "The field of view is %.2f°, expected the cone's full angle, %g° " WHERE_CONE,
+              what, angle_deg, lo, hi, CONE_EDGE_MIN, fov, angle_deg);
+
+    /* Depth from the bounds: every corner inside [near, far], not far off. */
+    float near_depth = INFINITY, far_depth = -INFINITY;
+    for (int i = 0; i < 8; i++) {
+        vec3 p, q;
+        corner(b, i, p);
+        glm_mat4_mulv3(view, p, 1.0f, q);
+        near_depth = fminf(near_depth, -q[2]), far_depth = fmaxf(far_depth, -q[2]);
+        vec4 c;
+        to_clip(view, proj, p, c);
+        cr_expect(c[3] > 0.0f && fabsf(c[2] / c[3]) <= 1.0f + 1e-4f,
+                  "%s, cone of %g°: the corner (%.2f, %.2f, %.2f) of the bounds has NDC depth %.3f (w = %.3f), "
+                  "outside [-1, 1]: near and far must hold every corner's depth, as in light_matrices() " WHERE_CONE,
+                  what, angle_deg, p[0], p[1], p[2], c[2] / c[3], c[3]);
+    }
+    float near = P[3][2] / (P[2][2] - 1.0f), far = P[3][2] / (P[2][2] + 1.0f);
+    cr_expect(near > 0.0f && near >= 0.5f * near_depth && far <= 2.0f * far_depth,
+              "%s, cone of %g°: near %.3f and far %.3f for corners at depths %.3f to %.3f: near must be > 0 and at "
+              "least half the nearest corner's depth, far past the farthest corner but not twice as far " WHERE_CONE,
+              what, angle_deg, near, far, near_depth, far_depth);
+}
+
+Test(light_matrices, spot_cone_fits_cone) {
+    const float angles[] = {70.0f, 25.0f, 150.0f};
+    for (int i = 0; i < 3; i++) {
+        char set[64];
+        snprintf(set, sizeof set, "spot_angle=%g", angles[i]);
+        light_t l = light_from((const char *[]){"light_type=spot", set, NULL});
+        check_cone(&l, angles[i], &fx.bounds, "the lab's spot light at (3.5, 6, 3)");
+    }
+    light_t above = {.type = LIGHT_SPOT, .position = {0.0f, 6.0f, 0.0f}, .target = {0.0f, 0.5f, 0.0f}};
+    check_cone(&above, 40.0f, &fx.bounds, "spot light straight above its target");
+    for (int n = 0; n < 5; n++) {
+        mesh_bounds_t b = other_box(30 + n);
+        light_t l = other_spot(&b, 20 + n);
+        uint32_t st = 0xc0e5u + 7u * (uint32_t)n;
+        float angle = roundf(uniform_in(&st, 12.0f, 165.0f));
+        char what[200];
+        snprintf(what, sizeof what,
+                 "spot light at (%.1f, %.1f, %.1f) aimed at (%.1f, %.1f, %.1f), bounds (%.1f, %.1f, %.1f)-(%.1f, "
+                 "%.1f, %.1f)",
+                 l.position[0], l.position[1], l.position[2], l.target[0], l.target[1], l.target[2], b.min[0], b.min[1],
+                 b.min[2], b.max[0], b.max[1], b.max[2]);
+        check_cone(&l, angle, &b, what);
+    }
+}

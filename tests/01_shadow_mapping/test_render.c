@@ -1,6 +1,7 @@
 /* Lab 01 — graded render tests: the shadow mask against a ray-cast ground
  * truth, and the final image against the reference rendered from the
- * solution. */
+ * solution; going further, the mask inside a spot's cone with the map fitted
+ * to the cone. */
 #include <math.h>
 #include <stdio.h>
 
@@ -8,6 +9,7 @@
 
 #include "judge.h"
 #include "oracle.h"
+#include "shadelab/rt.h"
 #include "world.h"
 
 #define W        480
@@ -77,4 +79,65 @@ Test(render, final_matches_reference_directional, .timeout = 60) {
 }
 Test(render, final_matches_reference_spot, .timeout = 60) {
     check_golden("low", "spot", "render__final_matches_reference_spot");
+}
+
+/* ---- going further: the spot's map fitted to its cone ---------------------- */
+
+/* A spot close above the scene with a 50° cone, and the smallest map: the
+ * scene's corners need a field of view of about 150°, so fitted to the scene
+ * the cone gets a few dozen texels across and its surfaces break into acne
+ * at the lab's bias; fitted to the cone, it gets all 512. Only pixels well
+ * inside the cone are compared: outside it the light adds nothing. */
+#define CONE_POSITION "1,5,1"
+#define CONE_ANGLE    "50"
+#define CONE_CAMERA   "contact"
+#define CONE_INSIDE   0.95 /* of the half angle: the pixels compared */
+
+Test(render, mask_spot_cone, .timeout = 60) {
+    const char *name = "render__mask_spot_cone";
+    const char *sets[] = {"light_type=spot",        "spot_fit=cone",
+                          "spot_angle=" CONE_ANGLE, "spot_position=" CONE_POSITION,
+                          "shadow_map_size=512",    NULL};
+    app_t *app = judge_open(W, H, CONE_CAMERA, sets);
+    light_t light;
+    lab01_light(app_params(app), &light);
+    float cos_inside = cosf((float)CONE_INSIDE * glm_rad(0.5f * par_f(app_params(app), "spot_angle")));
+    vec3 axis;
+    glm_vec3_sub(light.target, light.position, axis);
+    glm_vec3_normalize(axis);
+
+    img_t mask = {0}, depth = {0}, truth = {0}, band = {0};
+    judge_render(app, "shadow_mask", &mask, NULL, NULL);
+    judge_depth(app, &depth);
+    cr_assert(oracle_shadow_mask(app, &depth, oracle_light(false, light.position), &truth),
+              "the ray-cast ground truth could not be computed");
+    oracle_edge_band(&truth, BAND, &band);
+    /* What the cone does not reach is left out, like the background. */
+    int inside = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            float *t = img_px(&truth, x, y);
+            if (*t < 0.0f) continue;
+            vec3 p, d;
+            rt_unproject(app_camera(app)->inv_view_proj, x, y, *img_px(&depth, x, y), W, H, p);
+            glm_vec3_sub(p, light.position, d);
+            if (glm_vec3_dot(d, axis) > cos_inside * glm_vec3_norm(d))
+                inside++;
+            else
+                *t = -1.0f;
+        }
+    cr_assert(inside > W * H / 4, "too few scene pixels inside the cone to compare (%d): is the scene drawn?", inside);
+    mask_stats_t s = oracle_compare_mask(&truth, &band, &mask, REQUIRED, name);
+    cr_expect(s.agreement >= REQUIRED && oracle_found_shadows(&s, 0.005, ORACLE_SHADOWS_FOUND),
+              "spot light at (" CONE_POSITION ") with a " CONE_ANGLE
+              "° cone, spot_fit=cone, a 512 x 512 map, camera '" CONE_CAMERA
+              "': inside the cone the shadow mask agrees with the ray-cast truth on %.2f%% of %d pixels "
+              "(need %.0f%%): %d are shadowed that the light reaches, %d lit that are blocked; %.1f%% of the %d "
+              "shadowed ones are in shadow (%.0f%% needed). See %s (red: wrongly shadowed, green: wrongly lit). The "
+              "map's texels go where spot_cone_matrices() puts them: does the cone fill the map, and does all of it "
+              "fit in (spot_cone view)?",
+              100.0 * s.agreement, s.compared, 100.0 * REQUIRED, s.wrongly_shadowed, s.wrongly_lit,
+              100.0 * s.shadowed_found, s.shadowed, 100.0 * ORACLE_SHADOWS_FOUND, report_path(name, "difference"));
+    img_free(&mask), img_free(&depth), img_free(&truth), img_free(&band);
+    app_close(app);
 }
