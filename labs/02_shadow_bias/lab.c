@@ -8,10 +8,11 @@
  * (constant, slope-scaled, normal offset, polygon offset, front-face culling)
  * against a ray-cast ground truth.
  *
- * Student code: shaders/bias.glsl (shadow_bias, shadow_lookup_point) and
- * student.c (texel size, depth-pass state, recommended settings).
+ * Student code: shaders/bias.glsl (shadow_bias, shadow_lookup_point and,
+ * going further, receiver_plane_bias) and student.c (texel size, depth-pass
+ * state, recommended settings).
  *
- * Controls: 1-6 views, M next method, mouse orbits, H help. */
+ * Controls: 1-7 views, M next method, mouse orbits, H help. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -53,6 +54,10 @@ static bias_settings_t settings_for(const par_set_t *p, int method) {
         break;
     case M_FRONT: s.cull_front = true; break;
     case M_RECOMMENDED: s = recommended_bias; break;
+    case M_RECEIVER:
+        s.receiver_plane = true;
+        s.constant = par_f(p, "receiver_constant");
+        break;
     default: break;
     }
     return s;
@@ -93,7 +98,9 @@ static void draw_scene(int mode, const bias_settings_t *b, const mat4 view_proj,
     shd_set_float(s, "u_texel_world", shadow_texel_world(m->proj, m->size));
     shd_set_float(s, "u_view_texel_world", 2.0f / fabsf(m->proj[0][0]) / (float)m->size);
     shd_set_float(s, "u_light_depth_range", m->zfar - m->znear);
-    shd_set_float(s, "u_texel_range", 3.0f);
+    shd_set_float(s, "u_texel_range", mode == 5 ? 8.0f : 3.0f);
+    shd_set_int(s, "u_receiver_plane", b->receiver_plane);
+    shd_set_float(s, "u_texel", 1.0f / (float)m->size);
     light_set_uniforms(&state.light, 180.0f, eye, s);
     shadow_map_bind(m, s, 0);
     scene_draw(&state.scene, s, false);
@@ -223,7 +230,10 @@ static void frame(app_t *app) {
     } else if (!strcmp(view, "error")) {
         error_view(app, &b);
     } else {
-        int mode = !strcmp(view, "shadow_mask") ? 1 : !strcmp(view, "depth_texels") ? 2 : 0;
+        int mode = !strcmp(view, "shadow_mask")     ? 1
+                   : !strcmp(view, "depth_texels")  ? 2
+                   : !strcmp(view, "receiver_bias") ? 5
+                                                    : 0;
         glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         if (mode == 0) dbg_draw_sky(app_dbg(app));
@@ -231,6 +241,9 @@ static void frame(app_t *app) {
         if (mode == 2)
             dbg_legend(dbg, (dbg_rect_t){w - 260, h - 60, 220, 16}, DBG_CMAP_DIVERGING, -3.0f, 3.0f,
                        "depth difference in texels");
+        if (mode == 5)
+            dbg_legend(dbg, (dbg_rect_t){w - 260, h - 60, 220, 16}, DBG_CMAP_HEAT, 0.0f, 8.0f,
+                       "receiver-plane bias in texels");
     }
     app_pass_end(app);
     if (app_show_extras(app) && !strcmp(view, "final"))
@@ -240,8 +253,8 @@ static void frame(app_t *app) {
 static void ui(app_t *app) {
     bias_settings_t b = lab02_settings(app_params(app));
     ui_text("settings in use: const %.4g, slope %.4g (max %.4g)", b.constant, b.slope, b.slope_max);
-    ui_text("normal offset %.2g texels, polygon offset %.3g / %.3g%s", b.normal_offset, b.offset_factor, b.offset_units,
-            b.cull_front ? ", back faces only" : "");
+    ui_text("normal offset %.2g texels, polygon offset %.3g / %.3g%s%s", b.normal_offset, b.offset_factor,
+            b.offset_units, b.cull_front ? ", back faces only" : "", b.receiver_plane ? ", receiver plane" : "");
     if (!strcmp(app_view_name(app), "error"))
         ui_text("acne %.2f%%   leaks %.2f%%", 100.0 * state.error_acne, 100.0 * state.error_leak);
 }

@@ -22,6 +22,7 @@ typedef struct bias_settings_t {
     float offset_factor; /* polygon offset in the depth pass: multiple of the depth slope DZ */
     float offset_units;  /* polygon offset in the depth pass: multiple of the depth step r */
     bool cull_front;     /* draw only back faces into the shadow map */
+    bool receiver_plane; /* u_receiver_plane: add receiver_plane_bias() in the comparison (going further) */
 } bias_settings_t;
 
 /* Your recommendation: the settings the graded render tests use (light

@@ -7,8 +7,9 @@
 
 static const par_def_t params[] = {
     {"method", PAR_ENUM, .def = M_RECOMMENDED, .key = 'M',
-     .items = {"none", "constant", "slope_scaled", "normal_offset", "polygon_offset", "front_faces", "recommended"},
-     .help = "which fix is applied (recommended = your recommended_bias)"},
+     .items = {"none", "constant", "slope_scaled", "normal_offset", "polygon_offset", "front_faces", "recommended",
+               "receiver_plane"},
+     .help = "which fix is applied (recommended = your recommended_bias; receiver_plane = receiver_plane_bias())"},
     {"bias_constant", PAR_FLOAT, .def = 0.002f, .min = 0.0f, .max = 0.03f,
      .help = "constant: depth offset in depth units [0,1] (also added by slope_scaled)"},
     {"bias_slope", PAR_FLOAT, .def = 0.001f, .min = 0.0f, .max = 0.02f,
@@ -21,6 +22,8 @@ static const par_def_t params[] = {
      .help = "polygon_offset: glPolygonOffset factor (times the polygon's depth slope)"},
     {"offset_units", PAR_FLOAT, .def = 4.0f, .min = 0.0f, .max = 64.0f,
      .help = "polygon_offset: glPolygonOffset units (smallest depth steps)"},
+    {"receiver_constant", PAR_FLOAT, .def = 0.00002f, .min = 0.0f, .max = 0.002f,
+     .help = "receiver_plane: the tiny constant added to receiver_plane_bias() (depth quantisation)"},
     {"shadow_map_size", PAR_ENUM, .def = 1, .items = {"512", "1024", "2048", "4096"},
      .help = "shadow-map resolution in texels per side"},
     {"depth_format", PAR_ENUM, .def = 1, .items = {"16", "24", "32F"},
@@ -38,6 +41,7 @@ static const dbg_view_def_t views[] = {
     {"depth_texels", "fragment depth - stored depth, in shadow-map texels (red: behind)"},
     {"shadow_map", "depth seen from the light, linearised (near = dark)"},
     {"shadow_mask", "1 = lit, 0 = in shadow: what the grader checks"},
+    {"receiver_bias", "receiver_plane_bias() in world texel widths of depth (0 = facing the light)"},
 };
 
 static const cam_preset_t presets[] = {
