@@ -7,15 +7,19 @@
  * distances.
  *
  * Student code: cube_face_view() / cube_face_proj() in student.c, and
- * stored_distance() / cube_shadow_lit() in shaders/cube_shadow.glsl.
+ * stored_distance() / cube_shadow_lit() in shaders/cube_shadow.glsl; going
+ * further, shaders/cube_layers.geom renders the six faces in one pass
+ * (passes = layered).
  *
- * Controls: 1-5 views, A animate the light, mouse orbits, H help. */
+ * Controls: 1-5 views, A animate the light, L six passes / one layered pass,
+ * mouse orbits, H help. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "lab.h"
 #include "shadelab/gl.h"
+#include "shadelab/log.h"
 #include "shadelab/tex.h"
 
 static const char *face_names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
@@ -26,22 +30,39 @@ static const char *face_names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 static struct {
     scene_t scene;
     shd_t scene_prog, depth_prog, bulb_prog;
+    shd_t layered_prog; /* cube_layers.vert + the student's cube_layers.geom + cube_depth.frag */
     tex_t cube;
-    fbo_t fbo;
+    fbo_t fbo;         /* one face at a time (six passes) */
+    fbo_t layered_fbo; /* the whole cube, a layer per face (one pass) */
     int size;
     mesh_gpu_t bulb;
     vec3 light;
 } state;
+
+const tex_t *lab03_cube_map(void) { return &state.cube; }
 
 /* ---- passes ------------------------------------------------------------- */
 
 static bool ensure_cube(int size) {
     if (state.size == size) return true;
     fbo_destroy(&state.fbo);
+    fbo_destroy(&state.layered_fbo);
     tex_destroy(&state.cube);
     state.size = size;
-    return tex_create(&state.cube, &(tex_desc_t){.kind = TEX_CUBE_DEPTH, .width = size, .nearest = true}) &&
-           fbo_create(&state.fbo, &(fbo_desc_t){.depth = &state.cube, .face = 0});
+    if (!tex_create(&state.cube, &(tex_desc_t){.kind = TEX_CUBE_DEPTH, .width = size, .nearest = true}) ||
+        !fbo_create(&state.fbo, &(fbo_desc_t){.depth = &state.cube, .face = 0}) ||
+        !fbo_create(&state.layered_fbo, &(fbo_desc_t){.depth = &state.cube, .face = 0}))
+        return false;
+    /* The whole cube as a layered attachment: gl_Layer picks the face. */
+    glBindFramebuffer(GL_FRAMEBUFFER, state.layered_fbo.id);
+    glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, state.cube.id, 0);
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        log_error("the layered cube framebuffer is incomplete (status 0x%04x)", status);
+        return false;
+    }
+    return true;
 }
 
 static void set_light_uniforms(const shd_t *s, const par_set_t *p) {
@@ -50,13 +71,39 @@ static void set_light_uniforms(const shd_t *s, const par_set_t *p) {
     shd_set_float(s, "u_bias", par_f(p, "bias"));
 }
 
-/* Six depth passes, one per face, with the student's matrices. */
+/* One pass for the whole cube: the student's geometry shader sends each
+ * triangle to every face (gl_Layer) with that face's matrix, built here from
+ * the student's cube_face_view() / cube_face_proj() as the six passes do. */
+static void layered_pass(app_t *app, const mat4 proj) {
+    mat4 vp[6];
+    for (int f = 0; f < 6; f++) {
+        mat4 view;
+        cube_face_view(f, state.light, view);
+        glm_mat4_mul((vec4 *)proj, view, vp[f]);
+    }
+    app_pass_begin(app, "cube depth (1 layered pass)");
+    shd_use(&state.layered_prog);
+    set_light_uniforms(&state.layered_prog, app_params(app));
+    glUniformMatrix4fv(glGetUniformLocation(state.layered_prog.id, "u_face_view_proj"), 6, GL_FALSE, &vp[0][0][0]);
+    glEnable(GL_DEPTH_TEST);
+    fbo_bind(&state.layered_fbo);
+    glClear(GL_DEPTH_BUFFER_BIT); /* every layer */
+    scene_draw(&state.scene, &state.layered_prog, true);
+    app_pass_end(app);
+}
+
+/* Six depth passes, one per face, with the student's matrices (or one
+ * layered pass, passes = layered). */
 static void cube_pass(app_t *app) {
     par_set_t *p = app_params(app);
     lab03_light_position(app, state.light);
     ensure_cube(256 << par_i(p, "cube_size"));
     mat4 proj;
     cube_face_proj(par_f(p, "near"), par_f(p, "far"), proj);
+    if (par_i(p, "passes") == 1) {
+        layered_pass(app, proj);
+        return;
+    }
     app_pass_begin(app, "cube depth (6 faces)");
     shd_use(&state.depth_prog);
     set_light_uniforms(&state.depth_prog, p);
@@ -115,6 +162,8 @@ static void cube_faces_view(app_t *app) {
                          &(dbg_tex_view_t){.mode = DBG_TEX_HEAT, .face = f, .rect = r, .max = SHOWN_RANGE / far});
         dbg_text(dbg, r.x + 8, r.y + 8, 2.0f, (vec3){1, 1, 1}, face_names[f]);
     }
+    if (par_i(app_params(app), "passes") == 1)
+        dbg_text(dbg, 20, h - 40, 2.0f, (vec3){1, 1, 1}, "one layered pass (cube_layers.geom)");
     dbg_legend(dbg, (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, 0.0f, SHOWN_RANGE, "distance to the light");
 }
 
@@ -143,6 +192,7 @@ static bool init(app_t *app) {
     return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
            app_shader(app, &state.depth_prog, "world.vert", "cube_depth.frag", NULL) &&
            app_shader(app, &state.bulb_prog, "world.vert", "bulb.frag", NULL) &&
+           app_shader_gs(app, &state.layered_prog, "cube_layers.vert", "cube_layers.geom", "cube_depth.frag", NULL) &&
            ensure_cube(256 << par_i(app_params(app), "cube_size"));
 }
 
@@ -179,8 +229,10 @@ static void cleanup(app_t *app) {
     shd_destroy(&state.scene_prog);
     shd_destroy(&state.depth_prog);
     shd_destroy(&state.bulb_prog);
+    shd_destroy(&state.layered_prog);
     mesh_gpu_free(&state.bulb);
     fbo_destroy(&state.fbo);
+    fbo_destroy(&state.layered_fbo);
     tex_destroy(&state.cube);
 }
 

@@ -4,5 +4,10 @@
 
 #include "student.h"
 #include "world.h"
+#include "shadelab/tex.h"
+
+/* The cube map of the last frame's depth pass (six passes or one layered
+ * pass, as the parameter passes says). */
+const tex_t *lab03_cube_map(void);
 
 #endif

@@ -18,4 +18,15 @@ void cube_face_view(int face, const vec3 light_pos, mat4 view);
  * exactly one face (a 90° field of view), from znear to zfar. */
 void cube_face_proj(float znear, float zfar, mat4 proj);
 
+/* Going further (graded): shaders/cube_layers.geom, the geometry shader of
+ * the one-pass depth pass (passes = layered). Input: one world-space
+ * triangle (g_world_pos[0..2]) and u_face_view_proj[k] =
+ * cube_face_proj() * cube_face_view(k, light) for the six faces. Output:
+ * for each face k, the triangle as a primitive of its own whose three
+ * vertices all carry gl_Layer = k, gl_Position = u_face_view_proj[k] times
+ * the corner, and v_world_pos = the corner in world space (what
+ * stored_distance() reads). Every layer must end up holding exactly what
+ * the six passes render into face k. A face that cannot see the triangle
+ * may be skipped, never a face that can. */
+
 #endif

@@ -16,6 +16,8 @@ static const par_def_t params[] = {
      .help = "far distance of the frusta; stored distances are divided by it"},
     {"bias", PAR_FLOAT, .def = 0.05f, .min = 0.0f, .max = 0.5f,
      .help = "distance offset in the comparison (world units)"},
+    {"passes", PAR_ENUM, .def = 0, .items = {"six", "layered"}, .key = 'L',
+     .help = "the depth pass: six passes, one per face, or one layered pass through shaders/cube_layers.geom"},
 };
 
 static const dbg_view_def_t views[] = {

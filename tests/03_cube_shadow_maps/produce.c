@@ -1,7 +1,9 @@
 /* Lab 03 — the producer of the graded tests (see tests/common/producer.h):
  * what the student's code computes, handed to the judges as data. Probes
- * and renders are the common cases; this lab adds the face matrices and
- * cube_shadow_lit() evaluated against a cube map the judge fills. */
+ * and renders are the common cases; this lab adds the face matrices,
+ * cube_shadow_lit() evaluated against a cube map the judge fills, and the
+ * cube map the lab's depth pass renders. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -9,6 +11,7 @@
 #include "lab.h"
 #include "producer.h"
 #include "shadelab/gl.h"
+#include "shadelab/log.h"
 #include "shadelab/mesh.h"
 
 /* cube_face_view() of faces 0..5 for each of "lights" (vec3 each), and
@@ -87,4 +90,28 @@ static void lit_case(prod_t *p) {
     tex_destroy(&probe.target);
 }
 
-PRODUCER_CASES({"faces", faces_case}, {"lit", lit_case});
+/* The lab opened as the judge asks (its parameters, passes = layered
+ * among them), one frame drawn: the cube map of that frame's depth pass as
+ * "face0" .. "face5"; then the same frame with passes = six, as "six0" ..
+ * "six5", so that the judge can tell the layered pass's mistakes from the
+ * face matrices' and stored_distance()'s. */
+static void cube_case(prod_t *p) {
+    app_t *app = prod_open_lab(p);
+    int view = app_find_view(app, "cube_faces");
+    img_t img = {0};
+    if (!app_render(app, view, &img)) prod_fail(p, "cube: rendering the lab failed: %s", log_last_error());
+    img_free(&img);
+    prod_out_cube(p, lab03_cube_map());
+    if (!app_set(app, "passes=six") || !app_render(app, view, &img))
+        prod_fail(p, "cube: rendering the six passes failed: %s", log_last_error());
+    img_free(&img);
+    for (int f = 0; f < 6; f++) {
+        char name[8];
+        snprintf(name, sizeof name, "six%d", f);
+        if (!tex_read(lab03_cube_map(), f, &img)) prod_fail(p, "cube: reading face %d failed", f);
+        prod_out_image(p, name, &img);
+        img_free(&img);
+    }
+}
+
+PRODUCER_CASES({"faces", faces_case}, {"lit", lit_case}, {"cube", cube_case});
