@@ -9,9 +9,10 @@
  * measures it per pixel.
  *
  * Student code: student.c (split distances, cascade fitting with
- * stabilisation, the LiSPSM matrix).
+ * stabilisation, the LiSPSM matrix); going further, shaders/cascade_blend.glsl
+ * (blending between cascades over a band before each split).
  *
- * Controls: 1-8 views, M next method, mouse orbits, H help. */
+ * Controls: 1-9 views, M next method, B blend, mouse orbits, H help. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +29,7 @@ static struct {
     shadow_map_t maps[4];
     int count;
     float split_far[4];
+    float blend_band; /* 0: switch at the splits; else the band, a fraction of each slice */
     vec3 light;
     vec3 frusta[4][8]; /* slices, for the overview */
 } state;
@@ -117,27 +119,31 @@ static void light_cameras(app_t *app) {
     int size = (int)lroundf((float)total / sqrtf((float)state.count));
     const app_camera_t *cam = app_camera(app);
     vec3 view_dir = {-cam->view[0][2], -cam->view[1][2], -cam->view[2][2]};
+    state.blend_band = par_b(p, "blend") ? par_f(p, "blend_band") : 0.0f;
     for (int i = 0; i < state.count; i++) {
         vec3 corners[8], body[BODY_POINTS];
-        slice_corners(app, c[i], c[i + 1], corners);
+        /* Blending reads map i in the band at the end of slice i - 1, so its
+         * map must cover that band too: the slices overlap by it. */
+        float start = i > 0 ? c[i] - state.blend_band * (c[i] - c[i - 1]) : c[i];
+        slice_corners(app, start, c[i + 1], corners);
         memcpy(state.frusta[i], corners, sizeof corners);
         state.split_far[i] = c[i + 1];
         shadow_map_resize(&state.maps[i], size, 0);
         mat4 view, proj, vp;
         if (method == M_LISPSM || method == M_BOTH) {
-            int n = body_points(app, c[i], c[i + 1], body);
-            lispsm_matrix(body, n, state.light, cam->eye, view_dir, fmaxf(c[i], LAB04_NEAR), c[i + 1],
+            int n = body_points(app, start, c[i + 1], body);
+            lispsm_matrix(body, n, state.light, cam->eye, view_dir, fmaxf(start, LAB04_NEAR), c[i + 1],
                           par_f(p, "lispsm_n"), vp);
             glm_mat4_identity(view);
             glm_mat4_copy(vp, proj);
         } else if (method == M_UNIFORM) {
             /* The fair baseline: an orthographic box fitted tightly, in light
              * space, to the same body LiSPSM gets. */
-            int n = body_points(app, c[i], c[i + 1], body);
+            int n = body_points(app, start, c[i + 1], body);
             fit_points(body, n, view, proj);
         } else {
             /* The cross-sections only: the cascade reaches towards the light itself. */
-            int n = body_points(app, c[i], c[i + 1], body) / 2;
+            int n = body_points(app, start, c[i + 1], body) / 2;
             fit_cascade((const vec3 *)body, n, state.light, size, par_b(p, "stabilize"), view, proj);
         }
         shadow_map_set_camera(&state.maps[i], view, proj);
@@ -173,6 +179,8 @@ static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 ey
     }
     shd_set_float(s, "u_map_size", (float)state.maps[0].size);
     shd_set_float(s, "u_bias", par_f(app_params(app), "bias"));
+    shd_set_float(s, "u_near", LAB04_NEAR);
+    shd_set_float(s, "u_blend_band", state.blend_band);
     shd_set_vec3(s, "u_view_dir", (vec3){-cam->view[0][2], -cam->view[1][2], -cam->view[2][2]});
     light_t light = {.type = LIGHT_DIRECTIONAL};
     glm_vec3_copy(state.light, light.direction);
@@ -247,8 +255,9 @@ static void frame(app_t *app) {
                    : !strcmp(view, "cascades")       ? 3
                    : !strcmp(view, "texel_grid")     ? 4
                    : !strcmp(view, "shadow_mask")    ? 5
+                   : !strcmp(view, "blend_value")    ? 7
                                                      : 0;
-        if (mode != 5 && mode != 2) dbg_draw_sky(app_dbg(app));
+        if (mode != 5 && mode != 2 && mode != 7) dbg_draw_sky(app_dbg(app));
         draw_scene(app, mode, cam->view_proj, cam->eye);
         if (mode == 1)
             dbg_legend(dbg, (dbg_rect_t){w - 260, h - 50, 220, 14}, DBG_CMAP_HEAT, -2.0f, 6.0f,

@@ -1,4 +1,5 @@
-/* Lab 04 — perspective aliasing: the functions you write in student.c.
+/* Lab 04 — perspective aliasing: the functions you write in student.c
+ * (going further, one GLSL function in shaders/cascade_blend.glsl, below).
  *
  * Conventions as in lab 01: cglm matrices, GL clip space. Light directions
  * are unit vectors from the scene towards the light. */
@@ -48,5 +49,21 @@ void fit_cascade(const vec3 *points, int count, const vec3 light_dir, int resolu
  * (orthographic) map. */
 void lispsm_matrix(const vec3 *body, int count, const vec3 light_dir, const vec3 eye, const vec3 view_dir, float z_near,
                    float z_far, float n_override, mat4 out);
+
+/* Going further (graded), in GLSL — shaders/cascade_blend.glsl:
+ *
+ *     vec2 cascade_blend(float d, float near, float split_far[4], int count, float band);
+ *
+ * d is the fragment's view depth (along the view direction from the eye).
+ * Slice k (k = 0 .. count - 1, count 1..4) covers [a_k, b_k] with a_0 = near,
+ * a_k = split_far[k - 1] and b_k = split_far[k]. It returns vec2(i, w): i the
+ * slice holding d (the first k < count - 1 with d <= b_k, else count - 1, as
+ * without blending; depths before near are in slice 0), w in [0, 1] the
+ * weight of cascade i + 1, the shadow being (1 - w) lit_i + w lit_(i+1).
+ * `band` is a FRACTION of the slice's length, 0..1: the band is the end of
+ * slice i, from s = b_i - band (b_i - a_i) to the split b_i, and w rises
+ * linearly across it, w = clamp((d - s) / (b_i - s), 0, 1): 0 before s, 1 at
+ * the split, so the shadow is continuous in d. w = 0 in the last slice
+ * (there is no next cascade), and everywhere when band <= 0. */
 
 #endif

@@ -15,6 +15,10 @@ static const par_def_t params[] = {
      .help = "texels per side of ONE map holding all the texels (cascades share them)"},
     {"stabilize", PAR_BOOL, .def = 0,
      .help = "cascades: fixed size, texel-snapped: no shimmering, but fewer useful texels"},
+    {"blend", PAR_BOOL, .def = 0, .key = 'B',
+     .help = "cascades: fade into the next cascade over a band before each split (shaders/cascade_blend.glsl)"},
+    {"blend_band", PAR_FLOAT, .def = 0.2f, .min = 0.0f, .max = 1.0f,
+     .help = "blend band: the fraction of each slice, before its far split, over which the next cascade fades in"},
     {"light_case", PAR_ENUM, .def = L_CUSTOM, .items = {"custom", "behind", "facing", "parallel"},
      .help = "custom = azimuth/elevation; or the hard cases: light behind / facing / along the view"},
     {"light_azimuth", PAR_FLOAT, .def = 120.0f, .min = 0.0f, .max = 360.0f, .help = "custom light: compass angle"},
@@ -31,6 +35,7 @@ static const dbg_view_def_t views[] = {
     {"overview", "from above: the view frustum, its splits, and each light frustum"},
     {"shadow_mask", "1 = lit, 0 = shadow: what the grader checks"},
     {"aliasing_value", "the aliasing measure as grey, log2(pixels) + 8 over 16: what the grader reads"},
+    {"blend_value", "the cascade read i and the next one's weight w, as grey (i + w + 1) / 5: what the grader reads"},
 };
 
 /* The camera stands at the start of a long avenue, looking along it. */
