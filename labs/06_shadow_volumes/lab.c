@@ -10,16 +10,20 @@
  * stays 0. Pixel-exact shadows, at the price of fill rate and CPU work.
  *
  * Student code: student.c — edge adjacency, silhouettes, extrusion and the
- * GL state of the three passes.
+ * GL state of the three passes; going further, shaders/extrude.geom — the
+ * silhouette quads emitted by a geometry shader (extrusion = gpu).
  *
  * Controls: 1-6 views, L light type, V show volumes, S single/two-pass
- * stencil, A animate the light, mouse orbits, H help. */
+ * stencil, G CPU/GPU extrusion, A animate the light, mouse orbits, H help. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "lab.h"
 #include "shadelab/gl.h"
+#include "shadelab/log.h"
 #include "shadelab/rt.h"
 #include "shadelab/ui.h"
 
@@ -28,6 +32,17 @@ enum { VIEW_FINAL, VIEW_COUNTS, VIEW_SILHOUETTE, VIEW_VOLUMES, VIEW_PROBE, VIEW_
 /* Triangles of the knot --bench times silhouettes and extrusion on. */
 #define BENCH_KNOT_SEGMENTS 2500
 #define BENCH_KNOT_TUBE     20
+
+/* A caster as GL_TRIANGLES_ADJACENCY for shaders/extrude.geom: per triangle
+ * a, n_ab, b, n_bc, c, n_ca, where n_xy is the third vertex of the
+ * neighbour across the edge x-y. */
+typedef struct adjacent_mesh_t {
+    unsigned vao, vbo, ibo;
+    int index_count; /* 0: the adjacency does not cover every edge (nothing to draw) */
+} adjacent_mesh_t;
+
+/* Room per triangle for what extrude.geom emits: three quads of two triangles. */
+#define GPU_VERTICES_PER_TRIANGLE 18
 
 static struct {
     scene_t scene;
@@ -43,6 +58,18 @@ static struct {
     vol_caster_t bench_knot;            /* built on the first --bench frame */
     vec3 *bench_vertices;               /* its volume */
     bool bench_knot_tried;
+    /* Extrusion on the GPU: the program with the student's extrude.geom (0
+     * while it does not build; why in extrude_error), each caster with its
+     * neighbours, and the emitted quads read back for the probe and
+     * silhouette views (gpu_vertices; gpu_capacity of them). */
+    unsigned extrude_prog, capture_buffer;
+    bool extrude_captures; /* whether it writes gl_Position at all */
+    char extrude_error[4096], extrude_path[SHD_PATH_MAX];
+    time_t extrude_mtime;
+    adjacent_mesh_t adjacent[VOL_CASTERS];
+    vec4 *gpu_captured;
+    vec3 *gpu_vertices;
+    int gpu_capacity;
 } state;
 
 /* ---- casters --------------------------------------------------------------- */
@@ -66,7 +93,17 @@ static int extrude(vol_caster_t *c, vec3 *out, float distance) {
 
 static bool caster_on(const app_t *app, int i) { return par_b(app_params((app_t *)app), vol_caster_names[i]); }
 
+static bool gpu_extrusion(const app_t *app) { return par_i(app_params((app_t *)app), "extrusion") == 1; }
+
 static void update_volumes(app_t *app) {
+    if (gpu_extrusion(app)) {
+        /* The geometry shader extrudes while the stencil pass draws: no CPU work. */
+        for (int i = 0; i < VOL_CASTERS; i++)
+            state.casters[i].silhouette_count = state.casters[i].first_vertex = state.casters[i].vertex_count = 0;
+        state.volume_vertex_count = 0;
+        state.ms_silhouette = state.ms_extrusion = 0.0;
+        return;
+    }
     float distance = par_f(app_params(app), "extrude_distance");
     app_pass_begin(app, "silhouette + extrusion (CPU)");
     double t0 = now_ms();
@@ -119,6 +156,282 @@ static void bench_big_mesh(app_t *app) {
     app_pass_end(app);
 }
 
+/* ---- extrusion on the GPU (extrusion = gpu) ------------------------------------ */
+
+/* The adjacency as six indices per triangle (adjacent_mesh_t); false when
+ * it does not give every edge of every triangle its neighbour. */
+static bool adjacency_indices(const mesh_cpu_t *m, const vol_adjacency_t *adj, uint32_t *out) {
+    int tris = m->index_count / 3;
+    if (tris == 0 || adj->edge_count != 3 * tris / 2) return false;
+    for (int i = 0; i < 6 * tris; i++) out[i] = i % 2 ? UINT32_MAX : m->indices[3 * (i / 6) + (i % 6) / 2];
+    for (int e = 0; e < adj->edge_count; e++) {
+        const vol_edge_t *edge = &adj->edges[e];
+        for (int s = 0; s < 2; s++) {
+            uint32_t t = edge->tri[s], o = edge->tri[1 - s];
+            if (t >= (uint32_t)tris || o >= (uint32_t)tris) return false;
+            const uint32_t *i = m->indices + 3 * t, *j = m->indices + 3 * o;
+            for (int k = 0; k < 3; k++) {
+                uint32_t a = i[k], b = i[(k + 1) % 3];
+                if ((a != edge->v[0] || b != edge->v[1]) && (a != edge->v[1] || b != edge->v[0])) continue;
+                for (int q = 0; q < 3; q++)
+                    if (j[q] != a && j[q] != b) out[6 * t + 2 * k + 1] = j[q];
+            }
+        }
+    }
+    for (int i = 1; i < 6 * tris; i += 2)
+        if (out[i] == UINT32_MAX) return false;
+    return true;
+}
+
+static void adjacent_mesh_free(adjacent_mesh_t *g) {
+    if (g->ibo) glDeleteBuffers(1, &g->ibo);
+    if (g->vbo) glDeleteBuffers(1, &g->vbo);
+    if (g->vao) glDeleteVertexArrays(1, &g->vao);
+    memset(g, 0, sizeof *g);
+}
+
+/* Uploads m with the neighbours adj gives; an adjacency that does not
+ * cover every edge leaves nothing to draw (index_count 0). */
+static bool adjacent_mesh_init(adjacent_mesh_t *g, const mesh_cpu_t *m, const vol_adjacency_t *adj) {
+    memset(g, 0, sizeof *g);
+    size_t n = 6 * (size_t)(m->index_count / 3);
+    uint32_t *indices = malloc(sizeof *indices * (n > 0 ? n : 1));
+    if (!indices) return false;
+    if (adjacency_indices(m, adj, indices)) {
+        glGenVertexArrays(1, &g->vao);
+        glGenBuffers(1, &g->vbo);
+        glGenBuffers(1, &g->ibo);
+        glBindVertexArray(g->vao);
+        glBindBuffer(GL_ARRAY_BUFFER, g->vbo);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(vec3) * (size_t)m->vertex_count), m->positions,
+                     GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, (GLsizei)sizeof(vec3), (void *)0);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->ibo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof *indices * n), indices, GL_STATIC_DRAW);
+        glBindVertexArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        g->index_count = (int)n;
+    }
+    free(indices);
+    return gl_check("uploading a caster with its neighbours");
+}
+
+/* One stage of the extrusion program, its compiler's messages mapped to
+ * the files (into state.extrude_error); 0 on failure. */
+static unsigned extrude_stage(GLenum type, const char *name, const char *const dirs[SHD_MAX_DIRS]) {
+    shd_source_t src;
+    if (!shd_preprocess(name, dirs, NULL, &src)) {
+        snprintf(state.extrude_error, sizeof state.extrude_error, "%s", log_last_error());
+        return 0;
+    }
+    GLuint s = glCreateShader(type);
+    const char *text = src.text;
+    glShaderSource(s, 1, &text, NULL);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = "";
+        glGetShaderInfoLog(s, sizeof log, NULL, log);
+        shd_map_log(&src, log, state.extrude_error, sizeof state.extrude_error);
+        glDeleteShader(s);
+        s = 0;
+    }
+    shd_source_free(&src);
+    return s;
+}
+
+/* The program extrude.vert + the student's extrude.geom + volume.frag,
+ * built here because shd_ makes vertex + fragment programs only. It also
+ * captures gl_Position (transform feedback), so the views and the grader
+ * can read back what the geometry shader emits. A failure keeps the
+ * previous program and leaves the reason in state.extrude_error. */
+static bool build_extrude_program(app_t *app) {
+    const char *dirs[SHD_MAX_DIRS];
+    app_shader_dirs(app, dirs);
+    struct stat st;
+    state.extrude_error[0] = '\0';
+    if (shd_find("extrude.geom", dirs, state.extrude_path, sizeof state.extrude_path))
+        state.extrude_mtime = stat(state.extrude_path, &st) == 0 ? st.st_mtime : 0;
+    static const GLenum types[3] = {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
+    static const char *const names[3] = {"extrude.vert", "extrude.geom", "volume.frag"};
+    GLuint stages[3] = {0}, p = 0;
+    bool ok = true, captures = false;
+    for (int i = 0; i < 3 && ok; i++) ok = (stages[i] = extrude_stage(types[i], names[i], dirs)) != 0;
+    if (ok) {
+        p = glCreateProgram();
+        for (int i = 0; i < 3; i++) glAttachShader(p, stages[i]);
+        glBindAttribLocation(p, 0, "a_position");
+        const char *captured[1] = {"gl_Position"};
+        glTransformFeedbackVaryings(p, 1, captured, GL_INTERLEAVED_ATTRIBS);
+        glLinkProgram(p);
+        GLint linked = 0, in = 0, out = 0;
+        glGetProgramiv(p, GL_LINK_STATUS, &linked);
+        captures = linked;
+        if (!linked) {
+            /* A geometry shader that never writes gl_Position (the stub)
+             * emits nothing to capture, but it may still draw. */
+            glTransformFeedbackVaryings(p, 0, NULL, GL_INTERLEAVED_ATTRIBS);
+            glLinkProgram(p);
+            glGetProgramiv(p, GL_LINK_STATUS, &linked);
+        }
+        if (!linked) {
+            char log[2048] = "";
+            glGetProgramInfoLog(p, sizeof log, NULL, log);
+            snprintf(state.extrude_error, sizeof state.extrude_error, "%s: link failed: %s", state.extrude_path, log);
+            ok = false;
+        } else {
+            glGetProgramiv(p, GL_GEOMETRY_INPUT_TYPE, &in);
+            glGetProgramiv(p, GL_GEOMETRY_OUTPUT_TYPE, &out);
+            if (in != GL_TRIANGLES_ADJACENCY || out != GL_TRIANGLE_STRIP) {
+                snprintf(state.extrude_error, sizeof state.extrude_error,
+                         "%s: the geometry shader must take triangles_adjacency and emit a triangle_strip (its "
+                         "layout qualifiers)",
+                         state.extrude_path);
+                ok = false;
+            }
+        }
+    }
+    for (int i = 0; i < 3; i++)
+        if (stages[i]) glDeleteShader(stages[i]);
+    if (!ok) {
+        if (p) glDeleteProgram(p);
+        return false;
+    }
+    if (state.extrude_prog) glDeleteProgram(state.extrude_prog);
+    state.extrude_prog = p;
+    state.extrude_captures = captures;
+    return true;
+}
+
+/* Rebuilds the program when extrude.geom was saved (window mode). */
+static void reload_extrude_program(app_t *app) {
+    struct stat st;
+    if (!state.extrude_path[0] || stat(state.extrude_path, &st) != 0 || st.st_mtime == state.extrude_mtime) return;
+    if (!build_extrude_program(app)) log_error("%s", state.extrude_error);
+}
+
+static void use_extrude_program(const mat4 view_proj, const vol_light_t *l, float distance) {
+    GLuint p = state.extrude_prog;
+    vec4 light = {l->vector[0], l->vector[1], l->vector[2], l->directional ? 0.0f : 1.0f};
+    glUseProgram(p);
+    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, (const float *)view_proj);
+    glUniform4fv(glGetUniformLocation(p, "u_light"), 1, light);
+    glUniform1f(glGetUniformLocation(p, "u_distance"), distance);
+}
+
+static void draw_adjacent(const adjacent_mesh_t *g) {
+    if (!g->index_count) return;
+    glBindVertexArray(g->vao);
+    glDrawElements(GL_TRIANGLES_ADJACENCY, g->index_count, GL_UNSIGNED_INT, NULL);
+    glBindVertexArray(0);
+}
+
+/* The visible casters' volumes, extruded by the geometry shader as they are drawn. */
+static void draw_gpu_volumes(app_t *app) {
+    if (!state.extrude_prog) return;
+    use_extrude_program(app_camera(app)->view_proj, &state.light, par_f(app_params(app), "extrude_distance"));
+    for (int i = 0; i < VOL_CASTERS; i++)
+        if (caster_on(app, i)) draw_adjacent(&state.adjacent[i]);
+}
+
+/* What extrude.geom emits for g under light l, in world space (the
+ * identity for u_view_proj), captured with transform feedback and the
+ * rasterizer off, into out (room for max vertices). Returns the number of
+ * vertices, or -1 with the reason in why. */
+static int capture_adjacent(const adjacent_mesh_t *g, const vol_light_t *l, float distance, vec4 *out, int max,
+                            char *why, size_t why_size) {
+    if (!state.extrude_prog) {
+        snprintf(why, why_size, "%s", state.extrude_error);
+        return -1;
+    }
+    if (!g->index_count || max <= 0 || !state.extrude_captures) return 0;
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; i++) continue; /* not ours to report */
+    if (!state.capture_buffer) glGenBuffers(1, &state.capture_buffer);
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, state.capture_buffer);
+    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, (GLsizeiptr)(sizeof(vec4) * (size_t)max), NULL, GL_STREAM_READ);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, state.capture_buffer);
+    mat4 identity;
+    glm_mat4_identity(identity);
+    use_extrude_program(identity, l, distance);
+    GLuint query[2];
+    glGenQueries(2, query);
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBeginQuery(GL_PRIMITIVES_GENERATED, query[0]);
+    glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query[1]);
+    glBeginTransformFeedback(GL_TRIANGLES);
+    draw_adjacent(g);
+    glEndTransformFeedback();
+    glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+    glEndQuery(GL_PRIMITIVES_GENERATED);
+    glDisable(GL_RASTERIZER_DISCARD);
+    GLuint generated = 0, written = 0;
+    glGetQueryObjectuiv(query[0], GL_QUERY_RESULT, &generated);
+    glGetQueryObjectuiv(query[1], GL_QUERY_RESULT, &written);
+    glDeleteQueries(2, query);
+    int n = -1;
+    GLenum error = glGetError();
+    if (error != GL_NO_ERROR)
+        snprintf(why, why_size, "capturing what %s emits failed (GL error 0x%x)", state.extrude_path, error);
+    else if (generated > written)
+        snprintf(why, why_size,
+                 "%s emitted %u triangles for %d input triangles; there is room for %d (two per silhouette edge, "
+                 "so at most six per triangle)",
+                 state.extrude_path, generated, g->index_count / 6, max / 3);
+    else
+        n = 3 * (int)written;
+    if (n > 0) glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, (GLsizeiptr)(sizeof(vec4) * (size_t)n), out);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
+    return n;
+}
+
+int lab06_gpu_extrude(const mesh_cpu_t *mesh, const vol_adjacency_t *adj, const vol_light_t *light, float distance,
+                      vec4 *out, int max, char *why, int why_size) {
+    adjacent_mesh_t g;
+    if (!adjacent_mesh_init(&g, mesh, adj)) {
+        snprintf(why, (size_t)why_size, "uploading the mesh failed: %s", log_last_error());
+        return -1;
+    }
+    int n = -1;
+    if (!g.index_count)
+        snprintf(why, (size_t)why_size, "the adjacency does not give every edge both of its triangles");
+    else
+        n = capture_adjacent(&g, light, distance, out, max, why, (size_t)why_size);
+    adjacent_mesh_free(&g);
+    return n;
+}
+
+/* This frame's GPU quads read back, as the CPU's lie in volume_vertices
+ * (each caster's first_vertex and vertex_count set): for the probe and
+ * silhouette views only; the frame itself never waits for them. */
+static const vec3 *read_back_gpu_volumes(const app_t *app) {
+    float distance = par_f(app_params((app_t *)app), "extrude_distance");
+    int n = 0;
+    for (int i = 0; i < VOL_CASTERS; i++) {
+        vol_caster_t *c = &state.casters[i];
+        char why[sizeof state.extrude_error + SHD_PATH_MAX];
+        c->first_vertex = n;
+        c->vertex_count = 0;
+        /* Without a program the reason is on the screen already. */
+        if (!caster_on(app, i) || !state.extrude_prog) continue;
+        int got = capture_adjacent(&state.adjacent[i], &state.light, distance, state.gpu_captured + n,
+                                   state.gpu_capacity - n, why, sizeof why);
+        if (got < 0) {
+            log_error("%s", why);
+            continue;
+        }
+        for (int k = 0; k < got; k++) {
+            const float *v = state.gpu_captured[n + k];
+            glm_vec3_scale((float *)v, v[3] != 0.0f ? 1.0f / v[3] : 1.0f, state.gpu_vertices[n + k]);
+        }
+        c->vertex_count = got;
+        n += got;
+    }
+    return state.gpu_vertices;
+}
+
 /* ---- passes ------------------------------------------------------------------- */
 
 static void draw_scene(app_t *app, int mode) {
@@ -134,6 +447,10 @@ typedef struct volume_draw_t {
 /* The callback stencil_pass() calls: the volumes' sides, once. */
 static void draw_volumes(void *user) {
     const volume_draw_t *d = user;
+    if (gpu_extrusion(d->app)) {
+        draw_gpu_volumes(d->app);
+        return;
+    }
     const shd_t *s = &state.volume_prog;
     shd_use(s);
     shd_set_mat4(s, "u_view_proj", (const float *)app_camera(d->app)->view_proj);
@@ -187,7 +504,16 @@ static void counts_view(app_t *app) {
 
 static void silhouette_view(app_t *app) {
     dbg_t *dbg = app_dbg(app);
-    int edges = 0;
+    int edges = 0, gpu_quads = 0;
+    if (gpu_extrusion(app)) {
+        /* The CPU's silhouette, drawn, against the number of quads the
+         * geometry shader emitted (read back): the two must agree. */
+        read_back_gpu_volumes(app);
+        for (int i = 0; i < VOL_CASTERS; i++) {
+            gpu_quads += state.casters[i].vertex_count / VOL_VERTICES_PER_EDGE;
+            if (caster_on(app, i)) find_silhouettes(&state.casters[i]);
+        }
+    }
     for (int i = 0; i < VOL_CASTERS; i++) {
         const vol_caster_t *c = &state.casters[i];
         for (int e = 0; e < c->silhouette_count; e++) {
@@ -200,6 +526,10 @@ static void silhouette_view(app_t *app) {
     char line[128];
     snprintf(line, sizeof line, "%d silhouette edges", edges);
     dbg_text(dbg, 16, 16, 2.0f, (vec3){1.0f, 0.9f, 0.1f}, line);
+    if (gpu_extrusion(app)) {
+        snprintf(line, sizeof line, "%d quads from extrude.geom", gpu_quads);
+        dbg_text(dbg, 16, 44, 2.0f, gpu_quads == edges ? (vec3){0.5f, 1.0f, 0.5f} : (vec3){1.0f, 0.4f, 0.3f}, line);
+    }
 }
 
 static void volumes_view(app_t *app) {
@@ -213,10 +543,13 @@ static void volumes_view(app_t *app) {
     shd_set_vec4(&state.scene_prog, "u_flat", (vec4){0.0f, 0.0f, 0.05f, 0.2f});
     draw_scene(app, VOL_SCENE_FLAT);
     glDepthFunc(GL_LESS);
-    const shd_t *s = &state.volume_prog;
-    shd_use(s);
-    shd_set_vec4(s, "u_front_color", (vec4){1.0f, 0.45f, 0.05f, 0.38f});
-    shd_set_vec4(s, "u_back_color", (vec4){0.15f, 0.45f, 1.0f, 0.5f});
+    const unsigned programs[2] = {state.volume_prog.id, state.extrude_prog};
+    for (int i = 0; i < 2; i++) {
+        if (!programs[i]) continue;
+        glUseProgram(programs[i]);
+        glUniform4fv(glGetUniformLocation(programs[i], "u_front_color"), 1, (vec4){1.0f, 0.45f, 0.05f, 0.38f});
+        glUniform4fv(glGetUniformLocation(programs[i], "u_back_color"), 1, (vec4){0.15f, 0.45f, 1.0f, 0.5f});
+    }
     volume_draw_t d = {app, 0, state.volume_vertex_count};
     draw_volumes(&d);
     vol_default_state();
@@ -257,11 +590,12 @@ int lab06_probe(const app_t *app, float surface_t, lab06_crossing_t *out, int ma
     rt_unproject(cam->inv_view_proj, px, py, 0.5f, w, h, target);
     glm_vec3_sub(target, (float *)cam->eye, dir);
     glm_vec3_normalize(dir);
+    const vec3 *vertices = gpu_extrusion(app) ? read_back_gpu_volumes(app) : state.volume_vertices;
     int n = 0;
     for (int i = 0; i < VOL_CASTERS; i++) {
         const vol_caster_t *c = &state.casters[i];
         for (int k = 0; k + 2 < c->vertex_count && n < max; k += 3) {
-            const vec3 *v = state.volume_vertices + c->first_vertex + k;
+            const vec3 *v = vertices + c->first_vertex + k;
             float t = ray_triangle(cam->eye, dir, v[0], v[1], v[2]);
             if (t <= 0.0f || t >= surface_t) continue;
             vec3 e1, e2, nrm;
@@ -362,11 +696,33 @@ static bool init(app_t *app) {
     mesh_cpu_t bulb;
     if (!mesh_sphere(&bulb, NULL) || !mesh_upload(&state.bulb, &bulb)) return false;
     mesh_free(&bulb);
-    return app_shader(app, &state.scene_prog, "world.vert", "volume_scene.frag", NULL) &&
-           app_shader(app, &state.volume_prog, "volume.vert", "volume.frag", NULL);
+    if (!app_shader(app, &state.scene_prog, "world.vert", "volume_scene.frag", NULL) ||
+        !app_shader(app, &state.volume_prog, "volume.vert", "volume.frag", NULL))
+        return false;
+    /* The GPU's extrusion: the casters with their neighbours, room to read
+     * back what the geometry shader emits, and its program. */
+    int triangles = 0;
+    for (int i = 0; i < VOL_CASTERS; i++) {
+        if (!adjacent_mesh_init(&state.adjacent[i], &state.casters[i].mesh, &state.casters[i].adj)) return false;
+        triangles += state.casters[i].mesh.index_count / 3;
+    }
+    state.gpu_capacity = GPU_VERTICES_PER_TRIANGLE * triangles;
+    state.gpu_captured = calloc((size_t)(state.gpu_capacity > 0 ? state.gpu_capacity : 1), sizeof(vec4));
+    state.gpu_vertices = calloc((size_t)(state.gpu_capacity > 0 ? state.gpu_capacity : 1), sizeof(vec3));
+    if (!state.gpu_captured || !state.gpu_vertices) return false;
+    if (!build_extrude_program(app)) {
+        /* Only extrusion=gpu needs it: the rest of the lab runs without. */
+        if (gpu_extrusion(app)) {
+            log_error("extrusion=gpu: %s", state.extrude_error);
+            return false;
+        }
+        log_warn("extrusion=gpu stays without volumes until shaders/extrude.geom builds:\n%s", state.extrude_error);
+    }
+    return true;
 }
 
 static void frame(app_t *app) {
+    reload_extrude_program(app);
     lab06_light(app, &state.light);
     update_volumes(app);
     if (app_benching(app)) bench_big_mesh(app);
@@ -387,18 +743,31 @@ static void frame(app_t *app) {
     if (view == VIEW_PROBE) probe_view(app);
     if (app_show_extras(app) && view == VIEW_FINAL) {
         char line[160];
-        snprintf(line, sizeof line, "silhouettes %.2f ms, extrusion %.2f ms (CPU)", state.ms_silhouette,
-                 state.ms_extrusion);
+        if (gpu_extrusion(app))
+            snprintf(line, sizeof line, "silhouettes and extrusion on the GPU (shaders/extrude.geom)");
+        else
+            snprintf(line, sizeof line, "silhouettes %.2f ms, extrusion %.2f ms (CPU)", state.ms_silhouette,
+                     state.ms_extrusion);
         dbg_text(app_dbg(app), 16, 16, 1.5f, (vec3){1, 1, 1}, line);
+    }
+    if (gpu_extrusion(app) && state.extrude_error[0]) {
+        /* The first line of the reason, where the volumes are missing. */
+        char line[160];
+        snprintf(line, sizeof line, "%.*s", (int)strcspn(state.extrude_error, "\n"), state.extrude_error);
+        dbg_text(app_dbg(app), 16, 40, 1.5f, (vec3){1.0f, 0.4f, 0.3f}, line);
     }
 }
 
 static void ui(app_t *app) {
-    (void)app;
     int edges = 0, tris = 0;
     for (int i = 0; i < VOL_CASTERS; i++) {
         edges += state.casters[i].silhouette_count;
         tris += state.casters[i].vertex_count / 3;
+    }
+    if (gpu_extrusion(app)) {
+        ui_text("silhouettes and extrusion: shaders/extrude.geom (GPU, nothing read back)");
+        if (state.extrude_error[0]) ui_text("%s", state.extrude_error);
+        return;
     }
     ui_text("silhouettes: %.3f ms, extrusion: %.3f ms (CPU, this frame)", state.ms_silhouette, state.ms_extrusion);
     ui_text("%d silhouette edges, %d volume triangles", edges, tris);
@@ -466,6 +835,11 @@ static void cleanup(app_t *app) {
     mesh_gpu_free(&state.bulb);
     vol_buffer_destroy(&state.buffer);
     free(state.volume_vertices);
+    for (int i = 0; i < VOL_CASTERS; i++) adjacent_mesh_free(&state.adjacent[i]);
+    if (state.extrude_prog) glDeleteProgram(state.extrude_prog);
+    if (state.capture_buffer) glDeleteBuffers(1, &state.capture_buffer);
+    free(state.gpu_captured);
+    free(state.gpu_vertices);
 }
 
 LAB_MAIN(.init = init, .frame = frame, .cleanup = cleanup, .ui = ui, .report = report);

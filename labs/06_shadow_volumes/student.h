@@ -60,4 +60,19 @@ void ambient_pass_state(void);
 void stencil_pass(bool single_pass, vol_draw_fn draw_volumes, void *user);
 void lit_pass_state(void);
 
+/* (5) Going further (graded): shaders/extrude.geom, a geometry shader that
+ * does (2b) and (3) on the GPU when extrusion=gpu. The lab draws each caster
+ * as GL_TRIANGLES_ADJACENCY, the shader running once per triangle with six
+ * world-space vertices gl_in[0..5].gl_Position (w = 1): the triangle is
+ * gl_in[0], gl_in[2], gl_in[4] (as the mesh winds it), and gl_in[1],
+ * gl_in[3], gl_in[5] are the third vertices of its neighbours across the
+ * edges 0-2, 2-4 and 4-0. Uniforms: u_light (xyz and w = 1: a point light
+ * at xyz; w = 0: a directional light towards the unit vector xyz, as
+ * vol_light_t), u_distance, u_view_proj. It emits, for each silhouette edge
+ * among the triangle's three, the quad that extrude_silhouette() makes of
+ * it — each edge once in all, though both of its triangles run the shader
+ * — as two triangles one after the other (a triangle_strip of four
+ * vertices, then EndPrimitive()), gl_Position = u_view_proj * vec4(corner,
+ * 1.0). Nothing else (no caps). */
+
 #endif

@@ -20,6 +20,8 @@ static const par_def_t params[] = {
     {"stencil", PAR_ENUM, .def = 0, .key = 'S', .items = {"two_pass", "single_pass"},
      .help = "two draws with culling and saturating +1/-1, or one draw with glStencilOpSeparate and wrapping"},
     {"show_volumes", PAR_BOOL, .def = 0, .key = 'V', .help = "final view: draw the volumes over the scene"},
+    {"extrusion", PAR_ENUM, .def = 0, .key = 'G', .items = {"cpu", "gpu"},
+     .help = "where the volumes' sides come from: extrude_silhouette() on the CPU, or shaders/extrude.geom on the GPU"},
     {"extrude_distance", PAR_FLOAT, .def = 40.0f, .min = 2.0f, .max = 200.0f,
      .help = "how far the volumes reach beyond the silhouette (world units); too short and far receivers light up"},
     {"probe_x", PAR_FLOAT, .def = 0.765f, .min = 0.0f, .max = 1.0f,

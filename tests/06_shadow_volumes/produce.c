@@ -155,6 +155,39 @@ static void extrusion_case(prod_t *p) {
     }
 }
 
+/* shaders/extrude.geom on test mesh "mesh" with the reference adjacency
+ * (so that only the shader is judged), for each distance and light of
+ * cases.c: "gpu<d>_<i>", the world-space vertices of the triangles it
+ * emitted (vec4 each, in the order emitted). */
+static void gpu_extrusion_case(prod_t *p) {
+    app_t *app = prod_open_plain(p, 64, 64);
+    mesh_cpu_t m;
+    mesh_for(p, &m);
+    int nh;
+    ref_half_t *h = half_edges(&m, &nh);
+    vol_adjacency_t adj;
+    if (!h || !vol_adjacency_alloc(&adj, &m)) prod_fail(p, "no memory");
+    ref_adjacency(&m, h, nh, &adj);
+    /* Room for more than the six triangles per triangle a correct shader
+     * may emit, so that emitting too much shows as such. */
+    int max = 3 * 8 * (m.index_count / 3);
+    vec4 *out = malloc(sizeof(vec4) * (size_t)max);
+    if (!out) prod_fail(p, "no memory");
+    for (int li = 0; li < LIGHT_CASES; li++)
+        for (int di = 0; di < EXTRUDE_DISTANCES; di++) {
+            char why[6000] = "", name[32];
+            int n = lab06_gpu_extrude(&m, &adj, &lights[li], extrude_distances[di], out, max, why, (int)sizeof why);
+            if (n < 0) prod_fail(p, "extrusion on the GPU: %s", why);
+            snprintf(name, sizeof name, "gpu%d_%d", di, li);
+            prod_out(p, name, out, sizeof(vec4) * (size_t)n);
+        }
+    free(out);
+    vol_adjacency_free(&adj);
+    free(h);
+    mesh_free(&m);
+    app_close(app);
+}
+
 /* ---- the passes' GL state ------------------------------------------------------ */
 
 /* ambient_pass_state() / lit_pass_state() from each start: "state<s>";
@@ -176,4 +209,5 @@ static void probe_crossings_case(prod_t *p) {
 PRODUCER_CASES({"adjacency", adjacency_case}, {"refusal", refusal_case}, {"open_model", open_model_case},
                {"faces_light", faces_light_case}, {"silhouettes", silhouettes_case}, {"extrusion", extrusion_case},
                {"ambient_state", ambient_state_case}, {"lit_state", lit_state_case},
-               {"stencil_pass", stencil_pass_case}, {"probe_crossings", probe_crossings_case});
+               {"stencil_pass", stencil_pass_case}, {"probe_crossings", probe_crossings_case},
+               {"gpu_extrusion", gpu_extrusion_case});

@@ -431,3 +431,205 @@ Test(extrusion, quads_face_outward) {
     check_extrusion(MESH_TORUS, true);
     check_extrusion(MESH_BUNNY, true);
 }
+
+/* ---- extrusion on the GPU (going further) ------------------------------------------ */
+
+/* The mesh's vertices by x, to find the vertex at a position. */
+typedef struct by_x_t {
+    float x;
+    uint32_t v;
+} by_x_t;
+
+static int cmp_x(const void *p, const void *q) {
+    float a = ((const by_x_t *)p)->x, b = ((const by_x_t *)q)->x;
+    return a < b ? -1 : a > b;
+}
+
+/* The vertex of m within tol of p, or -1. */
+static int vertex_at(const mesh_cpu_t *m, const by_x_t *xs, const float *p, float tol) {
+    int lo = 0, hi = m->vertex_count;
+    while (lo < hi) {
+        int mid = (lo + hi) / 2;
+        if (xs[mid].x < p[0] - tol)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    for (int i = lo; i < m->vertex_count && xs[i].x <= p[0] + tol; i++)
+        if (near3(m->positions[xs[i].v], p, tol)) return (int)xs[i].v;
+    return -1;
+}
+
+/* The reference silhouette edge u -> v (ref is sorted as the half-edges are), or -1. */
+static int ref_edge(const ref_half_t *ref, int n, uint32_t u, uint32_t v) {
+    ref_half_t key = {u, v, 0};
+    const ref_half_t *f = bsearch(&key, ref, (size_t)n, sizeof *ref, cmp_half);
+    return f ? (int)(f - ref) : -1;
+}
+
+typedef struct gpu_case_t {
+    const mesh_cpu_t *m;
+    const ref_half_t *h;
+    int nh;
+    const by_x_t *xs;
+    ref_half_t *ref, *amb;
+    bool *found;
+} gpu_case_t;
+
+/* What the shader emitted for light li at distance di: whole quads, each
+ * on a silhouette edge (edges within 1e-4 of edge-on may have one or
+ * not), each edge once, each quad exactly as extrude_silhouette() must
+ * make it: the ends and the ends moved `distance` away from the light,
+ * tiled by two triangles wound alike, facing out of the volume. */
+static void check_gpu_case(const gpu_case_t *g, const char *mesh_name, int li, int di, const vec4 *got, int nv) {
+    const mesh_cpu_t *m = g->m;
+    const vol_light_t *l = &lights[li];
+    const float distance = extrude_distances[di], tol = corner_tolerance(distance);
+    int n_amb, n_ref = ref_silhouette(m, g->h, g->nh, l, g->ref, g->amb, &n_amb);
+    char who[160];
+    snprintf(who, sizeof who, "shaders/extrude.geom, %s, %s light %d, distance %g", mesh_name,
+             l->directional ? "directional" : "point", li, distance);
+    cr_assert(nv % 6 == 0,
+              "%s: emitted %d triangles, not whole quads (two triangles each, one after the other); the mesh has %d "
+              "silhouette edges for this light",
+              who, nv / 3, n_ref);
+    memset(g->found, 0, sizeof *g->found * (size_t)(n_ref > 0 ? n_ref : 1));
+    int matched = 0;
+    for (int qi = 0; qi < nv / 6; qi++) {
+        vec3 q[6];
+        for (int k = 0; k < 6; k++) {
+            const float *v = got[6 * qi + k];
+            cr_assert(fabsf(v[3] - 1.0f) < 1e-5f,
+                      "%s: quad %d, vertex %d has w = %g with u_view_proj the identity: emit u_view_proj * "
+                      "vec4(corner, 1.0), the corner a finite u_distance away",
+                      who, qi, k, v[3]);
+            glm_vec3_copy((float *)v, q[k]);
+        }
+        /* The edge it stands on: the mesh's vertices among its corners. */
+        int ends[6], n_ends = 0;
+        for (int k = 0; k < 6; k++) {
+            int v = vertex_at(m, g->xs, q[k], 1e-5f);
+            bool seen = v < 0;
+            for (int e = 0; e < n_ends && !seen; e++) seen = ends[e] == v;
+            if (!seen) ends[n_ends++] = v;
+        }
+        int at = -1;
+        bool ambiguous = false, mesh_edge = false;
+        uint32_t eu = 0, ev = 0;
+        for (int i = 0; i < n_ends && at < 0; i++)
+            for (int j = i + 1; j < n_ends && at < 0; j++) {
+                uint32_t u = (uint32_t)ends[i], v = (uint32_t)ends[j];
+                if (find_half(g->h, g->nh, u, v) < 0) continue;
+                mesh_edge = true, eu = u, ev = v;
+                at = ref_edge(g->ref, n_ref, u, v);
+                if (at < 0) at = ref_edge(g->ref, n_ref, v, u);
+                ambiguous |= is_ambiguous(g->amb, n_amb, u, v);
+            }
+        if (at < 0 && ambiguous) continue;
+        cr_assert(at >= 0 || mesh_edge,
+                  "%s: quad %d does not stand on an edge of the mesh (%d of its corners are mesh vertices, and no "
+                  "two of them share an edge): the triangle is gl_in[0], gl_in[2], gl_in[4], the neighbours' "
+                  "vertices are at the odd indices",
+                  who, qi, n_ends);
+        cr_assert(at >= 0,
+                  "%s: quad %d stands on edge %u-%u, which is not a silhouette edge (both of its triangles face the "
+                  "light, or neither): the neighbour across gl_in[0]-gl_in[2] has the vertices gl_in[0], gl_in[1], "
+                  "gl_in[2], but in which order does it run through the shared edge? Facing as in faces_light()",
+                  who, qi, eu, ev);
+        const ref_half_t *e = &g->ref[at];
+        cr_assert(!g->found[at],
+                  "%s: silhouette edge %u -> %u has two quads: emit it from one of its two triangles only (the one "
+                  "that faces the light)",
+                  who, e->a, e->b);
+        g->found[at] = true;
+        matched++;
+        /* Its corners: a, b, and both moved `distance` away from the light. */
+        vec3 c[4];
+        glm_vec3_copy(m->positions[e->a], c[0]);
+        glm_vec3_copy(m->positions[e->b], c[1]);
+        for (int k = 0; k < 2; k++) {
+            vec3 away;
+            if (l->directional)
+                glm_vec3_negate_to((float *)l->vector, away);
+            else
+                glm_vec3_sub(c[k], (float *)l->vector, away);
+            glm_vec3_normalize(away);
+            glm_vec3_copy(c[k], c[2 + k]);
+            glm_vec3_muladds(away, distance, c[2 + k]);
+        }
+        int use[4] = {0}, ids[6];
+        for (int k = 0; k < 6; k++) {
+            ids[k] = corner(q[k], c, tol);
+            cr_assert(ids[k] >= 0,
+                      "%s: edge %u -> %u, vertex %d of its quad (%.4f %.4f %.4f) is neither an end of the edge nor an "
+                      "end moved %g away from the light (the nearest such point is %.4f away)",
+                      who, e->a, e->b, k, q[k][0], q[k][1], q[k][2], distance, nearest_corner(q[k], c));
+            use[ids[k]]++;
+        }
+        for (int t = 0; t < 2; t++)
+            cr_assert(ids[3 * t] != ids[3 * t + 1] && ids[3 * t + 1] != ids[3 * t + 2] && ids[3 * t] != ids[3 * t + 2],
+                      "%s: edge %u -> %u: triangle %d of its quad is degenerate", who, e->a, e->b, t);
+        cr_assert(use[0] && use[1] && use[2] && use[3] &&
+                      ((use[0] == 2 && use[3] == 2) || (use[1] == 2 && use[2] == 2)),
+                  "%s: edge %u -> %u: the two triangles do not tile the quad (a strip of four vertices does)", who,
+                  e->a, e->b);
+        vec3 n0, n1;
+        tri_normal(q[0], q[1], q[2], n0);
+        tri_normal(q[3], q[4], q[5], n1);
+        cr_assert(glm_vec3_dot(n0, n1) > 0.0f, "%s: edge %u -> %u: the quad's two triangles are wound opposite ways",
+                  who, e->a, e->b);
+        /* The occluder's side: the light-facing triangle's third vertex. */
+        uint32_t third = 0;
+        for (int k = 0; k < 3; k++) {
+            uint32_t v = m->indices[3 * e->tri + k];
+            if (v != e->a && v != e->b) third = v;
+        }
+        vec3 mid, inward;
+        glm_vec3_lerp(c[0], c[1], 0.5f, mid);
+        glm_vec3_sub(m->positions[third], mid, inward);
+        cr_assert(glm_vec3_dot(n0, inward) < 0.0f,
+                  "%s: edge %u -> %u: the quad faces into the volume (towards the caster); it continues the "
+                  "light-facing triangle's surface, so it must run through the edge b -> a",
+                  who, e->a, e->b);
+    }
+    cr_assert_eq(matched, n_ref, "%s: %d silhouette edges, but quads on %d of them", who, n_ref, matched);
+}
+
+/* The producer runs the student's geometry shader on the mesh with the
+ * reference adjacency and captures what it emits; it is judged against
+ * the silhouette and the quads defined from the mesh alone. */
+static void check_gpu_extrusion(int which) {
+    mesh_cpu_t m;
+    mesh(which, &m);
+    int nh;
+    ref_half_t *h = half_edges(&m, &nh);
+    by_x_t *xs = malloc(sizeof *xs * (size_t)m.vertex_count);
+    gpu_case_t g = {.m = &m, .h = h, .nh = nh, .xs = xs};
+    g.ref = malloc(sizeof *g.ref * (size_t)nh), g.amb = malloc(sizeof *g.amb * (size_t)nh);
+    g.found = malloc(sizeof *g.found * (size_t)nh);
+    cr_assert(h && xs && g.ref && g.amb && g.found);
+    for (int v = 0; v < m.vertex_count; v++) xs[v] = (by_x_t){m.positions[v][0], (uint32_t)v};
+    qsort(xs, (size_t)m.vertex_count, sizeof *xs, cmp_x);
+    wire_t in = {0}, out;
+    wire_add(&in, "mesh", WIRE_BYTES, &which, sizeof which);
+    judge_produce("gpu_extrusion", &in, &out);
+    for (int li = 0; li < LIGHT_CASES; li++)
+        for (int di = 0; di < EXTRUDE_DISTANCES; di++) {
+            char name[32];
+            snprintf(name, sizeof name, "gpu%d_%d", di, li);
+            const vec4 *got;
+            int nv;
+            judge_get_array(&out, name, sizeof(vec4), &got, &nv);
+            check_gpu_case(&g, mesh_names[which], li, di, got, nv);
+        }
+    free(g.ref), free(g.amb), free(g.found), free(xs), free(h);
+    wire_free(&in), wire_free(&out);
+    mesh_free(&m);
+}
+
+Test(gpu_extrusion, quads_match_silhouette) {
+    check_gpu_extrusion(MESH_BOX);
+    check_gpu_extrusion(MESH_TORUS);
+    check_gpu_extrusion(MESH_KNOT);
+    check_gpu_extrusion(MESH_BUNNY);
+}

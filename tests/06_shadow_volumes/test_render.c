@@ -303,3 +303,17 @@ Test(mask, matches_ray_casting) {
     check_mask("mask__low_directional", "low", (const char *const[]){"light_type=directional", NULL});
     check_mask("mask__top_point_two_pass", "top", (const char *const[]){"light_position=1.5,3.0,-0.5", NULL});
 }
+
+/* ---- extrusion on the GPU (going further) ------------------------------------------ */
+
+/* The lab with extrusion=gpu: the volumes that shaders/extrude.geom emits
+ * while the stencil pass draws must count exactly what the CPU's do —
+ * the ray-cast number of volumes — and shadow the same pixels. */
+Test(gpu_extrusion, counts_and_mask) {
+    int deep = check_counts("gpu_extrusion__overview_point", "overview", (const char *const[]){"extrusion=gpu", NULL});
+    cr_expect(deep > 200, "the overview must show overlapping volumes (counts of 2 or more): %d pixels", deep);
+    check_counts("gpu_extrusion__low_directional_single_pass", "low",
+                 (const char *const[]){"extrusion=gpu", "light_type=directional", "stencil=single_pass", NULL});
+    check_mask("gpu_extrusion__mask_top", "top",
+               (const char *const[]){"extrusion=gpu", "light_position=1.5,3.0,-0.5", NULL});
+}
