@@ -11,10 +11,11 @@
  * infinity. Mixed mode picks, per caster, the cheaper z-pass where it is safe.
  *
  * Student code: student.c — caps, extrusion to infinity, the infinite
- * projection, the z-fail pass and the mixed-mode decision.
+ * projection, the z-fail pass and the mixed-mode decision; going further,
+ * the light's scissor rectangle.
  *
  * Controls: 1-6 views, M method, L light type, F far plane, A animate,
- * mouse orbits, H help. */
+ * S scissor, mouse orbits, H help. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -37,6 +38,10 @@ static struct {
     vol_buffer_t buffer;
     shd_t scene_prog, volume_prog;
     vol_light_t light;
+    /* `scissor`: the point light reaches light_reach units, and its passes
+     * are cut to light_scissor()'s rectangle (x, y, w, h; empty if none). */
+    bool scissor;
+    int scissor_rect[4];
 } state;
 
 /* ---- the camera ----------------------------------------------------------------- */
@@ -108,11 +113,83 @@ static const vec4 *volume_part(int caster, int part, int *count) {
     return state.vertices + first;
 }
 
+/* ---- the light's reach and its scissor rectangle (going further) --------------------- */
+
+/* In long long: a student's rectangle may hold any ints. */
+static long long clamp_ll(long long v, long long lo, long long hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* With `scissor` on, the point light fades out at light_reach
+ * (volume_scene.frag's u_reach), so nothing outside that ball changes, and the
+ * stencil and lit passes can skip every pixel outside the ball's screen
+ * rectangle. A directional light reaches everywhere: no rectangle. */
+static void update_scissor(app_t *app) {
+    const par_set_t *p = app_params(app);
+    state.scissor = par_b(p, "scissor") && !state.light.directional;
+    if (!state.scissor) return;
+    const app_camera_t *cam = app_camera(app);
+    int w, h, *r = state.scissor_rect;
+    app_size(app, &w, &h);
+    bool any = light_scissor(state.light.vector, par_f(p, "light_reach"), cam->view, cam->proj, cam->znear, w, h, r);
+    /* Whatever came back, GL gets a rectangle inside the viewport. */
+    long long x0 = any ? r[0] : 0, y0 = any ? r[1] : 0, x1 = any ? x0 + r[2] : 0, y1 = any ? y0 + r[3] : 0;
+    x0 = clamp_ll(x0, 0, w), x1 = clamp_ll(x1, x0, w), y0 = clamp_ll(y0, 0, h), y1 = clamp_ll(y1, y0, h);
+    r[0] = (int)x0, r[1] = (int)y0, r[2] = (int)(x1 - x0), r[3] = (int)(y1 - y0);
+}
+
+/* The light's passes cut to its rectangle, within `outer` (the split
+ * view's half) when there is one; scissor_end restores what was before. */
+static void scissor_begin(const int *outer) {
+    const int *r = state.scissor_rect;
+    int x0 = r[0], y0 = r[1], x1 = r[0] + r[2], y1 = r[1] + r[3];
+    if (outer) {
+        x0 = (int)clamp_ll(x0, outer[0], outer[0] + outer[2]), x1 = (int)clamp_ll(x1, x0, outer[0] + outer[2]);
+        y0 = (int)clamp_ll(y0, outer[1], outer[1] + outer[3]), y1 = (int)clamp_ll(y1, y0, outer[1] + outer[3]);
+    }
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+}
+
+static void scissor_end(const int *outer) {
+    if (outer)
+        glScissor(outer[0], outer[1], outer[2], outer[3]);
+    else
+        glDisable(GL_SCISSOR_TEST);
+}
+
+/* The rectangle's outline and numbers over the image. */
+static void scissor_outline(app_t *app) {
+    if (!state.scissor) return;
+    int w, h;
+    app_size(app, &w, &h);
+    const int *r = state.scissor_rect;
+    vec4 c = {1.0f, 0.85f, 0.2f, 1.0f};
+    int top = h - (r[1] + r[3]); /* debug rectangles run from the top-left corner */
+    char line[96];
+    if (r[2] > 0 && r[3] > 0) {
+        dbg_fill(app_dbg(app), (dbg_rect_t){r[0], top, r[2], 2}, c);
+        dbg_fill(app_dbg(app), (dbg_rect_t){r[0], top + r[3] - 2, r[2], 2}, c);
+        dbg_fill(app_dbg(app), (dbg_rect_t){r[0], top, 2, r[3]}, c);
+        dbg_fill(app_dbg(app), (dbg_rect_t){r[0] + r[2] - 2, top, 2, r[3]}, c);
+        snprintf(line, sizeof line, "light_scissor(): x %d y %d, %d x %d of %d x %d", r[0], r[1], r[2], r[3], w, h);
+    } else {
+        snprintf(line, sizeof line, "light_scissor(): nothing in reach on screen");
+    }
+    dbg_text(app_dbg(app), 16, h - 82, 1.5f, (vec3){c[0], c[1], c[2]}, line);
+}
+
 /* ---- passes ----------------------------------------------------------------------- */
+
+/* The scene's program, its point light reaching light_reach with `scissor`
+ * on, everywhere (u_reach 0) otherwise. */
+static const shd_t *scene_program(app_t *app) {
+    shd_use(&state.scene_prog);
+    shd_set_float(&state.scene_prog, "u_reach", state.scissor ? par_f(app_params(app), "light_reach") : 0.0f);
+    return &state.scene_prog;
+}
 
 static void draw_scene(app_t *app, int mode) {
     const app_camera_t *cam = app_camera(app);
-    vol_draw_scene(&state.scene, &state.scene_prog, mode, cam->view_proj, &state.light, cam->eye);
+    vol_draw_scene(&state.scene, scene_program(app), mode, cam->view_proj, &state.light, cam->eye);
 }
 
 /* Which volumes a stencil draw covers: those of casters counted with z-fail
@@ -140,8 +217,9 @@ static void draw_volumes(void *user) {
     }
 }
 
-/* Ambient, stencil (z-pass casters, then z-fail casters), lit. */
-static void passes(app_t *app, bool mask) {
+/* Ambient, stencil (z-pass casters, then z-fail casters), lit; the last
+ * two within the light's rectangle when it has a reach. */
+static void passes(app_t *app, bool mask, const int *outer) {
     bool single = par_i(app_params(app), "stencil") == 1;
     bool clamp = par_i(app_params(app), "far_plane") == 2;
     if (clamp) glEnable(GL_DEPTH_CLAMP);
@@ -149,6 +227,7 @@ static void passes(app_t *app, bool mask) {
     vol_ambient_pass_state();
     draw_scene(app, mask ? VOL_SCENE_MASK_AMBIENT : VOL_SCENE_AMBIENT);
     vol_default_state();
+    if (state.scissor) scissor_begin(outer);
     volume_draw_t zpass = {app, false}, zfail = {app, true};
     vol_zpass_stencil(single, draw_volumes, &zpass);
     vol_default_state();
@@ -157,6 +236,7 @@ static void passes(app_t *app, bool mask) {
     vol_lit_pass_state();
     draw_scene(app, mask ? VOL_SCENE_MASK_LIT : VOL_SCENE_LIT);
     vol_default_state();
+    if (state.scissor) scissor_end(outer);
     if (clamp) glDisable(GL_DEPTH_CLAMP);
 }
 
@@ -167,8 +247,9 @@ static void force_method(int method) {
 /* ---- views ------------------------------------------------------------------------- */
 
 static void draw_flat(void *app, const vec4 rgba) {
-    shd_use(&state.scene_prog);
-    shd_set_vec4(&state.scene_prog, "u_flat", rgba);
+    const shd_t *s = scene_program(app);
+    shd_use(s);
+    shd_set_vec4(s, "u_flat", rgba);
     draw_scene(app, VOL_SCENE_FLAT);
 }
 
@@ -186,11 +267,12 @@ static void split_view(app_t *app) {
     app_size(app, &w, &h);
     glEnable(GL_SCISSOR_TEST);
     for (int half = 0; half < 2; half++) {
-        glScissor(half ? w / 2 : 0, 0, half ? w - w / 2 : w / 2, h);
+        int rect[4] = {half ? w / 2 : 0, 0, half ? w - w / 2 : w / 2, h};
+        glScissor(rect[0], rect[1], rect[2], rect[3]);
         glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         force_method(half ? METHOD_ZFAIL : METHOD_ZPASS);
         dbg_draw_sky(app_dbg(app));
-        passes(app, false);
+        passes(app, false, rect);
     }
     glDisable(GL_SCISSOR_TEST);
     dbg_fill(app_dbg(app), (dbg_rect_t){w / 2 - 1, 0, 2, h}, (vec4){1, 1, 1, 1});
@@ -253,6 +335,7 @@ static bool init(app_t *app) {
 static void frame(app_t *app) {
     set_projection(app);
     lab07_light(app, &state.light);
+    update_scissor(app);
     update_volumes(app);
     app_bind_target(app);
     int view = app_view(app);
@@ -267,7 +350,7 @@ static void frame(app_t *app) {
         split_view(app);
     } else {
         if (view != VIEW_MASK) dbg_draw_sky(app_dbg(app));
-        passes(app, view == VIEW_MASK);
+        passes(app, view == VIEW_MASK, NULL);
     }
     app_pass_end(app);
     int w, h;
@@ -278,13 +361,20 @@ static void frame(app_t *app) {
                                                   : "z-fail: faces behind the surface, out to infinity");
     if (view == VIEW_CAPS) caps_view(app);
     if (view == VIEW_FINAL) method_list(app);
+    if (view != VIEW_CAPS && view != VIEW_MASK) scissor_outline(app);
 }
 
 static void ui(app_t *app) {
-    (void)app;
     for (int i = 0; i < VOL_CASTERS; i++)
         ui_text("%-6s %s, %d sides + %d cap vertices", vol_caster_names[i], state.zfail[i] ? "z-fail" : "z-pass",
                 state.sides[i], state.near_caps[i] + state.far_caps[i]);
+    if (state.scissor) {
+        int w, h;
+        app_size(app, &w, &h);
+        const int *r = state.scissor_rect;
+        ui_text("scissor %d x %d at (%d, %d): %.0f%% of the pixels", r[2], r[3], r[0], r[1],
+                100.0 * r[2] * r[3] / (w > 0 && h > 0 ? (double)w * h : 1.0));
+    }
 }
 
 /* --report: per preset, the method mixed mode picks for each caster and the

@@ -49,3 +49,13 @@ bool needs_zfail(const mesh_bounds_t *bounds, const vol_light_t *light, const ve
     /* TODO(lab): could the caster's volume reach the near-plane rectangle? */
     return false;
 }
+
+bool light_scissor(const vec3 light_pos, float radius, const mat4 view, const mat4 proj, float znear, int width,
+                   int height, int rect[4]) {
+    (void)light_pos, (void)radius, (void)view, (void)proj, (void)znear;
+    /* TODO(lab): going further — the screen rectangle the light's ball can reach (README, Going further).
+     * The whole viewport is safe but saves nothing. */
+    rect[0] = rect[1] = 0;
+    rect[2] = width, rect[3] = height;
+    return true;
+}

@@ -58,4 +58,30 @@ void zfail_stencil(bool single_pass, vol_draw_fn draw_volumes, void *user);
  * it would not. */
 bool needs_zfail(const mesh_bounds_t *bounds, const vol_light_t *light, const vec3 eye, const vec3 near[4]);
 
+/* (5, going further) The light's scissor rectangle. A point light at
+ * light_pos (world space) that reaches only `radius` units lights nothing
+ * outside that ball, so its stencil and lit passes can be cut to the pixels
+ * the ball can cover on screen. view and proj are the eye's matrices (proj
+ * a symmetric perspective, as glm_perspective() or infinite_perspective()
+ * make it; its far plane does not matter here), znear the eye's near
+ * distance, width x height the viewport.
+ *
+ * rect[4] = x, y, w, h in window coordinates as glScissor() takes them:
+ * pixels counted from the bottom-left corner, pixel (i, j) covering
+ * [i, i + 1] x [j, j + 1]. With z the eye-space depth (the eye looks down
+ * -z, the near plane is z = -znear):
+ *   - the ball wholly in front of the near plane (all of it at z <= -znear):
+ *     the smallest such rectangle holding every pixel that the ball's
+ *     projection touches, cut to the viewport;
+ *   - the ball reaching the near plane (part of it at z > -znear, part in
+ *     front): its projection is no ellipse any more; the whole viewport is
+ *     right (a smaller rectangle is right too if it still holds every pixel
+ *     of the part in front of the near plane);
+ *   - the ball wholly behind the near plane, or a rectangle that is empty
+ *     once cut to the viewport: nothing to light.
+ * Returns true with rect set when there are pixels to light; false, with
+ * rect = (0, 0, 0, 0), when there are none. */
+bool light_scissor(const vec3 light_pos, float radius, const mat4 view, const mat4 proj, float znear, int width,
+                   int height, int rect[4]);
+
 #endif

@@ -26,6 +26,11 @@ static const par_def_t params[] = {
     {"knot", PAR_BOOL, .def = 1, .help = "the torus-knot caster"},
     {"bunny", PAR_BOOL, .def = 1, .help = "the bunny caster"},
     {"near", PAR_FLOAT, .def = 0.1f, .min = 0.01f, .max = 2.0f, .help = "the eye's near plane distance"},
+    {"scissor", PAR_BOOL, .def = 0, .key = 'S',
+     .help = "point light: it reaches only light_reach units, and its stencil and lit passes are cut to the screen "
+             "rectangle of that ball (light_scissor(), outlined)"},
+    {"light_reach", PAR_FLOAT, .def = 5.0f, .min = 0.5f, .max = 40.0f,
+     .help = "with scissor: the point light's reach, world units (its light falls to 0 there)"},
 };
 
 static const dbg_view_def_t views[] = {

@@ -140,3 +140,43 @@ bool needs_zfail(const mesh_bounds_t *bounds, const vol_light_t *light, const ve
     }
     return true;
 }
+
+/* The light's scissor rectangle (going further). In eye space, the planes
+ * through the eye that contain the y axis and touch the ball bound its
+ * projection left and right; seen along y they are the two lines from the
+ * eye tangent to the circle of radius r around (c_x, c_z). Their points of
+ * contact project to the rectangle's sides; x and y swapped for the top and
+ * bottom (Lengyel 2002). */
+bool light_scissor(const vec3 light_pos, float radius, const mat4 view, const mat4 proj, float znear, int width,
+                   int height, int rect[4]) {
+    rect[0] = rect[1] = rect[2] = rect[3] = 0;
+    vec4 c;
+    glm_mat4_mulv((vec4 *)view, (vec4){light_pos[0], light_pos[1], light_pos[2], 1.0f}, c);
+    if (c[2] - radius >= -znear) return false; /* wholly behind the near plane */
+    if (c[2] + radius > -znear) {              /* reaches it: the tangent planes may bound nothing */
+        rect[2] = width, rect[3] = height;
+        return width > 0 && height > 0;
+    }
+    const int size[2] = {width, height};
+    int lo[2], hi[2];
+    for (int axis = 0; axis < 2; axis++) {
+        /* The points of contact: at distance d = sqrt(L^2 - r^2) from the
+         * eye, turned off the centre's direction by the angle whose sine is
+         * r / L. */
+        float u = c[axis], z = c[2], l2 = u * u + z * z, d = sqrtf(l2 - radius * radius);
+        float from = INFINITY, to = -INFINITY;
+        for (int k = -1; k <= 1; k += 2) {
+            vec4 t = {c[0], c[1], (d * d * z + (float)k * radius * d * u) / l2, 1.0f}, clip;
+            t[axis] = (d * d * u - (float)k * radius * d * z) / l2;
+            glm_mat4_mulv((vec4 *)proj, t, clip);
+            float window = (clip[axis] / clip[3] + 1.0f) * 0.5f * (float)size[axis];
+            from = fminf(from, window), to = fmaxf(to, window);
+        }
+        /* Outwards to whole pixels, within the viewport. */
+        lo[axis] = (int)floorf(fminf(fmaxf(from, 0.0f), (float)size[axis]));
+        hi[axis] = (int)ceilf(fminf(fmaxf(to, 0.0f), (float)size[axis]));
+        if (hi[axis] <= lo[axis]) return false; /* off screen */
+    }
+    rect[0] = lo[0], rect[1] = lo[1], rect[2] = hi[0] - lo[0], rect[3] = hi[1] - lo[1];
+    return true;
+}

@@ -38,4 +38,20 @@ typedef struct zfail_case_t {
 /* The most needs_zfail() cases one request carries. */
 #define NEEDS_ZFAIL_MAX_CASES 128
 
+/* ---- light_scissor (going further) --------------------------------------------------- */
+
+/* One light_scissor() call ("scissor"): its arguments and its answer (rect
+ * is filled with RECT_UNSET before the call). */
+typedef struct scissor_case_t {
+    vec3 light;
+    float radius;
+    mat4 view, proj;
+    float znear;
+    int width, height;
+    int answer, rect[4];
+} scissor_case_t;
+
+#define SCISSOR_MAX_CASES 256
+#define RECT_UNSET        (-12345)
+
 #endif

@@ -3,7 +3,8 @@
  * are the common case; this lab adds whole volumes built with the student's
  * functions on the kit's silhouettes, single points at infinity, the
  * infinite projection at several (fovy, aspect, near), the z-fail pass
- * state from two opposite start states, and the mixed-mode choice. */
+ * state from two opposite start states, the mixed-mode choice, and the
+ * light's scissor rectangle. */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -82,5 +83,20 @@ static void needs_zfail_case(prod_t *p) {
     prod_out(p, "cases", out, sizeof(zfail_case_t) * (size_t)n);
 }
 
+/* light_scissor() for each of "cases": the same back with their answers. */
+static void scissor_case(prod_t *p) {
+    int n;
+    const scissor_case_t *in = prod_in_array(p, "cases", sizeof(scissor_case_t), &n);
+    static scissor_case_t out[SCISSOR_MAX_CASES];
+    if (n > SCISSOR_MAX_CASES) prod_fail(p, "at most %d cases", SCISSOR_MAX_CASES);
+    for (int i = 0; i < n; i++) {
+        out[i] = in[i];
+        for (int k = 0; k < 4; k++) out[i].rect[k] = RECT_UNSET;
+        out[i].answer = light_scissor(out[i].light, out[i].radius, out[i].view, out[i].proj, out[i].znear, out[i].width,
+                                      out[i].height, out[i].rect);
+    }
+    prod_out(p, "cases", out, sizeof(scissor_case_t) * (size_t)n);
+}
+
 PRODUCER_CASES({"volume", volume_case}, {"infinity", infinity_case}, {"projection", projection_case},
-               {"zfail_pass", zfail_pass_case}, {"needs_zfail", needs_zfail_case});
+               {"zfail_pass", zfail_pass_case}, {"needs_zfail", needs_zfail_case}, {"scissor", scissor_case});
