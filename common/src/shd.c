@@ -248,7 +248,7 @@ void shd_map_log(const shd_source_t *src, const char *log, char *out, size_t siz
 
 /* ---- programs ----------------------------------------------------------- */
 
-static GLuint compile_stage(GLenum type, const char *name, const shd_desc_t *d, shd_t *shd) {
+unsigned shd_compile_stage(shd_t *shd, unsigned type, const char *name, const shd_desc_t *d) {
     shd_source_t src;
     if (!shd_preprocess(name, d->dirs, d->defines, &src)) {
         snprintf(shd->error, sizeof shd->error, "%s", log_last_error());
@@ -280,9 +280,9 @@ static GLuint compile_stage(GLenum type, const char *name, const shd_desc_t *d, 
 static GLuint build(shd_t *shd, const shd_desc_t *d) {
     shd->file_count = 0;
     shd->error[0] = '\0';
-    GLuint vs = compile_stage(GL_VERTEX_SHADER, d->vs, d, shd);
-    GLuint gs = vs && d->gs ? compile_stage(GL_GEOMETRY_SHADER, d->gs, d, shd) : 0;
-    GLuint fs = vs && (gs || !d->gs) ? compile_stage(GL_FRAGMENT_SHADER, d->fs, d, shd) : 0;
+    GLuint vs = shd_compile_stage(shd, GL_VERTEX_SHADER, d->vs, d);
+    GLuint gs = vs && d->gs ? shd_compile_stage(shd, GL_GEOMETRY_SHADER, d->gs, d) : 0;
+    GLuint fs = vs && (gs || !d->gs) ? shd_compile_stage(shd, GL_FRAGMENT_SHADER, d->fs, d) : 0;
     if (!vs || !fs) {
         if (vs) glDeleteShader(vs);
         if (gs) glDeleteShader(gs);

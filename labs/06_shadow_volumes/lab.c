@@ -217,28 +217,15 @@ static bool adjacent_mesh_init(adjacent_mesh_t *g, const mesh_cpu_t *m, const vo
     return gl_check("uploading a caster with its neighbours");
 }
 
-/* One stage of the extrusion program, its compiler's messages mapped to
- * the files (into state.extrude_error); 0 on failure. */
+/* One stage of the extrusion program (shd_'s compilation, its messages
+ * mapped to the files, into state.extrude_error); 0 on failure. */
 static unsigned extrude_stage(GLenum type, const char *name, const char *const dirs[SHD_MAX_DIRS]) {
-    shd_source_t src;
-    if (!shd_preprocess(name, dirs, NULL, &src)) {
-        snprintf(state.extrude_error, sizeof state.extrude_error, "%s", log_last_error());
-        return 0;
-    }
-    GLuint s = glCreateShader(type);
-    const char *text = src.text;
-    glShaderSource(s, 1, &text, NULL);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = "";
-        glGetShaderInfoLog(s, sizeof log, NULL, log);
-        shd_map_log(&src, log, state.extrude_error, sizeof state.extrude_error);
-        glDeleteShader(s);
-        s = 0;
-    }
-    shd_source_free(&src);
+    shd_desc_t desc = {0};
+    memcpy(desc.dirs, dirs, sizeof desc.dirs);
+    static shd_t scratch; /* its error text is large: not on the stack */
+    memset(&scratch, 0, sizeof scratch);
+    unsigned s = shd_compile_stage(&scratch, type, name, &desc);
+    if (!s) snprintf(state.extrude_error, sizeof state.extrude_error, "%s", scratch.error);
     return s;
 }
 

@@ -68,6 +68,12 @@ typedef struct shd_t {
  * shd->id stays 0. */
 bool shd_create(shd_t *shd, const shd_desc_t *desc);
 
+/* One stage `name` of GL type `type` (GL_VERTEX_SHADER ...) compiled along
+ * desc's search path with desc's defines, for programs that shd_create does
+ * not link (transform feedback): the shader, or 0 with the mapped message
+ * in shd->error (and logged). The files it read join shd's watched files. */
+unsigned shd_compile_stage(shd_t *shd, unsigned type, const char *name, const shd_desc_t *desc);
+
 /* Rebuilds when a file changed. Returns true if a new program was installed;
  * on failure the old program stays and shd->error holds the message. */
 bool shd_reload(shd_t *shd);
