@@ -111,14 +111,20 @@ static void scramble_adjacency(vol_adjacency_t *adj) {
 
 /* find_silhouette() on test mesh "mesh" with the reference adjacency
  * (scrambled), for each light of cases.c: "count<i>", "segments<i>". */
+/* The kit's reference adjacency of m, for cases that judge one step alone. */
+static void reference_adjacency(prod_t *p, const mesh_cpu_t *m, vol_adjacency_t *adj) {
+    int nh;
+    ref_half_t *h = half_edges(m, &nh);
+    if (!h || !vol_adjacency_alloc(adj, m)) prod_fail(p, "no memory");
+    ref_adjacency(m, h, nh, adj);
+    free(h);
+}
+
 static void silhouettes_case(prod_t *p) {
     mesh_cpu_t m;
     mesh_for(p, &m);
-    int nh;
-    ref_half_t *h = half_edges(&m, &nh);
     vol_adjacency_t adj;
-    if (!h || !vol_adjacency_alloc(&adj, &m)) prod_fail(p, "no memory");
-    ref_adjacency(&m, h, nh, &adj);
+    reference_adjacency(p, &m, &adj);
     scramble_adjacency(&adj);
     vol_segment_t *got = malloc(sizeof *got * (size_t)adj.edge_count);
     for (int li = 0; li < LIGHT_CASES; li++) {
@@ -163,11 +169,8 @@ static void gpu_extrusion_case(prod_t *p) {
     app_t *app = prod_open_plain(p, 64, 64);
     mesh_cpu_t m;
     mesh_for(p, &m);
-    int nh;
-    ref_half_t *h = half_edges(&m, &nh);
     vol_adjacency_t adj;
-    if (!h || !vol_adjacency_alloc(&adj, &m)) prod_fail(p, "no memory");
-    ref_adjacency(&m, h, nh, &adj);
+    reference_adjacency(p, &m, &adj);
     /* Room for more than the six triangles per triangle a correct shader
      * may emit, so that emitting too much shows as such. */
     int max = 3 * 8 * (m.index_count / 3);
@@ -183,7 +186,6 @@ static void gpu_extrusion_case(prod_t *p) {
         }
     free(out);
     vol_adjacency_free(&adj);
-    free(h);
     mesh_free(&m);
     app_close(app);
 }
