@@ -456,6 +456,22 @@ const char *app_env_path(const app_t *app) { return app->opts.env; }
 const char *app_env_layout(const app_t *app) { return app->opts.env_layout; }
 const app_camera_t *app_camera(const app_t *app) { return &app->camera; }
 cam_t *app_cam(app_t *app) { return &app->cam; }
+
+void app_observer(app_t *app, float dyaw, float dpitch, float zoom, app_camera_t *out) {
+    cam_t cam = app->cam;
+    cam.yaw += dyaw;
+    cam.pitch = fminf(cam.pitch + dpitch, 80.0f);
+    cam.distance *= zoom;
+    int w, h;
+    app_size(app, &w, &h);
+    memset(out, 0, sizeof *out);
+    cam_view(&cam, out->view);
+    cam_proj(&cam, (float)w / (float)h, out->proj);
+    glm_mat4_mul(out->proj, out->view, out->view_proj);
+    glm_mat4_inv(out->view_proj, out->inv_view_proj);
+    cam_eye(&cam, out->eye);
+    out->znear = cam.znear, out->zfar = cam.zfar;
+}
 void app_set_scene(app_t *app, scene_t *scene) { app->scene = scene; }
 scene_t *app_scene(const app_t *app) { return app->scene; }
 

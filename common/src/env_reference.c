@@ -1,6 +1,8 @@
 /* env_reference — the kit's part of lab 08's answers (library shadelab_env):
  * the angular map, the crosses, the lookup in any layout and the
- * conversion to a cube map on the CPU and the GPU. The mappings they build
+ * conversion to a cube map on the CPU and the GPU, and what the labs after
+ * 08 build on them (a face-image look-up, the direction cube, a lab's
+ * environment and its cube in one call). The mappings they build
  * on (lat-long, mirror ball, cube-map faces, texel solid angles) are lab
  * 08's solution itself, solutions/08_environment_maps/student.c, compiled
  * into the same library with env_ names (common/CMakeLists.txt). Lab 08
@@ -9,6 +11,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "shadelab/app.h"
 #include "shadelab/env.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
@@ -167,4 +170,48 @@ bool env_make_cube(const env_image_t *env, int size, const char *const dirs[SHD_
     tex_destroy(&source);
     shd_destroy(&prog);
     return ok;
+}
+
+void env_faces_lookup(const img_t faces[6], const vec3 d, vec3 out) {
+    vec2 st;
+    int face = env_cube_face(d, st);
+    const img_t *img = &faces[face];
+    env_bilinear(img, st[0] * (float)img->width, (1.0f - st[1]) * (float)img->height, 0, 0, img->width, img->height,
+                 false, out);
+}
+
+bool env_direction_cube(int size, tex_t *cube) {
+    img_t faces[6] = {{0}};
+    bool ok = true;
+    for (int f = 0; f < 6 && ok; f++) {
+        ok = img_alloc(&faces[f], size, size, 3);
+        for (int y = 0; ok && y < size; y++)
+            for (int x = 0; x < size; x++) {
+                /* tex_read's rows: row 0 is t = 1 */
+                vec2 st = {((float)x + 0.5f) / (float)size, 1.0f - ((float)y + 0.5f) / (float)size};
+                vec3 d;
+                env_cube_dir(f, st, d);
+                float *px = img_px(&faces[f], x, y);
+                for (int c = 0; c < 3; c++) px[c] = d[c] * 0.5f + 0.5f;
+            }
+    }
+    ok = ok && env_cube_upload(cube, faces);
+    for (int f = 0; f < 6; f++) img_free(&faces[f]);
+    return ok;
+}
+
+bool env_lab_cube(struct app_t *app, const char *param, int max_size, int size, env_image_t *env, tex_t *cube) {
+    env_image_t next;
+    if (!env_load_for_lab(app, param, max_size, &next)) return false;
+    const char *dirs[SHD_MAX_DIRS];
+    app_shader_dirs(app, dirs);
+    tex_t made;
+    if (!env_make_cube(&next, size, dirs, &made)) {
+        env_free(&next);
+        return false;
+    }
+    env_free(env);
+    tex_destroy(cube);
+    *env = next, *cube = made;
+    return true;
 }

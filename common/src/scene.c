@@ -39,6 +39,19 @@ scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const 
     return o;
 }
 
+bool scene_set_mesh(scene_t *scene, scene_object_t *o, mesh_cpu_t *mesh) {
+    mesh_gpu_t gpu = {0};
+    if (!scene->cpu_only && !mesh_upload(&gpu, mesh)) {
+        mesh_free(mesh);
+        return false;
+    }
+    mesh_free(&o->mesh);
+    mesh_gpu_free(&o->gpu);
+    o->mesh = *mesh, o->gpu = gpu;
+    memset(mesh, 0, sizeof *mesh);
+    return true;
+}
+
 void scene_destroy(scene_t *s) {
     for (int i = 0; i < s->count; i++) {
         mesh_free(&s->objects[i].mesh);

@@ -58,18 +58,7 @@ static void camera_of(const app_t *app, lab09_camera_t *c) {
  * the one shown stays. */
 static bool load_env(app_t *app) {
     state.env_shown = par_i(app_params(app), "env"); /* tried once, whether or not it loads */
-    env_image_t next;
-    if (!lab09_load_env(app, &next)) return false;
-    const char *dirs[SHD_MAX_DIRS];
-    app_shader_dirs(app, dirs);
-    tex_t cube;
-    if (!env_make_cube(&next, ENV_FACE, dirs, &cube)) {
-        env_free(&next);
-        return false;
-    }
-    env_free(&state.env);
-    tex_destroy(&state.env_cube);
-    state.env = next, state.env_cube = cube;
+    if (!env_lab_cube(app, "env", 4096, ENV_FACE, &state.env, &state.env_cube)) return false;
     /* The reference reads the environment from the same cube the sky box
      * shows, so that the two differ only where the mirror is wrong. */
     bool ok = true;
@@ -85,18 +74,8 @@ static bool update_mirror(app_t *app) {
     par_set_t *p = app_params(app);
     if (par_i(p, "object") == state.mirror_object && par_i(p, "density") == state.mirror_density) return true;
     state.mirror_object = par_i(p, "object"), state.mirror_density = par_i(p, "density");
-    scene_object_t *o = &state.scene.objects[LAB09_MIRROR];
     mesh_cpu_t m;
-    if (!lab09_mirror_mesh(app, &m)) return false;
-    mesh_gpu_t gpu;
-    if (!mesh_upload(&gpu, &m)) {
-        mesh_free(&m);
-        return false;
-    }
-    mesh_free(&o->mesh);
-    mesh_gpu_free(&o->gpu);
-    o->mesh = m, o->gpu = gpu;
-    return true;
+    return lab09_mirror_mesh(app, &m) && scene_set_mesh(&state.scene, &state.scene.objects[LAB09_MIRROR], &m);
 }
 
 /* ---- passes ------------------------------------------------------------------------ */
@@ -271,17 +250,8 @@ static bool render_offscreen(app_t *app, const lab09_camera_t *c, int w, int h, 
 
 /* ---- the ray-traced reference ------------------------------------------------------ */
 
-/* The environment in direction d from env_cube's level 0, bilinearly
- * within the face (tex_read's rows: row 0 at t = 1). */
-static void env_at(const vec3 d, vec3 out) {
-    vec2 st;
-    int face = env_cube_face(d, st);
-    const img_t *img = &state.env_faces[face];
-    int n = img->width;
-    float rgba[4];
-    env_bilinear(img, st[0] * (float)n, (1.0f - st[1]) * (float)n, 0, 0, n, n, false, rgba);
-    glm_vec3_copy(rgba, out);
-}
+/* The environment in direction d from env_cube's level 0. */
+static void env_at(const vec3 d, vec3 out) { env_faces_lookup(state.env_faces, d, out); }
 
 /* Radiance along the ray o + t d: the mirror reflects (up to 4 times, the
  * true mirror rays, itself included), the other objects are shaded as
@@ -379,18 +349,11 @@ static void draw_reference(app_t *app, bool error, int w, int h) {
  * about its target and pulled back, so that v, n and r stand out in 3D
  * instead of pointing at the viewer. */
 static void observer_of(app_t *app, lab09_camera_t *c) {
-    cam_t cam = *app_cam(app);
-    cam.yaw += 70.0f;
-    cam.pitch = fminf(cam.pitch + 15.0f, 80.0f);
-    cam.distance *= 1.35f;
-    int w, h;
-    app_size(app, &w, &h);
-    mat4 view, proj;
-    cam_view(&cam, view);
-    cam_proj(&cam, (float)w / (float)h, proj);
-    glm_mat4_mul(proj, view, c->view_proj);
-    glm_mat4_inv(c->view_proj, c->inv_view_proj);
-    cam_eye(&cam, c->eye);
+    app_camera_t seen;
+    app_observer(app, 70.0f, 15.0f, 1.35f, &seen);
+    glm_mat4_copy(seen.view_proj, c->view_proj);
+    glm_mat4_copy(seen.inv_view_proj, c->inv_view_proj);
+    glm_vec3_copy(seen.eye, c->eye);
 }
 
 /* The mirror seen by the eye at a coarse grid of pixels (one sample

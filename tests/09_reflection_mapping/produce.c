@@ -70,25 +70,6 @@ static void face_cameras_case(prod_t *p) {
     prod_out(p, "projs", projs, sizeof projs);
 }
 
-/* The direction cube of cases.h. */
-static void direction_cube(prod_t *p, tex_t *cube) {
-    img_t faces[6] = {{0}};
-    for (int f = 0; f < 6; f++) {
-        if (!img_alloc(&faces[f], DIRECTION_CUBE_SIZE, DIRECTION_CUBE_SIZE, 3)) prod_fail(p, "no memory");
-        for (int y = 0; y < DIRECTION_CUBE_SIZE; y++)
-            for (int x = 0; x < DIRECTION_CUBE_SIZE; x++) {
-                /* tex_read's rows: row 0 is t = 1 */
-                vec2 st = {((float)x + 0.5f) / DIRECTION_CUBE_SIZE, 1.0f - ((float)y + 0.5f) / DIRECTION_CUBE_SIZE};
-                vec3 d;
-                env_cube_dir(f, st, d);
-                float *px = img_px(&faces[f], x, y);
-                for (int c = 0; c < 3; c++) px[c] = d[c] * 0.5f + 0.5f;
-            }
-    }
-    if (!env_cube_upload(cube, faces)) prod_fail(p, "no direction cube: %s", log_last_error());
-    for (int f = 0; f < 6; f++) img_free(&faces[f]);
-}
-
 typedef struct mirror_draw_t {
     app_t *app;
     const lab09_camera_t *camera;
@@ -115,7 +96,7 @@ static void mirror_case(prod_t *p) {
     if (w < 1 || h < 1 || w > MIRROR_SIZE_MAX || h > MIRROR_SIZE_MAX)
         prod_fail(p, "a target of 1 to %d", MIRROR_SIZE_MAX);
     mirror_draw_t draw = {app, &cam, prod_in_int(p, "output")};
-    direction_cube(p, &draw.cube);
+    if (!env_direction_cube(DIRECTION_CUBE_SIZE, &draw.cube)) prod_fail(p, "no direction cube: %s", log_last_error());
     img_t out = {0};
     if (!fbo_draw_to_image(w, h, draw_mirror, &draw, &out))
         prod_fail(p, "drawing or reading the image failed: %s", log_last_error());

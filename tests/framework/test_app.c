@@ -223,6 +223,15 @@ Test(render, views_and_parameters) {
     cr_expect(!app_set(app, "red=7"));
     cr_expect(app_set_camera(app, "side"));
     cr_expect(!app_set_camera(app, "nowhere"));
+    /* An observer not turned is the camera; turned, it stays as far from the target times its zoom. */
+    app_camera_t same, turned;
+    app_observer(app, 0.0f, 0.0f, 1.0f, &same);
+    for (int k = 0; k < 16; k++)
+        cr_expect_float_eq(((float *)same.view_proj)[k], ((const float *)app_camera(app)->view_proj)[k], 1e-5f);
+    app_observer(app, 90.0f, 10.0f, 2.0f, &turned);
+    const cam_t *cam = app_cam(app);
+    cr_expect_float_eq(glm_vec3_distance(turned.eye, (float *)cam->target), 2.0f * cam->distance, 1e-4f);
+    cr_expect(glm_vec3_distance(turned.eye, same.eye) > 0.5f * cam->distance, "the observer stands elsewhere");
     app_close(app);
 }
 
@@ -305,9 +314,10 @@ Test(render, geometry_stage_runs_and_names_its_errors) {
     char common[512];
     snprintf(common, sizeof common, "%s/common/shaders", SHADELAB_ROOT_DIR);
     shd_t s;
-    cr_assert(shd_create(&s, &(shd_desc_t){.vs = "fullscreen.vert", .gs = "tint.geom", .fs = "tint.frag",
-                                          .dirs = {dir, common}}),
-              "%s", s.error);
+    cr_assert(
+        shd_create(&s,
+                   &(shd_desc_t){.vs = "fullscreen.vert", .gs = "tint.geom", .fs = "tint.frag", .dirs = {dir, common}}),
+        "%s", s.error);
     glViewport(0, 0, 8, 8);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -324,8 +334,8 @@ Test(render, geometry_stage_runs_and_names_its_errors) {
           "void main() { EmitVertex(oops); }\n",
           f);
     fclose(f);
-    cr_expect(!shd_create(&s, &(shd_desc_t){.vs = "fullscreen.vert", .gs = "tint.geom", .fs = "tint.frag",
-                                           .dirs = {dir, common}}));
+    cr_expect(!shd_create(
+        &s, &(shd_desc_t){.vs = "fullscreen.vert", .gs = "tint.geom", .fs = "tint.frag", .dirs = {dir, common}}));
     cr_expect(strstr(s.error, "tint.geom:4:") != NULL, "the error names the geometry file and line: %s", s.error);
     ctx_destroy(c);
 }

@@ -406,6 +406,26 @@ Test(env_ref_gl, face_selection_agrees_with_gl) {
     for (int f = 0; f < 6; f++) img_free(&faces[f]);
 }
 
+/* The direction cube holds d * 0.5 + 0.5, and env_faces_lookup() reads it
+ * back in any direction from its faces. */
+Test(env_ref_gl, direction_cube_and_face_lookup) {
+    tex_t cube;
+    cr_assert(env_direction_cube(32, &cube), "%s", log_last_error());
+    img_t faces[6] = {{0}};
+    for (int f = 0; f < 6; f++) cr_assert(tex_read(&cube, f, &faces[f]));
+    double worst = 0;
+    for (int k = 0; k < 2000; k++) {
+        vec3 d, got;
+        random_dir(d);
+        env_faces_lookup(faces, d, got);
+        for (int c = 0; c < 3; c++) worst = fmax(worst, fabs(got[c] - (0.5 * d[c] + 0.5)));
+    }
+    /* Bilinear within a face: exact at texel centres, off by the field's curvature between them. */
+    cr_expect(worst < 0.02, "the looked-up colour is %.4f off d * 0.5 + 0.5", worst);
+    for (int f = 0; f < 6; f++) img_free(&faces[f]);
+    tex_destroy(&cube);
+}
+
 /* The GPU conversion (env_convert.frag) against the CPU's (env_to_cube). */
 Test(env_ref_gl, gpu_conversion_matches_the_cpu) {
     char path[512];

@@ -241,3 +241,21 @@ Test(mesh, scene_refuses_non_finite_vertices) {
     cr_expect(isfinite(b.max[1]) && isfinite(b.min[1]), "bounds (%g .. %g)", b.min[1], b.max[1]);
     scene_destroy(&scene);
 }
+
+/* scene_set_mesh replaces an object's mesh and keeps the others. */
+Test(mesh, scene_replaces_a_mesh) {
+    scene_t scene = {.cpu_only = true};
+    mesh_cpu_t m;
+    mat4 t;
+    glm_mat4_identity(t);
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+    cr_assert(scene_add(&scene, "box", &m, t, (vec3){1, 1, 1}, true));
+    mesh_sphere(&m, &(mesh_sphere_desc_t){.radius = 2.0f, .slices = 8, .stacks = 4});
+    int vertices = m.vertex_count;
+    cr_assert(scene_set_mesh(&scene, &scene.objects[0], &m));
+    cr_expect(m.positions == NULL && m.vertex_count == 0, "the mesh passed in is taken over");
+    cr_expect(scene.count == 1 && scene.objects[0].mesh.vertex_count == vertices);
+    mesh_bounds_t b = scene_bounds(&scene, true);
+    cr_expect(fabsf(b.max[1] - 2.0f) < 1e-5f, "the new mesh's bounds (top %g)", b.max[1]);
+    scene_destroy(&scene);
+}

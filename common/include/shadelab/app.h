@@ -203,6 +203,10 @@ typedef struct app_camera_t {
     float znear, zfar;
 } app_camera_t;
 const app_camera_t *app_camera(const app_t *app);
+/* An observer beside the camera, for views that show the camera's rays in
+ * 3D: its orbit turned by dyaw degrees about the target, raised by dpitch
+ * (up to 80), its distance times `zoom`, at the target's aspect. */
+void app_observer(app_t *app, float dyaw, float dpitch, float zoom, app_camera_t *out);
 /* Replaces this frame's projection (e.g. with an infinite far plane;
  * zfar = INFINITY then): view_proj and inv_view_proj follow, and so do the
  * oracles that unproject the depth buffer. Call at the start of frame(). */

@@ -211,6 +211,15 @@ void env_cross_uv(env_layout_t cross, int face, const vec2 st, vec2 uv);
 /* The environment's radiance in direction d, bilinearly interpolated in
  * its own layout (lat-long wraps in u). */
 void env_lookup(const env_image_t *env, const vec3 d, vec3 out);
+/* The radiance in direction d (any length but zero) of six N x N face
+ * images (GL order, rows as tex_read gives them: row 0 at t = 1),
+ * bilinearly within the face it falls on. */
+void env_faces_lookup(const img_t faces[6], const vec3 d, vec3 out);
+/* A float cube map of face size `size` whose radiance is d * 0.5 + 0.5
+ * for the unit direction d through each texel centre: what a shader looks
+ * up in it says which direction it looked along (the graded tests' probe
+ * of reflection and refraction). */
+bool env_direction_cube(int size, tex_t *cube);
 /* Fills six N x N face images (GL order, rows as tex_read gives them) from
  * the environment: each texel centre's direction looked up. faces[k] are
  * allocated here. */
@@ -220,6 +229,11 @@ bool env_to_cube(const env_image_t *env, int size, img_t faces[6]);
  * (env_convert.frag, with the env_map.glsl that dirs finds first), crosses
  * on the CPU (env_to_cube). */
 bool env_make_cube(const env_image_t *env, int size, const char *const dirs[SHD_MAX_DIRS], tex_t *cube);
+/* The environment a lab shows (env_load_for_lab with `param`, at most
+ * max_size wide) and its cube of face size `size` (env_make_cube along the
+ * lab's shader path). On failure (false, message logged) *env and *cube are
+ * left as they were; on success the old ones are freed and replaced. */
+bool env_lab_cube(struct app_t *app, const char *param, int max_size, int size, env_image_t *env, tex_t *cube);
 
 #ifdef __cplusplus
 }

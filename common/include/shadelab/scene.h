@@ -38,6 +38,10 @@ typedef struct scene_t {
 scene_object_t *scene_add(scene_t *scene, const char *name, mesh_cpu_t *mesh, const mat4 model, const vec3 color,
                           bool caster);
 void scene_destroy(scene_t *scene);
+/* Replaces an object's mesh (taking *mesh over, as scene_add does, and
+ * uploading it unless the scene is CPU-only); false, the old mesh kept and
+ * *mesh freed, when the upload fails. */
+bool scene_set_mesh(scene_t *scene, scene_object_t *object, mesh_cpu_t *mesh);
 
 /* Draws the visible objects with `shd` bound, setting u_model, u_normal_matrix
  * (mat4) and u_color. casters_only: the depth pass. */
