@@ -21,6 +21,7 @@ set(SHADELAB_ANSWER_OF_shadelab_volume 06_shadow_volumes)
 set(SHADELAB_ANSWER_OF_shadelab_env 08_environment_maps)
 set(SHADELAB_USES_07_shadow_volumes_zfail shadelab_volume)
 set(SHADELAB_USES_09_reflection_mapping shadelab_env)
+set(SHADELAB_USES_10_refraction shadelab_env)
 
 # The lab's own code, compiled once and shared by every variant (the stubs,
 # the solution, the known bugs of tests/NAME/mutants): the passes and the

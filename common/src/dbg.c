@@ -326,6 +326,26 @@ void dbg_text_block(dbg_t *d, const char *const *lines, int count, dbg_rect_t r,
         }
 }
 
+bool dbg_show_reference(dbg_t *d, tex_t *shown, img_t *ref, const img_t *frame, float top, dbg_rect_t rect) {
+    int n = ref->width * ref->height;
+    for (int i = 0; frame && i < n; i++) {
+        float e = 0;
+        for (int k = 0; k < 3; k++) e = fmaxf(e, fabsf(frame->data[4 * i + k] - ref->data[3 * i + k]));
+        ref->data[3 * i] = e;
+    }
+    tex_destroy(shown);
+    if (!tex_create(shown,
+                    &(tex_desc_t){.width = ref->width, .height = ref->height, .format = GL_RGB32F, .image = ref}))
+        return false;
+    dbg_draw_texture(
+        d, shown,
+        &(dbg_tex_view_t){.mode = frame ? DBG_TEX_HEAT : DBG_TEX_COLOR, .max = frame ? top : 0, .rect = rect});
+    if (frame)
+        dbg_legend(d, (dbg_rect_t){rect.x + rect.w - 280, rect.y + rect.h - 50, 240, 14}, DBG_CMAP_HEAT, 0.0f, top,
+                   "error (display value)");
+    return true;
+}
+
 void dbg_legend(dbg_t *d, dbg_rect_t r, dbg_cmap_t cmap, float min, float max, const char *label) {
     enum { STEPS = 64 };
     overlay_vertex_t v[(STEPS + 1) * 6];

@@ -266,6 +266,18 @@ void mesh_compute_normals(mesh_cpu_t *m) {
     for (int i = 0; i < m->vertex_count; i++) glm_vec3_normalize(m->normals[i]);
 }
 
+void mesh_fit_centred(mesh_cpu_t *m, float size) {
+    mesh_bounds_t b = mesh_bounds(m);
+    vec3 extent, mid;
+    glm_vec3_sub(b.max, b.min, extent);
+    glm_vec3_center(b.min, b.max, mid);
+    float largest = glm_vec3_max(extent), s = largest > 0.0f ? size / largest : 1.0f;
+    mat4 t;
+    glm_scale_make(t, (vec3){s, s, s});
+    glm_translate(t, (vec3){-mid[0], -mid[1], -mid[2]});
+    mesh_transform(m, t);
+}
+
 void mesh_transform(mesh_cpu_t *m, const mat4 model) {
     mat4 inv_t;
     mat3 nrm;

@@ -320,25 +320,10 @@ static void draw_reference(app_t *app, bool error, int w, int h) {
     int rw = w / 2 > 1 ? w / 2 : 1, rh = h / 2 > 1 ? h / 2 : 1;
     img_t ref = {0}, frame = {0};
     bool ok = reference_frame(app, &c, rw, rh, &ref);
-    if (ok && error) {
-        ok = render_offscreen(app, &c, rw, rh, true, OUTPUT_DISPLAY, &frame);
-        for (int i = 0; ok && i < rw * rh; i++) {
-            float e = 0;
-            for (int k = 0; k < 3; k++) e = fmaxf(e, fabsf(frame.data[4 * i + k] - ref.data[3 * i + k]));
-            ref.data[3 * i] = e;
-        }
-    }
-    tex_destroy(&state.shown);
-    if (ok && tex_create(&state.shown, &(tex_desc_t){.width = rw, .height = rh, .format = GL_RGB32F, .image = &ref})) {
-        float top = 0.25f / par_f(app_params(app), "gain");
-        dbg_draw_texture(
-            app_dbg(app), &state.shown,
-            &(dbg_tex_view_t){
-                .mode = error ? DBG_TEX_HEAT : DBG_TEX_COLOR, .min = 0, .max = error ? top : 0, .rect = {0, 0, w, h}});
-        if (error)
-            dbg_legend(app_dbg(app), (dbg_rect_t){w - 280, h - 50, 240, 14}, DBG_CMAP_HEAT, 0.0f, top,
-                       "error (display value)");
-    }
+    if (ok && error) ok = render_offscreen(app, &c, rw, rh, true, OUTPUT_DISPLAY, &frame);
+    if (ok)
+        ok = dbg_show_reference(app_dbg(app), &state.shown, &ref, error ? &frame : NULL,
+                                0.25f / par_f(app_params(app), "gain"), (dbg_rect_t){0, 0, w, h});
     img_free(&ref);
     img_free(&frame);
 }

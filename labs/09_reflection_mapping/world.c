@@ -81,16 +81,7 @@ bool lab09_mirror_mesh(const app_t *app, mesh_cpu_t *m) {
     case OBJECT_MODEL: {
         const char *path = app_model_path(app) ? app_model_path(app) : app_asset(app, "bunny.gltf");
         if (!mesh_load_gltf(m, path)) return false;
-        /* Centred on the mirror's place and as large as the sphere. */
-        mesh_bounds_t b = mesh_bounds(m);
-        vec3 size, mid;
-        glm_vec3_sub(b.max, b.min, size);
-        glm_vec3_center(b.min, b.max, mid);
-        float s = 2.0f * LAB09_MIRROR_RADIUS / glm_vec3_max(size);
-        mat4 t;
-        glm_scale_make(t, (vec3){s, s, s});
-        glm_translate(t, (vec3){-mid[0], -mid[1], -mid[2]});
-        mesh_transform(m, t);
+        mesh_fit_centred(m, 2.0f * LAB09_MIRROR_RADIUS); /* as large as the sphere */
         return true;
     }
     default: /* the sphere, and the ellipsoid's sphere before its scale */

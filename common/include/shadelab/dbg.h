@@ -99,6 +99,12 @@ void dbg_text_block(dbg_t *dbg, const char *const *lines, int count, dbg_rect_t 
 
 /* A colour bar with its range printed at both ends and the middle. */
 void dbg_legend(dbg_t *dbg, dbg_rect_t rect, dbg_cmap_t cmap, float min, float max, const char *label);
+/* A reference image made on the CPU (RGB display values) over rect; or,
+ * given the frame it is compared with (RGBA, the same size), their
+ * difference (the largest channel's, written into the reference's first
+ * channel) as heat from 0 to `top`, with a legend. *shown is the texture
+ * made to hold it (kept by the caller, remade each call). */
+bool dbg_show_reference(dbg_t *dbg, tex_t *shown, img_t *reference, const img_t *frame, float top, dbg_rect_t rect);
 /* A filled rectangle (for swatches in legends), colour with alpha. */
 void dbg_fill(dbg_t *dbg, dbg_rect_t rect, const vec4 color);
 

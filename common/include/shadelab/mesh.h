@@ -102,6 +102,10 @@ void mesh_free(mesh_cpu_t *mesh); /* safe on a zeroed mesh */
 
 /* Applies a model matrix to positions and (by the inverse transpose) normals. */
 void mesh_transform(mesh_cpu_t *mesh, const mat4 model);
+/* Moves the mesh's bounding box's centre to the origin and scales it
+ * uniformly so that its largest extent is `size` (a model shown in a
+ * primitive's place, whatever its units). */
+void mesh_fit_centred(mesh_cpu_t *mesh, float size);
 
 /* Turns the mesh inside out: reverses every triangle's winding and negates
  * the normals (a box becomes a room seen from inside). */
