@@ -328,9 +328,14 @@ void dbg_text_block(dbg_t *d, const char *const *lines, int count, dbg_rect_t r,
 
 bool dbg_show_reference(dbg_t *d, tex_t *shown, img_t *ref, const img_t *frame, float top, dbg_rect_t rect) {
     int n = ref->width * ref->height;
+    if (frame && (frame->width != ref->width || frame->height != ref->height || frame->channels < 3)) {
+        log_error("dbg_show_reference: the frame is %dx%d, the reference %dx%d", frame->width, frame->height,
+                  ref->width, ref->height);
+        return false;
+    }
     for (int i = 0; frame && i < n; i++) {
         float e = 0;
-        for (int k = 0; k < 3; k++) e = fmaxf(e, fabsf(frame->data[4 * i + k] - ref->data[3 * i + k]));
+        for (int k = 0; k < 3; k++) e = fmaxf(e, fabsf(frame->data[frame->channels * i + k] - ref->data[3 * i + k]));
         ref->data[3 * i] = e;
     }
     tex_destroy(shown);

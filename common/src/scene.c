@@ -5,13 +5,9 @@
 
 #include "shadelab/log.h"
 
-scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const mat4 model, const vec3 color,
-                          bool caster) {
-    if (s->count >= SCENE_MAX_OBJECTS) {
-        log_error("scene: more than %d objects", SCENE_MAX_OBJECTS);
-        mesh_free(mesh);
-        return NULL;
-    }
+/* Refuses (false, message logged, the mesh freed) a mesh with a position or
+ * normal that is not finite: it would vanish and take the scene's bounds with it. */
+static bool finite_mesh(const char *name, mesh_cpu_t *mesh) {
     int bad = 0;
     for (int v = 0; v < mesh->vertex_count; v++)
         for (int k = 0; k < 3; k++)
@@ -21,8 +17,19 @@ scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const 
                   "would vanish and take the scene's bounds with it: repair the mesh",
                   name ? name : "?", bad, bad == 1 ? "" : "s", bad == 1 ? "is" : "are");
         mesh_free(mesh);
+        return false;
+    }
+    return true;
+}
+
+scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const mat4 model, const vec3 color,
+                          bool caster) {
+    if (s->count >= SCENE_MAX_OBJECTS) {
+        log_error("scene: more than %d objects", SCENE_MAX_OBJECTS);
+        mesh_free(mesh);
         return NULL;
     }
+    if (!finite_mesh(name, mesh)) return NULL;
     scene_object_t *o = &s->objects[s->count];
     memset(o, 0, sizeof *o);
     o->name = name;
@@ -40,6 +47,7 @@ scene_object_t *scene_add(scene_t *s, const char *name, mesh_cpu_t *mesh, const 
 }
 
 bool scene_set_mesh(scene_t *scene, scene_object_t *o, mesh_cpu_t *mesh) {
+    if (!finite_mesh(o->name, mesh)) return false;
     mesh_gpu_t gpu = {0};
     if (!scene->cpu_only && !mesh_upload(&gpu, mesh)) {
         mesh_free(mesh);

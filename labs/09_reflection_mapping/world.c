@@ -193,7 +193,6 @@ static void update_world(app_t *app, scene_t *scene) {
 
 int lab09_cube_size(const app_t *app) { return 64 << par_i(app_params((app_t *)app), "cube_size"); }
 
-bool lab09_load_env(const app_t *app, env_image_t *env) { return env_load_for_lab(app, "env", 4096, env); }
 
 LAB_WORLD(.name = "09_reflection_mapping", .title = "Lab 09 - Reflection mapping",
           .summary =

@@ -39,10 +39,6 @@ void lab09_mirror_model(const app_t *app, double seconds, mat4 model);
  * for what a mirror ray hits. */
 void lab09_shade(const vec3 albedo, const vec3 position, const vec3 normal, vec3 out);
 
-/* The environment the parameters or --env name, as lab 08 loads it
- * (env_load), at most 4096 wide. Needs a GL context for nothing: CPU only. */
-bool lab09_load_env(const app_t *app, env_image_t *env);
-
 /* The courtyard's axes (room_yaw: a turn about y): the box's orientation
  * for box_project_oriented(). */
 void lab09_room(const app_t *app, mat3 axes);

@@ -153,17 +153,24 @@ static bool draw_back_faces(const app_camera_t *cam, int w, int h) {
     GLint framebuffer = 0, viewport[4]; /* before fbo_create, which binds its own */
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
     glGetIntegerv(GL_VIEWPORT, viewport);
-    if (state.back_normal.id && (state.back_normal.width != w || state.back_normal.height != h)) {
+    if (!state.back_fbo.id || state.back_normal.width != w || state.back_normal.height != h) {
         fbo_destroy(&state.back_fbo);
         tex_destroy(&state.back_normal);
         tex_destroy(&state.back_depth);
+        bool made =
+            tex_create(&state.back_normal,
+                       &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) &&
+            tex_create(&state.back_depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h, .nearest = true}) &&
+            fbo_create(&state.back_fbo, &(fbo_desc_t){.color = &state.back_normal, .depth = &state.back_depth});
+        if (!made) { /* none of them half made, so that the next call tries afresh */
+            fbo_destroy(&state.back_fbo);
+            tex_destroy(&state.back_normal);
+            tex_destroy(&state.back_depth);
+            glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)framebuffer);
+            glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+            return false;
+        }
     }
-    if (!state.back_normal.id &&
-        !(tex_create(&state.back_normal,
-                     &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) &&
-          tex_create(&state.back_depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h, .nearest = true}) &&
-          fbo_create(&state.back_fbo, &(fbo_desc_t){.color = &state.back_normal, .depth = &state.back_depth})))
-        return false;
     fbo_bind(&state.back_fbo);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -198,7 +205,7 @@ static const shd_t *glass_shader(app_t *app, int k) {
                : NULL;
 }
 
-void lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
+bool lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
     par_set_t *p = app_params(app);
     const scene_object_t *o = &state.scene.objects[LAB10_GLASS];
     bool two = two_interfaces(app);
@@ -210,7 +217,7 @@ void lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
     }
     const shd_t *s =
         glass_shader(app, glass_program(d->output > OUTPUT_RADIANCE, two, par_b(p, "dispersion") || d->ior_rgb));
-    if (!s) return;
+    if (!s) return false;
     float ior, abbe;
     vec3 rgb, sigma, size;
     lab10_material(app, &ior, &abbe);
@@ -247,6 +254,7 @@ void lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
         glActiveTexture(GL_TEXTURE0 + (GLenum)unit);
         glBindTexture(unit ? GL_TEXTURE_2D : GL_TEXTURE_CUBE_MAP, 0);
     }
+    return true;
 }
 
 /* The ground and the chart, when shown. */
@@ -275,7 +283,7 @@ static void draw_scene(app_t *app, const app_camera_t *c, int output) {
     glClearColor(0.05f, 0.05f, 0.07f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     draw_surroundings(app, (const float *)c->view_proj);
-    if (output >= 0) lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .lod = -1.0f, .output = output});
+    if (output >= 0) lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .lod = 0.0f, .output = output});
     draw_sky(app, (const float *)c->inv_view_proj);
 }
 
@@ -293,7 +301,7 @@ static void draw_offscreen(void *user) {
     if (o->whole)
         draw_scene(o->app, o->camera, o->output);
     else
-        lab10_draw_glass(o->app, &(lab10_glass_draw_t){.camera = o->camera, .lod = -1.0f, .output = o->output});
+        lab10_draw_glass(o->app, &(lab10_glass_draw_t){.camera = o->camera, .lod = 0.0f, .output = o->output});
 }
 
 /* The frame (whole: surroundings, glass writing `output` or none when -1,
@@ -370,8 +378,10 @@ static bool reference_frame(app_t *app, const app_camera_t *c, int w, int h, img
     img_t rest = {0};
     if (!read_faces() || !render_offscreen(app, c, w, h, true, -1, &rest)) return false;
     tracer_t t = {glass_rt(), 0.0f, par_i(p, "fresnel"), par_i(p, "depth"), {0}};
-    if (!t.rt || !img_alloc(out, w, h, 3)) {
+    rt_scene_t *whole = rt_create_scene(&state.scene, false); /* what the eye sees first: the glass or not */
+    if (!t.rt || !whole || !img_alloc(out, w, h, 3)) {
         rt_destroy(t.rt);
+        rt_destroy(whole);
         img_free(&rest);
         return false;
     }
@@ -387,7 +397,8 @@ static bool reference_frame(app_t *app, const app_camera_t *c, int w, int h, img
             rt_unproject(c->inv_view_proj, x, y, 1.0f, w, h, far);
             glm_vec3_sub(far, (float *)c->eye, d);
             glm_vec3_normalize(d);
-            if (!rt_occluded(t.rt, c->eye, d, 0.0f, INFINITY)) {
+            rt_hit_t first;
+            if (!rt_trace(whole, c->eye, d, 0.0f, INFINITY, &first) || first.object != LAB10_GLASS) {
                 glm_vec3_copy(img_px(&rest, x, y), px);
                 continue;
             }
@@ -399,6 +410,7 @@ static bool reference_frame(app_t *app, const app_camera_t *c, int w, int h, img
             if (channel > 0) glm_vec3_fill(px, px[channel - 1]);
         }
     rt_destroy(t.rt);
+    rt_destroy(whole);
     img_free(&rest);
     return true;
 }
@@ -676,7 +688,7 @@ static void frame(app_t *app) {
         app_pass_end(app);
         app_pass_begin(app,
                        two_interfaces(app) ? "glass, two interfaces (back faces, then front)" : "glass, one interface");
-        lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .lod = -1.0f, .output = outputs[view]});
+        lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .lod = 0.0f, .output = outputs[view]});
         app_pass_end(app);
         app_pass_begin(app, "sky box and labels");
         draw_sky(app, (const float *)c->inv_view_proj);

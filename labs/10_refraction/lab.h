@@ -26,8 +26,9 @@ enum {
 };
 
 /* How lab10_draw_glass draws: the camera, the cube the glass looks up
- * (NULL: the surroundings), at mip level lod (< 0: the hardware's choice),
- * and what it writes. */
+ * (NULL: the surroundings), at mip level lod (< 0: the hardware's choice;
+ * the lab's views take level 0, as its ray-traced reference does), and
+ * what it writes. */
 typedef struct lab10_glass_draw_t {
     const app_camera_t *camera;
     const tex_t *cube;
@@ -39,8 +40,9 @@ typedef struct lab10_glass_draw_t {
 /* The glass alone into the bound target (depth-tested), as the parameters
  * say (material, dispersion, fresnel, interfaces, absorption): with two
  * interfaces its back faces are drawn first into a target of the bound
- * viewport's size. */
-void lab10_draw_glass(app_t *app, const lab10_glass_draw_t *draw);
+ * viewport's size. False (message logged) when its program does not
+ * compile. */
+bool lab10_draw_glass(app_t *app, const lab10_glass_draw_t *draw);
 
 /* The indices the glass pass uses for red, green and blue: your
  * dispersion_indices() of the material with dispersion on, n_d thrice

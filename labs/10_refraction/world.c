@@ -157,7 +157,6 @@ void lab10_material(const app_t *app, float *ior, float *abbe) {
     *abbe = m == MATERIAL_CUSTOM ? par_f(p, "abbe") : table[m][1];
 }
 
-bool lab10_load_env(const app_t *app, env_image_t *env) { return env_load_for_lab(app, "env", 4096, env); }
 
 /* ---- the scene ------------------------------------------------------------------ */
 

@@ -53,7 +53,4 @@ void lab10_capture_point(const app_t *app, vec3 out);
  * or the `ior` and `abbe` parameters' for the custom one. */
 void lab10_material(const app_t *app, float *ior, float *abbe);
 
-/* The environment the parameters or --env name, as lab 08 loads it. */
-bool lab10_load_env(const app_t *app, env_image_t *env);
-
 #endif

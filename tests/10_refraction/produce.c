@@ -121,11 +121,12 @@ static bool white_cube(tex_t *cube) {
 typedef struct glass_draw_t {
     app_t *app;
     lab10_glass_draw_t draw;
+    bool drawn;
 } glass_draw_t;
 
 static void draw_glass(void *user) {
     glass_draw_t *d = user;
-    lab10_draw_glass(d->app, &d->draw);
+    d->drawn = lab10_draw_glass(d->app, &d->draw);
 }
 
 /* The lab opened as the judge asked; "view_proj" (mat4), "eye" (vec3),
@@ -133,7 +134,7 @@ static void draw_glass(void *user) {
  * CUBE_*) and optionally "ior_rgb" (vec3: the indices per channel,
  * dispersion on): the glass alone drawn by the lab with the student's
  * shaders into a float target (alpha 0 where it is not), looking up the
- * cube at mip level 0: "image", and the indices it used, "ior_rgb". */
+ * cube at mip level 0: "image". */
 static void glass_case(prod_t *p) {
     app_t *app = prod_open_lab(p);
     app_camera_t cam;
@@ -148,18 +149,16 @@ static void glass_case(prod_t *p) {
     if (prod_has(p, "ior_rgb")) {
         PROD_IN(p, "ior_rgb", rgb);
         d.draw.ior_rgb = rgb;
-    } else
-        lab10_ior_rgb(app, rgb);
+    }
     tex_t cube = {0};
     bool made =
         prod_in_int(p, "cube") == CUBE_WHITE ? white_cube(&cube) : env_direction_cube(DIRECTION_CUBE_SIZE, &cube);
     if (!made) prod_fail(p, "no cube to look up: %s", log_last_error());
     d.draw.cube = &cube;
     img_t out = {0};
-    if (!fbo_draw_to_image(w, h, draw_glass, &d, &out))
+    if (!fbo_draw_to_image(w, h, draw_glass, &d, &out) || !d.drawn)
         prod_fail(p, "drawing or reading the image failed: %s", log_last_error());
     prod_out_image(p, "image", &out);
-    prod_out(p, "ior_rgb", rgb, sizeof rgb);
     img_free(&out);
     tex_destroy(&cube);
 }

@@ -197,6 +197,9 @@ static const char *check_snell(const float in[7], const float t_f[3], char *msg,
     if (!(fabs(beyond - sin_t) < 1e-5))
         return snprintf(msg, size, "n1 sin(i) / n2 = %.6f but sin(t) = %.6f (Snell: they are equal)", beyond, sin_t),
                msg;
+    if (sin_i > 1e-3 && !(dot3(tn, axis) > 0))
+        return snprintf(msg, size, "t bends to the wrong side of the normal: its part across n points against i's"),
+               msg;
     if (sin_i > 1e-3 && !(fabs(dot3(t, axis)) / sin_i < 1e-5))
         return snprintf(msg, size, "t leaves the plane of i and n (t . (i x n) / |i x n| = %.2g)",
                         dot3(t, axis) / sin_i),

@@ -257,5 +257,27 @@ Test(mesh, scene_replaces_a_mesh) {
     cr_expect(scene.count == 1 && scene.objects[0].mesh.vertex_count == vertices);
     mesh_bounds_t b = scene_bounds(&scene, true);
     cr_expect(fabsf(b.max[1] - 2.0f) < 1e-5f, "the new mesh's bounds (top %g)", b.max[1]);
+    /* A mesh scene_add would refuse is refused here too, the old one kept. */
+    mesh_box(&m, &(mesh_box_desc_t){.size = {1.0f, 1.0f, 1.0f}});
+    m.normals[2][0] = NAN;
+    log_set_quiet(true);
+    cr_expect(!scene_set_mesh(&scene, &scene.objects[0], &m));
+    cr_expect(strstr(log_last_error(), "not finite"), "%s", log_last_error());
+    cr_expect(scene.objects[0].mesh.vertex_count == vertices);
     scene_destroy(&scene);
+}
+
+/* mesh_fit_centred: the box's centre at the origin, its largest side the size asked for. */
+Test(mesh, fit_centred) {
+    mesh_cpu_t m;
+    mesh_box(&m, &(mesh_box_desc_t){.size = {4.0f, 1.0f, 2.0f}});
+    mat4 t;
+    glm_translate_make(t, (vec3){3.0f, -2.0f, 5.0f});
+    mesh_transform(&m, t);
+    mesh_fit_centred(&m, 1.0f);
+    mesh_bounds_t b = mesh_bounds(&m);
+    for (int k = 0; k < 3; k++) cr_expect(fabsf(b.min[k] + b.max[k]) < 1e-5f, "axis %d not centred", k);
+    cr_expect(fabsf(b.max[0] - b.min[0] - 1.0f) < 1e-5f && fabsf(b.max[1] - b.min[1] - 0.25f) < 1e-5f,
+              "extent %g x %g: the largest side 1, the others in proportion", b.max[0] - b.min[0], b.max[1] - b.min[1]);
+    mesh_free(&m);
 }

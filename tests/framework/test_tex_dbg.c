@@ -102,6 +102,34 @@ Test(tex, depth_view_linearises) {
     tex_destroy(&depth);
 }
 
+/* dbg_show_reference: the reference as it is, or its difference from the
+ * frame (the largest channel's) through the heat map; a frame of another
+ * size is refused. */
+Test(tex, dbg_reference_and_its_error) {
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/common/shaders", SHADELAB_ROOT_DIR);
+    dbg_t *dbg = dbg_create(dir);
+    cr_assert(dbg);
+    img_t ref = {0}, frame = {0}, small = {0}, shown = {0};
+    cr_assert(img_alloc(&ref, 4, 4, 3) && img_alloc(&frame, 4, 4, 4) && img_alloc(&small, 2, 2, 4));
+    for (int i = 0; i < 16; i++) ref.data[3 * i + 1] = 0.5f, frame.data[4 * i + 1] = 0.5f + (i == 5 ? 0.2f : 0.0f);
+    tex_t tex = {0};
+    ctx_bind_target(ctx);
+    dbg_begin(dbg, 16, 16);
+    cr_assert(dbg_show_reference(dbg, &tex, &ref, NULL, 0.25f, (dbg_rect_t){0, 0, 16, 16}));
+    cr_assert(ctx_read_rgba(ctx, &shown));
+    cr_expect_float_eq(img_px(&shown, 8, 8)[1], 0.5f, 2.0f / 255.0f, "the reference shown as it is");
+    img_free(&shown);
+    cr_assert(dbg_show_reference(dbg, &tex, &ref, &frame, 0.25f, (dbg_rect_t){0, 0, 16, 16}));
+    cr_expect_float_eq(ref.data[3 * 5], 0.2f, 1e-6f, "the error of the pixel that differs");
+    cr_expect_float_eq(ref.data[3 * 6], 0.0f, 1e-6f, "no error where they agree");
+    log_set_quiet(true);
+    cr_expect(!dbg_show_reference(dbg, &tex, &ref, &small, 0.25f, (dbg_rect_t){0, 0, 16, 16}));
+    img_free(&ref), img_free(&frame), img_free(&small);
+    tex_destroy(&tex);
+    dbg_destroy(dbg);
+}
+
 Test(dbg, colour_maps) {
     float lo[3], hi[3], mid[3];
     dbg_cmap(DBG_CMAP_HEAT, 0.0f, lo);

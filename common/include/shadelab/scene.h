@@ -40,7 +40,8 @@ scene_object_t *scene_add(scene_t *scene, const char *name, mesh_cpu_t *mesh, co
 void scene_destroy(scene_t *scene);
 /* Replaces an object's mesh (taking *mesh over, as scene_add does, and
  * uploading it unless the scene is CPU-only); false, the old mesh kept and
- * *mesh freed, when the upload fails. */
+ * *mesh freed, when the mesh is refused as scene_add refuses one (a value
+ * that is not finite) or the upload fails. */
 bool scene_set_mesh(scene_t *scene, scene_object_t *object, mesh_cpu_t *mesh);
 
 /* Draws the visible objects with `shd` bound, setting u_model, u_normal_matrix

@@ -27,7 +27,7 @@ vec3 environment(vec3 d) {
 uniform sampler2D u_back_normal; // the glass's nearest back faces: outward normal (xyz), 1 where they are (w)
 uniform sampler2D u_back_depth;  // and their window depth (0 near .. 1 far; 1 where there is no glass)
 uniform mat4 u_view_proj;
-uniform float u_reach; // no straight path inside the glass is longer (its bounding sphere's diameter)
+uniform float u_reach; // no straight path inside the glass is longer (its bounding box's diagonal)
 
 // The pixel of clip-space point q and the gap between the glass's back
 // surface and q along it: above 0 while q is in front of the back surface
@@ -46,9 +46,10 @@ float glass_back_gap(vec4 q, out ivec2 px) {
 // glass) meets the back surface, by marching along it in image space until
 // it passes the back faces' depth, then halving the last step: the exit
 // point and the back surface's outward normal there. False when the ray
-// never passes the back faces (it leaves the picture, or the glass has no
-// back here): exit_point is then p + u_reach t and exit_normal t. The march
-// runs in clip space, where the ray's image is a straight line too.
+// never passes the back faces, or its last pixel inside has none (it
+// leaves the picture, or the glass has no back here): exit_point and
+// exit_normal then mean nothing. The march runs in clip space, where the
+// ray's image is a straight line too.
 bool back_surface(vec3 p, vec3 t, out vec3 exit_point, out vec3 exit_normal) {
     const int STEPS = 16, HALVINGS = 8;
     vec4 from = u_view_proj * vec4(p, 1.0), span = u_view_proj * vec4(u_reach * t, 0.0);
