@@ -50,16 +50,9 @@ static void c_functions_case(prod_t *p) {
 /* "inputs" (vec4 each) and "mode" (cases.h): the GLSL function on each,
  * through probe_env.frag: "results". */
 static void glsl_functions_case(prod_t *p) {
-    int n;
-    const float(*in)[4] = prod_in_array(p, "inputs", sizeof(float[4]), &n);
-    if (n < 1 || n > 4096) prod_fail(p, "1 to 4096 inputs");
-    app_t *app = prod_open_plain(p, 64, 64);
     prod_probe_t probe;
-    prod_probe_open(p, app, "probe_env.frag", n, &probe);
     tex_t input;
-    prod_probe_inputs(p, in, n, &input);
-    shd_set_int(&probe.prog, "u_in", 0);
-    shd_set_int(&probe.prog, "u_mode", prod_in_int(p, "mode"));
+    int n = prod_probe_batch(p, "inputs", 1, 4096, "probe_env.frag", &probe, &input);
     prod_probe_send(p, &probe, n);
     tex_destroy(&input);
 }

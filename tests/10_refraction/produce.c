@@ -15,17 +15,9 @@
 /* "pairs" (2n vec4: a0, b0, a1, b1, ...) and "mode": the GLSL function on
  * each pair, "results". */
 static void functions_case(prod_t *p) {
-    int n2;
-    const float(*pairs)[4] = prod_in_array(p, "pairs", sizeof(float[4]), &n2);
-    int n = n2 / 2;
-    if (n < 1 || n > PROBE_INPUTS_MAX || n2 % 2) prod_fail(p, "1 to %d pairs of inputs", PROBE_INPUTS_MAX);
-    app_t *app = prod_open_plain(p, 64, 64);
     prod_probe_t probe;
-    prod_probe_open(p, app, "probe_refract.frag", n, &probe);
     tex_t input;
-    prod_probe_inputs(p, pairs, n2, &input);
-    shd_set_int(&probe.prog, "u_in", 0);
-    shd_set_int(&probe.prog, "u_mode", prod_in_int(p, "mode"));
+    int n = prod_probe_batch(p, "pairs", 2, PROBE_INPUTS_MAX, "probe_refract.frag", &probe, &input);
     prod_probe_send(p, &probe, n);
     tex_destroy(&input);
 }

@@ -377,3 +377,17 @@ int main(int argc, char **argv) {
     wire_free(&p.in);
     return 0;
 }
+
+int prod_probe_batch(prod_t *p, const char *record, int per, int max, const char *frag, prod_probe_t *probe,
+                     tex_t *tex) {
+    int count;
+    const float(*in)[4] = prod_in_array(p, record, sizeof(float[4]), &count);
+    int n = count / per;
+    if (n < 1 || n > max || count % per) prod_fail(p, "1 to %d sets of %d inputs in \"%s\"", max, per, record);
+    app_t *app = prod_open_plain(p, 64, 64);
+    prod_probe_open(p, app, frag, n, probe);
+    prod_probe_inputs(p, in, count, tex);
+    shd_set_int(&probe->prog, "u_in", 0);
+    shd_set_int(&probe->prog, "u_mode", prod_in_int(p, "mode"));
+    return n;
+}

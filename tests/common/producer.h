@@ -121,6 +121,13 @@ void prod_probe_close(prod_probe_t *probe);
 /* An n x 1 RGBA32F texture (nearest) of the inputs, bound to unit 0, for a
  * probe that reads them with texelFetch; fails the case when GL refuses. */
 void prod_probe_inputs(prod_t *p, const float (*inputs)[4], int n, tex_t *tex);
+/* The usual probe case: the judge's vec4 array `record` read as results of
+ * `per` inputs each (texels per * i .. per * i + per - 1), 1 to `max` of
+ * them (else the case fails), the lab opened plain, the probe `frag` built
+ * and bound, the inputs uploaded to unit 0 (tex, destroyed by the caller)
+ * with u_in = 0 and u_mode = the judge's "mode". Returns the results' count. */
+int prod_probe_batch(prod_t *p, const char *record, int per, int max, const char *frag, prod_probe_t *probe,
+                     tex_t *tex);
 /* Draws it once, sends the first n results as "results" and closes it. */
 void prod_probe_send(prod_t *p, prod_probe_t *probe, int n);
 
