@@ -34,6 +34,17 @@
 #define SURROUND_FACE  512 /* the surroundings seen from the glass */
 #define GLASS_PROGRAMS 6
 
+typedef struct back_target_t {
+    tex_t normal, depth;
+    fbo_t fbo;
+} back_target_t;
+
+static void back_target_destroy(back_target_t *b) {
+    fbo_destroy(&b->fbo);
+    tex_destroy(&b->normal);
+    tex_destroy(&b->depth);
+}
+
 static struct {
     scene_t scene;
     shd_t scene_prog, back_prog, surround_prog;
@@ -52,9 +63,12 @@ static struct {
     vec3 captured_at;
     img_t surround_faces[6]; /* their faces for the CPU traces, read when first needed */
     bool faces_read;
-    tex_t back_normal, back_depth; /* the back faces, at the target's size */
-    fbo_t back_fbo;
-    tex_t shown; /* the reference and error views' image */
+    /* The back faces, at the size of the target they were drawn for: two
+     * kept, as the vectors view draws at the window's size and at its
+     * grid's in one frame. */
+    back_target_t back[2];
+    int back_last; /* the one drawn last */
+    tex_t shown;   /* the reference and error views' image */
 } state;
 
 /* ---- the environment, the glass and its surroundings -------------------------------- */
@@ -147,31 +161,32 @@ static void glass_uniforms(const shd_t *s, const scene_object_t *o, const float 
 }
 
 /* The glass's back faces (the front ones culled), nearest first: their
- * normals and depth at w x h, through the camera. The bound framebuffer and
+ * normals and depth at w x h, through the camera, into the kept target of
+ * that size (NULL when none can be made). The bound framebuffer and
  * viewport are kept. */
-static bool draw_back_faces(const app_camera_t *cam, int w, int h) {
+static const back_target_t *draw_back_faces(const app_camera_t *cam, int w, int h) {
     GLint framebuffer = 0, viewport[4]; /* before fbo_create, which binds its own */
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
     glGetIntegerv(GL_VIEWPORT, viewport);
-    if (!state.back_fbo.id || state.back_normal.width != w || state.back_normal.height != h) {
-        fbo_destroy(&state.back_fbo);
-        tex_destroy(&state.back_normal);
-        tex_destroy(&state.back_depth);
+    int k = 0;
+    while (k < 2 && !(state.back[k].fbo.id && state.back[k].normal.width == w && state.back[k].normal.height == h)) k++;
+    if (k == 2) { /* none of this size: replace the one not drawn last */
+        back_target_t *b = &state.back[k = 1 - state.back_last];
+        back_target_destroy(b);
         bool made =
-            tex_create(&state.back_normal,
-                       &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) &&
-            tex_create(&state.back_depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h, .nearest = true}) &&
-            fbo_create(&state.back_fbo, &(fbo_desc_t){.color = &state.back_normal, .depth = &state.back_depth});
+            tex_create(&b->normal, &(tex_desc_t){.width = w, .height = h, .format = GL_RGBA32F, .nearest = true}) &&
+            tex_create(&b->depth, &(tex_desc_t){.kind = TEX_DEPTH, .width = w, .height = h, .nearest = true}) &&
+            fbo_create(&b->fbo, &(fbo_desc_t){.color = &b->normal, .depth = &b->depth});
         if (!made) { /* none of them half made, so that the next call tries afresh */
-            fbo_destroy(&state.back_fbo);
-            tex_destroy(&state.back_normal);
-            tex_destroy(&state.back_depth);
+            back_target_destroy(b);
             glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)framebuffer);
             glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-            return false;
+            return NULL;
         }
     }
-    fbo_bind(&state.back_fbo);
+    state.back_last = k;
+    const back_target_t *b = &state.back[k];
+    fbo_bind(&b->fbo);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -185,7 +200,7 @@ static bool draw_back_faces(const app_camera_t *cam, int w, int h) {
     glDisable(GL_CULL_FACE);
     glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)framebuffer);
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    return true;
+    return b;
 }
 
 /* The glass program for the debug outputs or the shading, with one or two
@@ -211,9 +226,11 @@ bool lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
     bool two = two_interfaces(app);
     GLint viewport[4];
     glGetIntegerv(GL_VIEWPORT, viewport);
-    if (two && !draw_back_faces(d->camera, viewport[2], viewport[3])) {
+    static const back_target_t none = {0};
+    const back_target_t *back = two ? draw_back_faces(d->camera, viewport[2], viewport[3]) : &none;
+    if (!back) {
         log_error("the glass's back faces could not be drawn: one interface instead");
-        two = false;
+        two = false, back = &none;
     }
     const shd_t *s =
         glass_shader(app, glass_program(d->output > OUTPUT_RADIANCE, two, par_b(p, "dispersion") || d->ior_rgb));
@@ -231,8 +248,8 @@ bool lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     shd_use(s);
     tex_bind(d->cube ? d->cube : &state.surround, 0);
-    tex_bind(&state.back_normal, 1);
-    tex_bind(&state.back_depth, 2);
+    tex_bind(&back->normal, 1);
+    tex_bind(&back->depth, 2);
     shd_set_int(s, "u_env", 0);
     shd_set_int(s, "u_back_normal", 1);
     shd_set_int(s, "u_back_depth", 2);
@@ -707,9 +724,7 @@ static void cleanup(app_t *app) {
     env_sky_destroy(&state.sky);
     tex_destroy(&state.env_cube);
     tex_destroy(&state.surround);
-    fbo_destroy(&state.back_fbo);
-    tex_destroy(&state.back_normal);
-    tex_destroy(&state.back_depth);
+    for (int k = 0; k < 2; k++) back_target_destroy(&state.back[k]);
     tex_destroy(&state.shown);
     env_free(&state.env);
     for (int f = 0; f < 6; f++) img_free(&state.surround_faces[f]);
