@@ -721,8 +721,28 @@ static int run_bench(app_t *app) {
     ctx_size(app->ctx, &w, &h);
     printf("bench %s: view %s, %dx%d, %d frames, %s\n", app->world->name, app_view_name(app), w, h, frames,
            (const char *)glGetString(GL_RENDERER));
+    /* The frame a student sees is the frame without the baseline pass,
+     * which only --bench draws: per frame, before the medians are taken. */
+    double *net = calloc((size_t)frames, sizeof(double));
+    for (int p = 0; p < app->pass_count; p++)
+        if (!strncmp(app->pass_names[p], "baseline", 8))
+            for (int f = 0; f < frames; f++) net[f] -= app->pass_samples[p][f];
+    for (int f = 0; f < frames; f++) net[f] += totals[f];
+    qsort(net, (size_t)frames, sizeof(double), compare_double);
+    /* The least any pass costs at this size: the target cleared, then the
+     * wait for the rasteriser (what app_pass_end's glFinish adds). */
+    double *empty = calloc((size_t)frames, sizeof(double));
+    app_bind_target(app);
+    for (int f = 0; f < frames; f++) {
+        glFinish();
+        double t0 = app_clock_seconds();
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glFinish();
+        empty[f] = (app_clock_seconds() - t0) * 1000.0;
+    }
+    qsort(empty, (size_t)frames, sizeof(double), compare_double);
     qsort(totals, (size_t)frames, sizeof(double), compare_double);
-    double frame_ms = totals[frames / 2], baseline = 0.0;
+    double frame_ms = totals[frames / 2], net_ms = net[frames / 2], baseline = 0.0;
     double medians[APP_MAX_PASSES];
     for (int p = 0; p < app->pass_count; p++) {
         qsort(app->pass_samples[p], (size_t)frames, sizeof(double), compare_double);
@@ -740,10 +760,16 @@ static int run_bench(app_t *app) {
         if (baseline > 0.0) printf(" %10.2f", medians[p] / baseline);
         printf("\n");
     }
-    printf("  %-*s %10.3f %8s", name_width, "frame", frame_ms, "");
+    printf("  %-*s %10.3f %8s", name_width, "frame, with the baseline", frame_ms, "");
     if (baseline > 0.0) printf(" %10.2f", frame_ms / baseline);
     printf("\n");
+    printf("  %-*s %10.3f %8s", name_width, "frame as shown", net_ms, "");
+    if (baseline > 0.0) printf(" %10.2f", net_ms / baseline);
+    printf("   %.1f fps\n", net_ms > 0.0 ? 1000.0 / net_ms : 0.0);
+    printf("  %-*s %10.3f\n", name_width, "empty pass: clear and wait", empty[frames / 2]);
     free(totals);
+    free(net);
+    free(empty);
     return 0;
 }
 

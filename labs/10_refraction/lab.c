@@ -255,7 +255,6 @@ bool lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
     shd_set_int(s, "u_back_depth", 2);
     glass_uniforms(s, o, (const float *)d->camera->view_proj);
     shd_set_vec3(s, "u_eye", d->camera->eye);
-    shd_set_float(s, "u_lod", d->lod);
     shd_set_float(s, "u_reach", glm_vec3_norm(size));
     shd_set_float(s, "u_ior", ior);
     shd_set_vec3(s, "u_ior_rgb", rgb);
@@ -300,7 +299,7 @@ static void draw_scene(app_t *app, const app_camera_t *c, int output) {
     glClearColor(0.05f, 0.05f, 0.07f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     draw_surroundings(app, (const float *)c->view_proj);
-    if (output >= 0) lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .lod = 0.0f, .output = output});
+    if (output >= 0) lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .output = output});
     draw_sky(app, (const float *)c->inv_view_proj);
 }
 
@@ -318,7 +317,7 @@ static void draw_offscreen(void *user) {
     if (o->whole)
         draw_scene(o->app, o->camera, o->output);
     else
-        lab10_draw_glass(o->app, &(lab10_glass_draw_t){.camera = o->camera, .lod = 0.0f, .output = o->output});
+        lab10_draw_glass(o->app, &(lab10_glass_draw_t){.camera = o->camera, .output = o->output});
 }
 
 /* The frame (whole: surroundings, glass writing `output` or none when -1,
@@ -705,7 +704,7 @@ static void frame(app_t *app) {
         app_pass_end(app);
         app_pass_begin(app,
                        two_interfaces(app) ? "glass, two interfaces (back faces, then front)" : "glass, one interface");
-        lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .lod = 0.0f, .output = outputs[view]});
+        lab10_draw_glass(app, &(lab10_glass_draw_t){.camera = c, .output = outputs[view]});
         app_pass_end(app);
         app_pass_begin(app, "sky box and labels");
         draw_sky(app, (const float *)c->inv_view_proj);

@@ -26,13 +26,11 @@ enum {
 };
 
 /* How lab10_draw_glass draws: the camera, the cube the glass looks up
- * (NULL: the surroundings), at mip level lod (< 0: the hardware's choice;
- * the lab's views take level 0, as its ray-traced reference does), and
- * what it writes. */
+ * (NULL: the surroundings; always at its finest level, as the ray-traced
+ * reference sees it), and what it writes. */
 typedef struct lab10_glass_draw_t {
     const app_camera_t *camera;
     const tex_t *cube;
-    float lod;
     int output;
     const float *ior_rgb; /* optional: these indices for red, green and blue (dispersion on) instead of yours */
 } lab10_glass_draw_t;

@@ -137,7 +137,7 @@ static void glass_case(prod_t *p) {
     int w = prod_in_int(p, "width"), h = prod_in_int(p, "height");
     if (w < 1 || h < 1 || w > GLASS_SIZE_MAX || h > GLASS_SIZE_MAX) prod_fail(p, "a target of 1 to %d", GLASS_SIZE_MAX);
     vec3 rgb;
-    glass_draw_t d = {app, {.camera = &cam, .lod = 0.0f, .output = prod_in_int(p, "output")}};
+    glass_draw_t d = {app, {.camera = &cam, .output = prod_in_int(p, "output")}};
     if (prod_has(p, "ior_rgb")) {
         PROD_IN(p, "ior_rgb", rgb);
         d.draw.ior_rgb = rgb;

@@ -32,9 +32,16 @@ static bool init(app_t *app) {
 }
 static void frame(app_t *app) {
     shd_use(&prog);
+    if (app_baseline_begin(app)) { /* drawn only by --bench */
+        shd_set_vec3(&prog, "u_color", (float[3]){0.5f, 0.5f, 0.5f});
+        mesh_draw_fullscreen();
+        app_baseline_end(app);
+    }
+    app_pass_begin(app, "flat colour");
     float blue = app_view(app) == 1;
     shd_set_vec3(&prog, "u_color", (float[3]){blue ? 0 : par_f(app_params(app), "red"), 0, blue});
     mesh_draw_fullscreen();
+    app_pass_end(app);
 }
 static void cleanup(app_t *app) {
     (void)app;
@@ -280,6 +287,40 @@ Test(render, headless_run_writes_views_and_contact_sheet) {
         cr_expect(img_read(&img, path), "%s was not written", path);
         img_free(&img);
     }
+}
+
+/* --bench prints each pass, the frame with and without the baseline pass
+ * (what only the benchmark draws), the frame rate a student would see and
+ * the cost of an empty pass. */
+Test(render, bench_prints_the_frame_as_shown_and_its_rate) {
+    char path[] = "/tmp/shadelab_bench_XXXXXX";
+    int fd = mkstemp(path);
+    cr_assert(fd >= 0);
+    fflush(stdout);
+    int saved = dup(STDOUT_FILENO);
+    dup2(fd, STDOUT_FILENO);
+    char *argv[] = {"lab", "--headless", "--quiet", "--size", "64x32", "--bench", "5"};
+    int rc = app_main(&test_lab, 7, argv);
+    fflush(stdout);
+    dup2(saved, STDOUT_FILENO);
+    close(saved);
+    cr_assert_eq(rc, 0);
+    char text[4096] = {0};
+    lseek(fd, 0, SEEK_SET);
+    cr_assert(read(fd, text, sizeof text - 1) > 0);
+    close(fd);
+    unlink(path);
+    double base = -1, pass = -1, with = -1, shown = -1, fps = -1, empty = -1;
+    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        sscanf(line, " baseline: lit, no shadows %lf", &base);
+        sscanf(line, " flat colour %lf", &pass);
+        sscanf(line, " frame, with the baseline %lf", &with);
+        sscanf(line, " frame as shown %lf %*f %lf fps", &shown, &fps);
+        sscanf(line, " empty pass: clear and wait %lf", &empty);
+    }
+    cr_expect(base > 0 && pass > 0 && empty >= 0, "every pass is timed: %f %f %f", base, pass, empty);
+    cr_expect(shown > 0 && with >= shown, "the frame without the baseline is no longer than with it: %f %f", shown, with);
+    cr_expect(fabs(fps - 1000.0 / shown) < 0.051 * fps, "fps is the frame as shown's rate: %f for %f ms", fps, shown);
 }
 
 Test(render, main_exit_codes) {

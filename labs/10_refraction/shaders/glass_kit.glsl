@@ -17,11 +17,14 @@ struct crossing {
 };
 
 uniform samplerCube u_env; // the surroundings seen from the glass: environment, ground and chart (radiance)
-uniform float u_lod;       // the mip level looked up; < 0: the hardware's choice
 
-// The radiance arriving from direction d (any length but zero).
+// The radiance arriving from direction d (any length but zero), from the
+// cube's finest level, as the ray-traced reference sees it: the hardware's
+// choice of level would blur the rim, where neighbouring pixels' rays
+// diverge, and on a software rasteriser a second kind of look-up would
+// cost as much as the first.
 vec3 environment(vec3 d) {
-    return u_lod < 0.0 ? texture(u_env, d).rgb : textureLod(u_env, d, u_lod).rgb;
+    return textureLod(u_env, d, 0.0).rgb;
 }
 
 uniform sampler2D u_back_normal; // the glass's nearest back faces: outward normal (xyz), 1 where they are (w)
