@@ -319,7 +319,8 @@ Test(render, bench_prints_the_frame_as_shown_and_its_rate) {
         sscanf(line, " empty pass: clear and wait %lf", &empty);
     }
     cr_expect(base > 0 && pass > 0 && empty >= 0, "every pass is timed: %f %f %f", base, pass, empty);
-    cr_expect(shown > 0 && with >= shown, "the frame without the baseline is no longer than with it: %f %f", shown, with);
+    cr_expect(shown > 0 && with >= shown, "the frame without the baseline is no longer than with it: %f %f", shown,
+              with);
     cr_expect(fabs(fps - 1000.0 / shown) < 0.051 * fps, "fps is the frame as shown's rate: %f for %f ms", fps, shown);
 }
 
