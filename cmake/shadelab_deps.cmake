@@ -22,7 +22,9 @@ endif()
 # What a program linking the framework library needs besides it (the
 # library's own target says so in the main build; a staging build, which
 # links the library prebuilt, declares it with these).
-set(SHADELAB_COMMON_PUBLIC_LIBS PkgConfig::CGLM m ${CMAKE_DL_LIBS})
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED) # task.c's workers
+set(SHADELAB_COMMON_PUBLIC_LIBS PkgConfig::CGLM m ${CMAKE_DL_LIBS} Threads::Threads)
 set(SHADELAB_COMMON_PRIVATE_LIBS glfw TinyGLTF::TinyGLTF embree PkgConfig::IMGUI)
 if(OSMESA_FOUND)
     list(APPEND SHADELAB_COMMON_PRIVATE_LIBS PkgConfig::OSMESA)

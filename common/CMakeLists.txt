@@ -8,7 +8,7 @@ set_target_properties(shadelab_image PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRES
 
 add_library(shadelab_common STATIC
     src/app.c src/cam.c src/ctx.c src/ctx_osmesa.c src/dbg.c src/env.c src/gl.c src/img.c src/light.c src/log.c src/mesh.c
-    src/par.c src/rt.c src/scene.c src/shadow.c src/shd.c src/tex.c src/volume.c
+    src/par.c src/rt.c src/scene.c src/sh.c src/shadow.c src/shd.c src/task.c src/tex.c src/volume.c
     src/gltf.cpp src/ui.cpp
     ${CMAKE_BINARY_DIR}/generated/gl_loader.c)
 target_include_directories(shadelab_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
