@@ -10,7 +10,8 @@ option(SHADELAB_TESTS "Build the framework tests and the graded tests" ON)
 set(SHADELAB_STUDENT_ROOT "${CMAKE_SOURCE_DIR}/labs" CACHE PATH "Directory holding NN_topic/ student files")
 # The labs, in order. Each has labs/NN_topic, solutions/NN_topic, tests/NN_topic.
 set(SHADELAB_LABS 01_shadow_mapping 02_shadow_bias 03_cube_shadow_maps 04_perspective_aliasing 05_pcf
-    06_shadow_volumes 07_shadow_volumes_zfail 08_environment_maps 09_reflection_mapping 10_refraction CACHE STRING "Labs to build")
+    06_shadow_volumes 07_shadow_volumes_zfail 08_environment_maps 09_reflection_mapping 10_refraction
+    11_irradiance_maps CACHE STRING "Labs to build")
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)

@@ -16,12 +16,14 @@
 # lab's solution (common/CMakeLists.txt). For each, the lab it answers
 # (whose builds never link it) and the labs that use it. A tree without the
 # library (a handout of the lab it answers) skips the labs that use it.
-set(SHADELAB_ANSWER_LIBS shadelab_volume shadelab_env)
+set(SHADELAB_ANSWER_LIBS shadelab_volume shadelab_env shadelab_sh)
 set(SHADELAB_ANSWER_OF_shadelab_volume 06_shadow_volumes)
 set(SHADELAB_ANSWER_OF_shadelab_env 08_environment_maps)
+set(SHADELAB_ANSWER_OF_shadelab_sh 11_irradiance_maps)
 set(SHADELAB_USES_07_shadow_volumes_zfail shadelab_volume)
 set(SHADELAB_USES_09_reflection_mapping shadelab_env)
 set(SHADELAB_USES_10_refraction shadelab_env)
+set(SHADELAB_USES_11_irradiance_maps shadelab_env)
 
 # The lab's own code, compiled once and shared by every variant (the stubs,
 # the solution, the known bugs of tests/NAME/mutants): the passes and the

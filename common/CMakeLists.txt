@@ -41,7 +41,7 @@ set_target_properties(shadelab_common PROPERTIES ARCHIVE_OUTPUT_DIRECTORY "${CMA
 # apart, named after LAB, so that staging LAB leaves it out; LAB's own
 # student build never links it.
 function(shadelab_answer_library name lab)
-    cmake_parse_arguments(A "" "" "KIT;RENAME;SHADERS" ${ARGN})
+    cmake_parse_arguments(A "" "" "KIT;RENAME;SHADERS;DEPENDS" ${ARGN})
     set(from "${CMAKE_SOURCE_DIR}/solutions/${lab}")
     if(NOT EXISTS "${from}/student.c")
         set(from "${CMAKE_SOURCE_DIR}/common/answers/${lab}")
@@ -70,7 +70,7 @@ function(shadelab_answer_library name lab)
     add_library(${name} STATIC "${wrapper}" ${A_KIT})
     # The solution includes its lab's student.h.
     target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/labs/${lab}")
-    target_link_libraries(${name} PUBLIC shadelab_common)
+    target_link_libraries(${name} PUBLIC shadelab_common ${A_DEPENDS})
     set_target_properties(${name} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/prebuilt/answers/${lab}")
 endfunction()
 
@@ -88,4 +88,13 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/env_reference.c")
                ball_to_dir=env_ball_to_dir cube_face=env_cube_face cube_dir=env_cube_dir
                latlong_to_cube=env_latlong_to_cube cube_texel_solid_angle=env_texel_solid_angle
         SHADERS shaders/env_map.glsl)
+endif()
+# The SH projection, the irradiance from coefficients, the brute-force
+# convolution and the glossy prefilter (lab 11); sh_reference.c builds the
+# lat-long texels and the band-by-band irradiance on them. They build on
+# lab 08's texel directions and solid angles.
+if(TARGET shadelab_env AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/sh_reference.c")
+    shadelab_answer_library(shadelab_sh 11_irradiance_maps KIT src/sh_reference.c DEPENDS shadelab_env
+        RENAME cube_texels=sh_texels_from_faces irradiance_at=sh_irradiance_at project_sh=sh_project
+               irradiance_sh9=sh_irradiance9 phong_at=sh_phong_at cosine_band=sh_cosine_band)
 endif()

@@ -572,6 +572,24 @@ static void render_frame(app_t *app) {
     ctx_bind_target(app->ctx);
 }
 
+void app_progress(void *user, const char *label, float done) {
+    app_t *app = user;
+    if (!app || !app_is_window(app)) return;
+    int w, h;
+    ctx_size(app->ctx, &w, &h);
+    ctx_bind_target(app->ctx);
+    glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    dbg_begin(app->dbg, w, h);
+    dbg_rect_t bar = {w / 4, h / 2, w / 2, 18};
+    char text[160];
+    snprintf(text, sizeof text, "%s: %d%%", label ? label : "working", (int)(100.0f * done + 0.5f));
+    dbg_text(app->dbg, bar.x, bar.y - 30, 1.6f, (vec3){1, 1, 1}, text);
+    dbg_fill(app->dbg, bar, (vec4){0.2f, 0.2f, 0.25f, 1.0f});
+    dbg_fill(app->dbg, (dbg_rect_t){bar.x, bar.y, (int)((float)bar.w * done), bar.h}, (vec4){0.35f, 0.7f, 1.0f, 1.0f});
+    ctx_swap_and_poll(app->ctx);
+}
+
 bool app_render(app_t *app, int view, img_t *out) {
     if (!app->lab) {
         log_error("app_render: a world-only app draws nothing (open the lab with app_open)");

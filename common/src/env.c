@@ -222,15 +222,24 @@ void env_display_uniforms(const shd_t *shd, float exposure, env_tonemap_t tonema
 
 /* ---- cube maps -------------------------------------------------------------------- */
 
-bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
-    memset(cube, 0, sizeof *cube);
-    int n = faces[0].width;
+/* The six faces of one level, checked to be n x n. */
+static bool faces_fit(const img_t faces[6], int level, int n) {
     for (int f = 0; f < 6; f++)
         if (faces[f].width != n || faces[f].height != n || n < 1 || !faces[f].data) {
-            log_error("env_cube_upload: face %d is %dx%d; all six must be square and of one size (%d)", f,
-                      faces[f].width, faces[f].height, n);
+            log_error("env_cube_upload: level %d's face %d is %dx%d; all six must be square and %d x %d", level, f,
+                      faces[f].width, faces[f].height, n, n);
             return false;
         }
+    return true;
+}
+
+/* Uploads the levels given, then (generate) the rest of the mip chain or
+ * (else) limits the chain to them. */
+static bool upload_levels(tex_t *cube, const img_t (*levels)[6], int count, bool generate) {
+    memset(cube, 0, sizeof *cube);
+    int n = levels[0][0].width;
+    for (int k = 0; k < count; k++)
+        if (!faces_fit(levels[k], k, n >> k > 0 ? n >> k : 1)) return false;
     float *rows = malloc(sizeof(float) * 3 * (size_t)n * (size_t)n);
     if (!rows) return false;
     cube->target = GL_TEXTURE_CUBE_MAP;
@@ -242,15 +251,18 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
     glGenTextures(1, &cube->id);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube->id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    for (int f = 0; f < 6; f++) {
-        /* img_t rows go from t = 1 down; GL's first row is t = 0. */
-        const img_t *im = &faces[f];
-        for (int y = 0; y < n; y++)
-            for (int x = 0; x < n; x++)
-                for (int c = 0; c < 3; c++)
-                    rows[((size_t)(n - 1 - y) * (size_t)n + (size_t)x) * 3 + (size_t)c] =
-                        img_px(im, x, y)[c < im->channels ? c : 0];
-        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, GL_RGBA32F, n, n, 0, GL_RGB, GL_FLOAT, rows);
+    for (int k = 0; k < count; k++) {
+        int m = levels[k][0].width;
+        for (int f = 0; f < 6; f++) {
+            /* img_t rows go from t = 1 down; GL's first row is t = 0. */
+            const img_t *im = &levels[k][f];
+            for (int y = 0; y < m; y++)
+                for (int x = 0; x < m; x++)
+                    for (int c = 0; c < 3; c++)
+                        rows[((size_t)(m - 1 - y) * (size_t)m + (size_t)x) * 3 + (size_t)c] =
+                            img_px(im, x, y)[c < im->channels ? c : 0];
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, k, GL_RGBA32F, m, m, 0, GL_RGB, GL_FLOAT, rows);
+        }
     }
     free(rows);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -258,7 +270,10 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-    glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+    if (generate)
+        glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+    else
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, count - 1);
     glBindTexture(GL_TEXTURE_CUBE_MAP, (GLuint)bound);
     glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
     if (!gl_check("uploading a cube map")) {
@@ -266,6 +281,19 @@ bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
         return false;
     }
     return true;
+}
+
+bool env_cube_upload(tex_t *cube, const img_t faces[6]) {
+    return upload_levels(cube, (const img_t(*)[6])faces, 1, true);
+}
+
+bool env_cube_upload_levels(tex_t *cube, const img_t (*levels)[6], int count) {
+    if (count < 1) {
+        log_error("env_cube_upload_levels: no levels to upload");
+        memset(cube, 0, sizeof *cube);
+        return false;
+    }
+    return upload_levels(cube, levels, count, false);
 }
 
 bool env_texture(tex_t *tex, const env_image_t *env) {

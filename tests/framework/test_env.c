@@ -238,6 +238,29 @@ Test(env_gl, cube_upload_keeps_faces_and_rows) {
     cr_assert(img_alloc(&uneven[3], 4, 3, 3));
     cr_expect(!env_cube_upload(&cube, uneven) && strstr(log_last_error(), "face 3"), "%s", log_last_error());
     for (int f = 0; f < 6; f++) img_free(&uneven[f]);
+    /* Given levels: each level as uploaded, and the chain ends at the last. */
+    img_t levels3[3][6];
+    for (int k = 0; k < 3; k++) {
+        coded_faces(8 >> k, levels3[k]);
+        for (int f = 0; f < 6; f++)
+            for (int i = 0; i < levels3[k][f].width * levels3[k][f].height * 3; i++) levels3[k][f].data[i] += 100 * k;
+    }
+    cr_assert(env_cube_upload_levels(&cube, (const img_t(*)[6])levels3, 3), "%s", log_last_error());
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube.id);
+    GLint max_level = -1;
+    glGetTexParameteriv(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, &max_level);
+    cr_expect_eq(max_level, 2, "the chain ends at the last level given");
+    float level2[2 * 2 * 3];
+    glGetTexImage(GL_TEXTURE_CUBE_MAP_POSITIVE_X + 4, 2, GL_RGB, GL_FLOAT, level2);
+    cr_expect(level2[0] == 204 && level2[1] == 200 && level2[2] == 201, "level 2 of +Z starts (%g, %g, %g)", level2[0],
+              level2[1], level2[2]);
+    tex_destroy(&cube);
+    img_free(&levels3[1][2]);
+    cr_assert(img_alloc(&levels3[1][2], 3, 3, 3));
+    cr_expect(!env_cube_upload_levels(&cube, (const img_t(*)[6])levels3, 3) && strstr(log_last_error(), "level 1"),
+              "a level of the wrong size is refused: %s", log_last_error());
+    for (int k = 0; k < 3; k++)
+        for (int f = 0; f < 6; f++) img_free(&levels3[k][f]);
 }
 
 /* The shader's display transform on a row of radiance values against env_display(). */

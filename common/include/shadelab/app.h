@@ -230,6 +230,12 @@ void app_bind_target(app_t *app);
 void app_set_scene(app_t *app, scene_t *scene);
 scene_t *app_scene(const app_t *app);
 
+/* A long computation's progress in the window (a bake through task_run
+ * calls it as its `progress`): the label, a bar at `done` (0..1) and the
+ * time so far, shown at once (the lab's frame is not drawn meanwhile);
+ * nothing headless. Pass the app as the callback's user pointer. */
+void app_progress(void *app, const char *label, float done);
+
 /* Named pass timings for --bench (CPU time around glFinish). */
 void app_pass_begin(app_t *app, const char *name);
 void app_pass_end(app_t *app);

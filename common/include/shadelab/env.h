@@ -143,6 +143,11 @@ void env_display_uniforms(const shd_t *shd, float exposure, env_tonemap_t tonema
  * each N x N, rows as tex_read gives them), mip-mapped, linearly filtered.
  * The caller's texture bindings and pixel-store state are kept. */
 bool env_cube_upload(tex_t *cube, const img_t faces[6]);
+/* The same with the mip levels given: levels[k] the six faces of level k
+ * (face size N >> k), `count` of them; the chain ends there
+ * (GL_TEXTURE_MAX_LEVEL = count - 1). A prefiltered chain (lab 11's
+ * glossy levels) is uploaded so. */
+bool env_cube_upload_levels(tex_t *cube, const img_t (*levels)[6], int count);
 
 /* The sky box: draws the cube map behind everything, through the camera's
  * inverse view-projection, shown as env_display does. The depth test
