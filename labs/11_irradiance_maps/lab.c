@@ -622,8 +622,8 @@ static bool init(app_t *app) {
     state.env_shown = -1;
     if (!app_build_scene(app, &state.scene)) return false;
     return app_shader(app, &state.objects_prog, "world.vert", "objects.frag", NULL) &&
-           app_shader(app, &state.sky.prog, "env_sky.vert", "env_sky.frag", NULL) && load_env(app) &&
-           update_maps(app);
+           app_shader(app, &state.sky.prog, "env_sky.vert", "env_sky.frag", NULL) &&
+           load_env(app); /* the maps are made by the first frame */
 }
 
 static void frame(app_t *app) {

@@ -61,16 +61,25 @@ void irradiance_sh9(const sh_rgb_t *l, const vec3 n, vec3 e) {
     }
 }
 
+/* c^s for c in [0, 1]: by squaring when s is a whole number (the lab's
+ * exponents are powers of 4), which vectorises, else by powf. */
+static float lobe(float c, float s, int whole) {
+    if (whole < 0) return c > 0.0f ? powf(c, s) : 0.0f;
+    float result = 1.0f, square = c;
+    for (int bits = whole; bits; bits >>= 1, square *= square)
+        if (bits & 1) result *= square;
+    return result;
+}
+
 void phong_at(const sh_texels_t *t, const vec3 r, float s, vec3 out) {
-    double sr = 0.0, sg = 0.0, sb = 0.0;
+    int whole = s == floorf(s) && s <= 65536.0f ? (int)s : -1;
+    float sr = 0.0f, sg = 0.0f, sb = 0.0f;
     for (int k = 0; k < t->count; k++) {
-        float c = r[0] * t->x[k] + r[1] * t->y[k] + r[2] * t->z[k];
-        if (c <= 0.0f) continue;
-        float w = s == 0.0f ? 1.0f : powf(c, s);
+        float c = r[0] * t->x[k] + r[1] * t->y[k] + r[2] * t->z[k], w = c > 0.0f ? lobe(c, s, whole) : 0.0f;
         sr += w * t->r[k], sg += w * t->g[k], sb += w * t->b[k];
     }
     float norm = (s + 1.0f) / (2.0f * PI);
-    out[0] = norm * (float)sr, out[1] = norm * (float)sg, out[2] = norm * (float)sb;
+    out[0] = norm * sr, out[1] = norm * sg, out[2] = norm * sb;
 }
 
 float cosine_band(int l) {
