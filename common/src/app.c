@@ -203,19 +203,21 @@ void app_print_help(const lab_world_t *lab) {
            "  --view NAME|all     debug view(s) to show or write (see --list)\n"
            "  --out DIR           where headless images go (default out/%s)\n"
            "  --set NAME=VALUE    set a parameter (repeatable; see --list)\n"
-           "  --camera PRESET     start from a named camera preset\n"
-           "  --model FILE.gltf   replace the default model\n"
-           "  --env FILE          replace the default environment map (OpenEXR or Radiance HDR)\n"
-           "  --env-layout NAME   the --env file's layout: latlong, ball, angular, cross_h, cross_v\n"
-           "                      (default: from its shape; a square image is taken as a mirror ball)\n"
-           "  --bench N           time N frames and print per-pass median ms\n"
+           "  --camera PRESET     start from a named camera preset\n",
+           lab->name, lab->name);
+    /* Only what this lab takes: the others are refused. */
+    if (lab->uses_model) printf("  --model FILE.gltf   replace the default model\n");
+    if (lab->uses_env)
+        printf("  --env FILE          replace the default environment map (OpenEXR or Radiance HDR)\n"
+               "  --env-layout NAME   the --env file's layout: latlong, ball, angular, cross_h, cross_v\n"
+               "                      (default: from its shape; a square image is taken as a mirror ball)\n");
+    printf("  --bench N           time N frames and print per-pass median ms\n"
            "  --report FILE       write the lab's measurements as Markdown (labs that have them)\n"
            "  --list              print parameters, views and camera presets\n"
            "  --quiet             print only errors\n"
            "  --help              this text\n"
            "In a window: 1-9 pick a view, H help, P screenshot, C next camera preset, mouse drag orbits,\n"
-           "scroll zooms, R/D show the reference image / the difference where one exists, Esc quits.\n",
-           lab->name, lab->name);
+           "scroll zooms, R/D show the reference image / the difference where one exists, Esc quits.\n");
 }
 
 void app_print_list(const lab_world_t *lab) {

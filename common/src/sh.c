@@ -37,8 +37,8 @@ void sh_basis_d(const double d[3], int bands, double *y) {
     y[14] = 0.25 * sqrt(105.0 / PI_D) * z * (x2 - y2);
     y[15] = c33 * x * (x2 - 3.0 * y2);
     if (bands < 5) return;
-    const double c44 = 0.75 * sqrt(35.0 / PI_D), c43 = 0.75 * sqrt(35.0 / (2.0 * PI_D)),
-                 c42 = 0.75 * sqrt(5.0 / PI_D), c41 = 0.75 * sqrt(5.0 / (2.0 * PI_D));
+    const double c44 = 0.75 * sqrt(35.0 / PI_D), c43 = 0.75 * sqrt(35.0 / (2.0 * PI_D)), c42 = 0.75 * sqrt(5.0 / PI_D),
+                 c41 = 0.75 * sqrt(5.0 / (2.0 * PI_D));
     y[16] = c44 * x * yy * (x2 - y2);
     y[17] = c43 * yy * z * (3.0 * x2 - y2);
     y[18] = c42 * x * yy * (7.0 * z2 - 1.0);
@@ -71,8 +71,7 @@ void sh_eval(const sh_rgb_t *f, const vec3 d, vec3 out) {
  * product of two band-4 functions has degree 8 in z where its azimuthal
  * frequency is 0, and frequencies up to 8 elsewhere. */
 void sh_quadrature_node(int k, vec3 d, float *weight) {
-    static const double z[5] = {-0.906179845938664, -0.538469310105683, 0.0, 0.538469310105683,
-                                0.906179845938664};
+    static const double z[5] = {-0.906179845938664, -0.538469310105683, 0.0, 0.538469310105683, 0.906179845938664};
     static const double w[5] = {0.236926885056189, 0.478628670499366, 0.568888888888889, 0.478628670499366,
                                 0.236926885056189};
     int i = k / 10, j = k % 10;

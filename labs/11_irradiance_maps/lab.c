@@ -46,18 +46,22 @@ enum {
  * changes: 0 the environment, 1 the irradiance map, 2 the SH9
  * reconstruction, 3 their difference, 4..8 the glossy levels 1..5, 9 the
  * basis on discs. */
-#define PANELS 10
+#define PANELS      10
 #define PANEL_BASIS 9
+
+/* objects.frag per method and kind (matte, glossy, the debug outputs). */
+enum { KIND_MATTE, KIND_GLOSSY, KIND_DEBUG, KINDS };
 
 static struct {
     scene_t scene;
-    shd_t objects_prog;
+    shd_t objects_progs[3][KINDS];
+    char objects_defines[3][KINDS][64];
     env_sky_t sky;
     /* The environment, from its file: the sky's cube, and its faces at
      * LAB11_GLOSSY_SIZE with your texels and coefficients. */
     env_image_t env;
     tex_t env_cube;
-    int env_shown; /* the `env` item loaded; -1 before the first */
+    int env_shown;  /* the `env` item loaded; -1 before the first */
     int generation; /* counts the environments loaded */
     img_t faces[6];
     sh_rgb_t sh;
@@ -171,13 +175,15 @@ bool lab11_irradiance_map(app_t *app, const sh_texels_t *t, int size, int thread
     return bake(app, "irradiance map (brute force)", &b, threads, quiet, seconds);
 }
 
-bool lab11_glossy_chain(app_t *app, const img_t faces[6], int threads, bool quiet,
-                        img_t levels[LAB11_GLOSSY_LEVELS][6], double *seconds) {
+bool lab11_glossy_chain(app_t *app, const img_t faces[6], int threads, bool quiet, img_t levels[LAB11_GLOSSY_LEVELS][6],
+                        double *seconds) {
     double total = 0.0;
     bool ok = true;
     for (int f = 0; f < 6 && ok; f++) {
         ok = img_alloc(&levels[0][f], faces[f].width, faces[f].height, 3);
-        if (ok) memcpy(levels[0][f].data, faces[f].data, sizeof(float) * 3 * (size_t)faces[f].width * (size_t)faces[f].height);
+        if (ok)
+            memcpy(levels[0][f].data, faces[f].data,
+                   sizeof(float) * 3 * (size_t)faces[f].width * (size_t)faces[f].height);
     }
     for (int k = 1; k < LAB11_GLOSSY_LEVELS && ok; k++) {
         int size = LAB11_GLOSSY_SIZE >> k, input = 2 * size < 8 ? 8 : 2 * size;
@@ -300,21 +306,30 @@ static void bands_irradiance(app_t *app, const sh_rgb_t *l, sh_rgb_t *e) {
 
 /* ---- the objects --------------------------------------------------------------------- */
 
-void lab11_draw_objects(app_t *app, const lab11_draw_t *d) {
+/* objects.frag for a method and kind, compiled the first time it is
+ * asked for (init compiles the first, so that an error in irradiance.glsl
+ * stops the lab at once). NULL, the message logged, when it does not
+ * compile. */
+static const shd_t *objects_program(app_t *app, int method, int kind) {
+    shd_t *s = &state.objects_progs[method][kind];
+    if (s->id) return s;
+    char *defines = state.objects_defines[method][kind];
+    snprintf(defines, sizeof state.objects_defines[0][0], "#define LAB11_METHOD %d\n#define OBJ_KIND %d\n", method,
+             kind);
+    return app_shader(app, s, "world.vert", "objects.frag", defines) ? s : NULL;
+}
+
+/* Binds and sets up the program for one kind of object. */
+static const shd_t *use_objects_program(app_t *app, const lab11_draw_t *d, int kind) {
     par_set_t *p = app_params(app);
-    const shd_t *s = &state.objects_prog;
+    const shd_t *s = objects_program(app, par_i(p, "method"), kind);
+    if (!s) return NULL;
     const sh_rgb_t *l = d->sh ? d->sh : &state.sh;
     sh_rgb_t e;
     bands_irradiance(app, l, &e);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     shd_use(s);
-    tex_bind(d->irradiance ? d->irradiance : &state.irradiance_cube, 0);
-    tex_bind(d->glossy ? d->glossy : &state.glossy_cube, 1);
     shd_set_int(s, "u_irradiance", 0);
     shd_set_int(s, "u_glossy", 1);
-    shd_set_int(s, "u_method", par_i(p, "method"));
     glUniform3fv(glGetUniformLocation(s->id, "u_sh"), 9, &l->c[0][0]);
     glUniform3fv(glGetUniformLocation(s->id, "u_sh_e"), 25, &e.c[0][0]);
     shd_set_int(s, "u_sh_count", e.bands * e.bands);
@@ -327,16 +342,33 @@ void lab11_draw_objects(app_t *app, const lab11_draw_t *d) {
     shd_set_int(s, "u_output", d->output);
     shd_set_float(s, "u_range", fmaxf(par_f(p, "range") * 0.01f * state.irradiance_peak, 1e-6f));
     env_display_uniforms(s, par_f(p, "exposure"), ENV_TONEMAP_FILMIC);
-    for (int k = 0; k < state.scene.count; k++) {
-        const scene_object_t *o = &state.scene.objects[k];
-        mat4 nm;
-        glm_mat4_inv((vec4 *)o->model, nm);
-        glm_mat4_transpose(nm);
-        shd_set_mat4(s, "u_model", (const float *)o->model);
-        shd_set_mat4(s, "u_normal_matrix", (const float *)nm);
-        shd_set_vec3(s, "u_color", o->color);
-        shd_set_int(s, "u_glossy_object", lab11_object_glossy(app, k));
-        mesh_draw(&o->gpu);
+    return s;
+}
+
+void lab11_draw_objects(app_t *app, const lab11_draw_t *d) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    tex_bind(d->irradiance ? d->irradiance : &state.irradiance_cube, 0);
+    tex_bind(d->glossy ? d->glossy : &state.glossy_cube, 1);
+    /* The objects by kind: one program each. */
+    for (int kind = 0; kind < KINDS; kind++) {
+        const shd_t *s = NULL;
+        for (int k = 0; k < state.scene.count; k++) {
+            int wanted = d->output > OUTPUT_RADIANCE   ? KIND_DEBUG
+                         : lab11_object_glossy(app, k) ? KIND_GLOSSY
+                                                       : KIND_MATTE;
+            if (wanted != kind) continue;
+            if (!s && !(s = use_objects_program(app, d, kind))) break;
+            const scene_object_t *o = &state.scene.objects[k];
+            mat4 nm;
+            glm_mat4_inv((vec4 *)o->model, nm);
+            glm_mat4_transpose(nm);
+            shd_set_mat4(s, "u_model", (const float *)o->model);
+            shd_set_mat4(s, "u_normal_matrix", (const float *)nm);
+            shd_set_vec3(s, "u_color", o->color);
+            mesh_draw(&o->gpu);
+        }
     }
     glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     for (int unit = 1; unit >= 0; unit--) {
@@ -392,11 +424,11 @@ static void show_signed(const float *in, float *out, const void *user) {
 static bool upload_panel(int k, const img_t *img) {
     tex_destroy(&state.panels[k]);
     return tex_create(&state.panels[k], &(tex_desc_t){.kind = TEX_2D,
-                                                        .width = img->width,
-                                                        .height = img->height,
-                                                        .format = GL_RGB32F,
-                                                        .nearest = true,
-                                                        .image = img});
+                                                      .width = img->width,
+                                                      .height = img->height,
+                                                      .format = GL_RGB32F,
+                                                      .nearest = true,
+                                                      .image = img});
 }
 
 static void draw_panel(app_t *app, int k, dbg_rect_t r) {
@@ -465,15 +497,16 @@ static void label(app_t *app, dbg_rect_t r, const char *text) {
 }
 
 static void draw_maps(app_t *app, int w, int h) {
-    static const char *const names[3] = {"environment", "irradiance map (brute force), E / pi", "SH9 reconstruction, E / pi"};
+    static const char *const names[3] = {"environment", "irradiance map (brute force), E / pi",
+                                         "SH9 reconstruction, E / pi"};
     for (int k = 0; k < 3; k++) {
         dbg_rect_t r = fit((dbg_rect_t){12 + k * (w - 24) / 3, 60, (w - 24) / 3 - 12, h - 140}, 4.0f / 3.0f);
         draw_panel(app, k, r);
         label(app, r, names[k]);
     }
     char text[160];
-    snprintf(text, sizeof text, "brute force: %d texels in, 6 x %d x %d out, %.2f s", 6 * state.map_key[1] * state.map_key[1],
-             state.map_key[2], state.map_key[2], state.map_seconds);
+    snprintf(text, sizeof text, "brute force: %d texels in, 6 x %d x %d out, %.2f s",
+             6 * state.map_key[1] * state.map_key[1], state.map_key[2], state.map_key[2], state.map_seconds);
     dbg_text(app_dbg(app), 12, h - 40, 1.4f, (vec3){0.8f, 0.8f, 0.8f}, text);
 }
 
@@ -518,9 +551,14 @@ static void draw_glossy(app_t *app, int w, int h) {
         label(app, r, text);
     }
     char text[96];
-    snprintf(text, sizeof text, "prefiltered in %.2f s; roughness %.2f reads level %.2f", state.glossy_seconds,
-             par_f(app_params(app), "roughness"),
-             (double)fminf(fmaxf(5.0f - 0.5f * log2f(fmaxf(2.0f / fmaxf(powf(par_f(app_params(app), "roughness"), 2.0f), 1e-8f) - 2.0f, 1e-8f)), 0.0f), 5.0f));
+    snprintf(
+        text, sizeof text, "prefiltered in %.2f s; roughness %.2f reads level %.2f", state.glossy_seconds,
+        par_f(app_params(app), "roughness"),
+        (double)fminf(
+            fmaxf(5.0f - 0.5f * log2f(fmaxf(2.0f / fmaxf(powf(par_f(app_params(app), "roughness"), 2.0f), 1e-8f) - 2.0f,
+                                            1e-8f)),
+                  0.0f),
+            5.0f));
     dbg_text(app_dbg(app), 12, h - 28, 1.4f, (vec3){0.8f, 0.8f, 0.8f}, text);
 }
 
@@ -621,7 +659,7 @@ static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
     state.env_shown = -1;
     if (!app_build_scene(app, &state.scene)) return false;
-    return app_shader(app, &state.objects_prog, "world.vert", "objects.frag", NULL) &&
+    return objects_program(app, par_i(app_params(app), "method"), KIND_MATTE) &&
            app_shader(app, &state.sky.prog, "env_sky.vert", "env_sky.frag", NULL) &&
            load_env(app); /* the maps are made by the first frame */
 }
@@ -678,14 +716,145 @@ static void frame(app_t *app) {
     char text[128];
     int m = par_i(p, "method");
     snprintf(text, sizeof text, "%s%s", methods[m], m == METHOD_SH ? "" : "");
-    if (m == METHOD_SH) snprintf(text, sizeof text, "SH, %d bands%s", par_i(p, "bands"), par_b(p, "window") ? ", Hann window" : "");
+    if (m == METHOD_SH)
+        snprintf(text, sizeof text, "SH, %d bands%s", par_i(p, "bands"), par_b(p, "window") ? ", Hann window" : "");
     if (view != VIEW_NORMALS) dbg_text(app_dbg(app), 12, h - 30, 1.4f, (vec3){1, 1, 1}, text);
+}
+
+/* ---- --report: the error of SH9 on each map, and what each method costs -------------- */
+
+/* SH9's error against the brute force at the texels of a map of the given
+ * size (solid-angle weighted mean, and max), in % of the brute force's
+ * peak luminance; both from the lab's 64 x 64 faces through your code. */
+static void sh9_error(app_t *app, int size, double *mean, double *worst) {
+    sh_texels_t t = {0};
+    img_t map[6] = {{0}};
+    *mean = *worst = -1.0;
+    if (lab11_texels(state.faces, &t) && lab11_irradiance_map(app, &t, size, 0, true, map, NULL)) {
+        double sum = 0.0, weight = 0.0, peak = 0.0, top = 0.0;
+        for (int f = 0; f < 6; f++)
+            for (int y = 0; y < size; y++)
+                for (int x = 0; x < size; x++) {
+                    vec3 d, e9;
+                    texel_dir(f, size, x, y, d);
+                    irradiance_sh9(&state.sh, d, e9);
+                    double e = luminance(img_px(&map[f], x, y)), err = fabs(luminance(e9) - e),
+                           dw = env_texel_solid_angle(size, x, y);
+                    sum += err * dw, weight += dw, top = fmax(top, err), peak = fmax(peak, e);
+                }
+        *mean = 100.0 * sum / weight / peak, *worst = 100.0 * top / peak;
+    }
+    sh_texels_free(&t);
+    free_faces(map);
+}
+
+/* The faces averaged to `size` from the environment's 256 x 256 ones. */
+static bool faces_at(int size, img_t out[6]) {
+    img_t big[6] = {{0}};
+    bool ok = env_to_cube(&state.env, SKY_SIZE, big) && lab11_downsample(big, size, out);
+    free_faces(big);
+    return ok;
+}
+
+/* Seconds for the brute-force map of `out` x `out` from `in` x `in` faces
+ * on `threads` threads (the best of three), and for SH9 at equal output:
+ * the projection of the same input and the evaluation at every output
+ * texel. */
+static void costs(app_t *app, int in, int out, int threads, double *brute, double *sh9) {
+    img_t faces[6] = {{0}}, map[6] = {{0}};
+    sh_texels_t t = {0};
+    *brute = *sh9 = -1.0;
+    if (!faces_at(in, faces) || !lab11_texels(faces, &t)) goto done;
+    for (int run = 0; run < 3; run++) {
+        double s = 0.0;
+        free_faces(map);
+        if (!lab11_irradiance_map(app, &t, out, threads, true, map, &s)) goto done;
+        *brute = run == 0 || s < *brute ? s : *brute;
+    }
+    for (int run = 0; run < 3; run++) {
+        double t0 = app_clock_seconds();
+        sh_rgb_t l;
+        project_sh(&t, 3, &l);
+        float sink = 0.0f;
+        for (int f = 0; f < 6; f++)
+            for (int y = 0; y < out; y++)
+                for (int x = 0; x < out; x++) {
+                    vec3 d, e;
+                    texel_dir(f, out, x, y, d);
+                    irradiance_sh9(&l, d, e);
+                    sink += e[1];
+                }
+        double s = app_clock_seconds() - t0 + (sink == -1.0f ? 1.0 : 0.0); /* keeps the loop */
+        *sh9 = run == 0 || s < *sh9 ? s : *sh9;
+    }
+done:
+    free_faces(faces);
+    free_faces(map);
+    sh_texels_free(&t);
+}
+
+/* The same sum as a plain scalar loop in double over interleaved texels:
+ * what one texel pair costs without the vectorised layout. */
+static double plain_loop_ns(void) {
+    enum { IN = 6 * 32 * 32, OUT = 6 * 16 * 16 };
+    double *tex = malloc(sizeof(double) * 6 * IN);
+    if (!tex) return -1.0;
+    for (int k = 0; k < IN; k++) {
+        double d[3] = {sin(k * 0.37), cos(k * 0.11), sin(k * 0.53)}, l = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int c = 0; c < 3; c++) tex[6 * k + c] = d[c] / l, tex[6 * k + 3 + c] = 1e-3 * (c + 1);
+    }
+    double t0 = app_clock_seconds(), sink = 0.0;
+    for (int o = 0; o < OUT; o++) {
+        double n[3] = {sin(o * 0.7), cos(o * 0.3), 0.5}, e[3] = {0, 0, 0};
+        for (int k = 0; k < IN; k++) {
+            double c = n[0] * tex[6 * k] + n[1] * tex[6 * k + 1] + n[2] * tex[6 * k + 2];
+            if (c > 0)
+                for (int ch = 0; ch < 3; ch++) e[ch] += c * tex[6 * k + 3 + ch];
+        }
+        sink += e[0] + e[1] + e[2];
+    }
+    double ns = (app_clock_seconds() - t0) * 1e9 / ((double)IN * OUT);
+    free(tex);
+    return sink == -1.0 ? 0.0 : ns;
+}
+
+static void report(app_t *app, FILE *out) {
+    par_set_t *p = app_params(app);
+    int env = par_find(p, "env");
+    fprintf(out, "| environment | SH9 - brute force: mean | max |\n|---|---|---|\n");
+    for (int m = 0; m < ENV_SHIPPED_COUNT && !app_env_path(app); m++) {
+        float v[3] = {(float)m, 0, 0};
+        par_set_value(p, env, v);
+        if (!load_env(app)) continue;
+        double mean, worst;
+        sh9_error(app, 32, &mean, &worst);
+        fprintf(out, "| %s | %.2f %% | %.2f %% |\n", p->defs[env].items[m], mean, worst);
+    }
+    fprintf(out, "\nPer cent of the brute force's peak (luminance), over the texels of a 6 x 32 x 32 map, the mean "
+                 "weighted by solid angle; both from the same 6 x 64 x 64 faces.\n\n");
+    fprintf(out, "| input -> map | threads | brute force | ns per texel pair | SH9 (project + evaluate) | ratio |\n");
+    fprintf(out, "|---|---|---|---|---|---|\n");
+    static const int sizes[3][2] = {{32, 32}, {64, 32}, {128, 32}};
+    for (int k = 0; k < 3; k++)
+        for (int threads = 1; threads <= 2; threads++) {
+            if (k == 2 && threads == 1) continue;
+            double brute, sh9;
+            costs(app, sizes[k][0], sizes[k][1], threads, &brute, &sh9);
+            double pairs = 36.0 * sizes[k][0] * sizes[k][0] * sizes[k][1] * sizes[k][1];
+            fprintf(out, "| 6 x %d^2 -> 6 x %d^2 | %d | %.3f s | %.2f | %.2f ms | %.0f x |\n", sizes[k][0], sizes[k][1],
+                    threads, brute, brute * 1e9 / pairs * threads, sh9 * 1e3, brute / sh9);
+        }
+    fprintf(out,
+            "\nns per texel pair is per thread (time x threads / pairs). The same sum as a plain scalar loop "
+            "in double over interleaved texels costs %.2f ns per pair here.\n",
+            plain_loop_ns());
 }
 
 static void cleanup(app_t *app) {
     (void)app;
     scene_destroy(&state.scene);
-    shd_destroy(&state.objects_prog);
+    for (int m = 0; m < 3; m++)
+        for (int k = 0; k < KINDS; k++) shd_destroy(&state.objects_progs[m][k]);
     env_sky_destroy(&state.sky);
     env_free(&state.env);
     tex_destroy(&state.env_cube);
@@ -697,4 +866,4 @@ static void cleanup(app_t *app) {
     for (int k = 0; k < LAB11_GLOSSY_LEVELS; k++) free_faces(state.glossy[k]);
 }
 
-LAB_MAIN(.init = init, .frame = frame, .cleanup = cleanup);
+LAB_MAIN(.init = init, .frame = frame, .cleanup = cleanup, .report = report);

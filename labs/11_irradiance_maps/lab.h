@@ -36,8 +36,8 @@ bool lab11_irradiance_map(app_t *app, const sh_texels_t *t, int size, int thread
  * k your phong_at() at exponent lab11_glossy_exponent(k) over the
  * environment averaged to twice the level's size (at least 8). levels[k][f]
  * allocated here. */
-bool lab11_glossy_chain(app_t *app, const img_t faces[6], int threads, bool quiet,
-                        img_t levels[LAB11_GLOSSY_LEVELS][6], double *seconds);
+bool lab11_glossy_chain(app_t *app, const img_t faces[6], int threads, bool quiet, img_t levels[LAB11_GLOSSY_LEVELS][6],
+                        double *seconds);
 
 /* How lab11_draw_objects draws: the camera, what it writes, and optional
  * replacements for what the lab made from the environment (NULL: the

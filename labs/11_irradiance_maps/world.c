@@ -62,11 +62,18 @@ static const dbg_view_def_t views[] = {
 static const cam_preset_t presets[] = {
     {"row", "the five spheres", {0.0f, 0.0f, 0.0f}, 0.0f, 8.0f, 6.2f, 40.0f},
     {"close", "close to the white sphere", {-2.2f, 0.0f, 0.0f}, 20.0f, 10.0f, 2.0f, 40.0f},
-    {"above", "from above and behind: the undersides are the ground's light", {0.0f, 0.0f, 0.0f}, 150.0f, 35.0f,
-     6.5f, 40.0f},
+    {"above",
+     "from above and behind: the undersides are the ground's light",
+     {0.0f, 0.0f, 0.0f},
+     150.0f,
+     35.0f,
+     6.5f,
+     40.0f},
 };
 
-float lab11_glossy_exponent(int level) { return level < 1 ? INFINITY : powf(4.0f, (float)(LAB11_GLOSSY_LEVELS - 1 - level)); }
+float lab11_glossy_exponent(int level) {
+    return level < 1 ? INFINITY : powf(4.0f, (float)(LAB11_GLOSSY_LEVELS - 1 - level));
+}
 
 int lab11_input_size(const app_t *app) { return 8 << par_i(app_params((app_t *)app), "input"); }
 int lab11_map_size(const app_t *app) { return 8 << par_i(app_params((app_t *)app), "map_size"); }
@@ -105,7 +112,8 @@ static bool build_scene(app_t *app, scene_t *scene) {
         }
         return ok;
     }
-    const char *path = object == OBJECT_MODEL && app_model_path(app) ? app_model_path(app) : app_asset(app, "bunny.gltf");
+    const char *path =
+        object == OBJECT_MODEL && app_model_path(app) ? app_model_path(app) : app_asset(app, "bunny.gltf");
     if (!mesh_load_gltf(&m, path)) return false;
     mesh_fit_centred(&m, 2.6f);
     lab11_object_model(app, 0, 0.0, model);

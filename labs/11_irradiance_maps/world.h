@@ -14,17 +14,17 @@ enum { FINISH_MATTE, FINISH_GLOSSY };
 /* The row of spheres: five of this radius, LAB11_SPHERE_GAP apart along x
  * around the origin; the first three matte, the last two glossy. The bunny
  * and the model stand alone at the origin, as large as a sphere pair. */
-#define LAB11_SPHERES 5
+#define LAB11_SPHERES       5
 #define LAB11_SPHERE_RADIUS 0.45f
-#define LAB11_SPHERE_GAP 1.1f
-#define LAB11_GLOSSY_FIRST 3
+#define LAB11_SPHERE_GAP    1.1f
+#define LAB11_GLOSSY_FIRST  3
 extern const float lab11_sphere_albedo[LAB11_SPHERES][3];
 
 /* The glossy chain: a cube of face size LAB11_GLOSSY_SIZE whose level 0
  * is the environment and level k (1..LAB11_GLOSSY_LEVELS - 1, face size
  * LAB11_GLOSSY_SIZE >> k) the environment through a normalised Phong lobe
  * of exponent lab11_glossy_exponent(k) = 4^(6 - k - 1): 256, 64, 16, 4, 1. */
-#define LAB11_GLOSSY_SIZE 64
+#define LAB11_GLOSSY_SIZE   64
 #define LAB11_GLOSSY_LEVELS 6
 float lab11_glossy_exponent(int level);
 

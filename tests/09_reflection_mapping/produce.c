@@ -81,12 +81,8 @@ static void draw_mirror(void *user) {
 static void mirror_case(prod_t *p) {
     app_t *app = prod_open_lab(p);
     lab09_camera_t cam;
-    PROD_IN(p, "view_proj", cam.view_proj);
-    PROD_IN(p, "eye", cam.eye);
-    glm_mat4_inv(cam.view_proj, cam.inv_view_proj);
-    int w = prod_in_int(p, "width"), h = prod_in_int(p, "height");
-    if (w < 1 || h < 1 || w > MIRROR_SIZE_MAX || h > MIRROR_SIZE_MAX)
-        prod_fail(p, "a target of 1 to %d", MIRROR_SIZE_MAX);
+    int w, h;
+    prod_in_view(p, MIRROR_SIZE_MAX, cam.view_proj, cam.inv_view_proj, cam.eye, &w, &h);
     mirror_draw_t draw = {app, &cam, prod_in_int(p, "output")};
     if (!env_direction_cube(DIRECTION_CUBE_SIZE, &draw.cube)) prod_fail(p, "no direction cube: %s", log_last_error());
     img_t out = {0};

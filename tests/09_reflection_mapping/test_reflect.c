@@ -343,11 +343,7 @@ static void render_mirror(const char *const *sets, const mat4 view_proj, const v
     *app = judge_open(MIRROR_PX, MIRROR_PX, NULL, sets);
     wire_t in = {0}, out;
     judge_lab_request(*app, &in);
-    int size = MIRROR_PX;
-    wire_add(&in, "view_proj", WIRE_BYTES, view_proj, sizeof(mat4));
-    wire_add(&in, "eye", WIRE_BYTES, eye, sizeof(vec3));
-    wire_add(&in, "width", WIRE_BYTES, &size, sizeof size);
-    wire_add(&in, "height", WIRE_BYTES, &size, sizeof size);
+    judge_add_view(&in, view_proj, eye, MIRROR_PX, MIRROR_PX);
     wire_add(&in, "output", WIRE_BYTES, &output, sizeof output);
     judge_produce_limited("mirror", &in, 10.0, &out);
     judge_get_image(&out, "image", MIRROR_PX, MIRROR_PX, img);

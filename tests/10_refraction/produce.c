@@ -131,11 +131,8 @@ static void glass_case(prod_t *p) {
     app_t *app = prod_open_lab(p);
     app_camera_t cam;
     memset(&cam, 0, sizeof cam);
-    PROD_IN(p, "view_proj", cam.view_proj);
-    PROD_IN(p, "eye", cam.eye);
-    glm_mat4_inv(cam.view_proj, cam.inv_view_proj);
-    int w = prod_in_int(p, "width"), h = prod_in_int(p, "height");
-    if (w < 1 || h < 1 || w > GLASS_SIZE_MAX || h > GLASS_SIZE_MAX) prod_fail(p, "a target of 1 to %d", GLASS_SIZE_MAX);
+    int w, h;
+    prod_in_view(p, GLASS_SIZE_MAX, cam.view_proj, cam.inv_view_proj, cam.eye, &w, &h);
     vec3 rgb;
     glass_draw_t d = {app, {.camera = &cam, .output = prod_in_int(p, "output")}};
     if (prod_has(p, "ior_rgb")) {

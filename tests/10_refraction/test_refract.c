@@ -533,11 +533,7 @@ static void render_glass(const char *const *sets, const mat4 view_proj, const ve
     app_t *app = judge_open(GLASS_PX, GLASS_PX, NULL, sets);
     wire_t in = {0}, out;
     judge_lab_request(app, &in);
-    int size = GLASS_PX;
-    wire_add(&in, "view_proj", WIRE_BYTES, view_proj, sizeof(mat4));
-    wire_add(&in, "eye", WIRE_BYTES, eye, sizeof(vec3));
-    wire_add(&in, "width", WIRE_BYTES, &size, sizeof size);
-    wire_add(&in, "height", WIRE_BYTES, &size, sizeof size);
+    judge_add_view(&in, view_proj, eye, GLASS_PX, GLASS_PX);
     wire_add(&in, "output", WIRE_BYTES, &output, sizeof output);
     wire_add(&in, "cube", WIRE_BYTES, &cube, sizeof cube);
     if (ior_rgb) wire_add(&in, "ior_rgb", WIRE_BYTES, ior_rgb, sizeof(float[3]));

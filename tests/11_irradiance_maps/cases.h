@@ -16,7 +16,7 @@ enum {
 typedef struct texel_record_t {
     float d[3], l[3];
 } texel_record_t;
-#define TEXELS_MAX (6 * 64 * 64)
+#define TEXELS_MAX  (6 * 64 * 64)
 #define QUERIES_MAX 4096
 
 /* The render case draws into a float target at most this large; the cubes

@@ -199,12 +199,8 @@ static void objects_case(prod_t *p) {
     app_t *app = prod_open_lab(p);
     app_camera_t cam;
     memset(&cam, 0, sizeof cam);
-    PROD_IN(p, "view_proj", cam.view_proj);
-    PROD_IN(p, "eye", cam.eye);
-    glm_mat4_inv(cam.view_proj, cam.inv_view_proj);
-    int w = prod_in_int(p, "width"), h = prod_in_int(p, "height");
-    if (w < 1 || h < 1 || w > RENDER_SIZE_MAX || h > RENDER_SIZE_MAX)
-        prod_fail(p, "a target of 1 to %d", RENDER_SIZE_MAX);
+    int w, h;
+    prod_in_view(p, RENDER_SIZE_MAX, cam.view_proj, cam.inv_view_proj, cam.eye, &w, &h);
     objects_draw_t d = {app, {.camera = &cam, .output = prod_in_int(p, "output"), .lighting = LIGHTING_ENVIRONMENT}};
     tex_t irradiance = {0}, glossy = {0};
     int ki = prod_in_int(p, "irradiance"), kg = prod_in_int(p, "glossy");

@@ -128,8 +128,8 @@ static void oracle_phong(const texels_t *t, const double r[3], double s, double 
 static void oracle_e9(const double l[9][3], const double n[3], double e[3]) {
     double y[9];
     sh_basis_d(n, 3, y);
-    static const double a[9] = {PI_D, 2 * PI_D / 3, 2 * PI_D / 3, 2 * PI_D / 3, PI_D / 4,
-                                PI_D / 4, PI_D / 4, PI_D / 4, PI_D / 4};
+    static const double a[9] = {PI_D,     2 * PI_D / 3, 2 * PI_D / 3, 2 * PI_D / 3, PI_D / 4,
+                                PI_D / 4, PI_D / 4,     PI_D / 4,     PI_D / 4};
     e[0] = e[1] = e[2] = 0;
     for (int k = 0; k < 9; k++)
         for (int c = 0; c < 3; c++) e[c] += a[k] * l[k][c] * y[k];
@@ -729,18 +729,14 @@ static void look_at(const vec3 eye, const vec3 target, float fov, mat4 view_proj
 /* The objects as the producer renders them, seen from `eye` towards
  * `target`: `output`, looking up the cubes (CUBE_*), with the coefficients
  * l when not NULL. */
-static void render(const char *const *sets, const vec3 eye, const vec3 target, int output, int irradiance,
-                   int glossy, const float (*l)[3], img_t *img) {
+static void render(const char *const *sets, const vec3 eye, const vec3 target, int output, int irradiance, int glossy,
+                   const float (*l)[3], img_t *img) {
     app_t *app = judge_open(RENDER_PX, RENDER_PX, NULL, sets);
     wire_t in = {0}, out;
     judge_lab_request(app, &in);
     mat4 vp;
     look_at(eye, target, 30.0f, vp);
-    int size = RENDER_PX;
-    wire_add(&in, "view_proj", WIRE_BYTES, vp, sizeof(mat4));
-    wire_add(&in, "eye", WIRE_BYTES, eye, sizeof(vec3));
-    wire_add(&in, "width", WIRE_BYTES, &size, sizeof size);
-    wire_add(&in, "height", WIRE_BYTES, &size, sizeof size);
+    judge_add_view(&in, vp, eye, RENDER_PX, RENDER_PX);
     wire_add(&in, "output", WIRE_BYTES, &output, sizeof output);
     wire_add(&in, "irradiance", WIRE_BYTES, &irradiance, sizeof irradiance);
     wire_add(&in, "glossy", WIRE_BYTES, &glossy, sizeof glossy);
@@ -852,8 +848,8 @@ Test(render, sh9_shading_matches) {
         for (int c = 0; c < 3; c++) l[k][c] = (float)(k == 0 ? 3.0 + rnd() : rnd() - 0.5), u.l[k][c] = l[k][c];
     img_t img = {0};
     render(sets, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, (const float(*)[3])l, &img);
-    check_sphere("the white sphere, method sh9, the judge's coefficients", &img, 0, white_eye, white_target,
-                 expect_sh9, &u, 0.003,
+    check_sphere("the white sphere, method sh9, the judge's coefficients", &img, 0, white_eye, white_target, expect_sh9,
+                 &u, 0.003,
                  "irradiance() with METHOD_SH9: your irradiance_sh9() of u_sh at the world normal; diffuse(): albedo "
                  "E / pi");
     img_free(&img);

@@ -168,7 +168,12 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
     if (shared_cache && *shared_cache != '/') shared_cache = NULL;
     snprintf(cache, sizeof cache, "XDG_CACHE_HOME=%s", work);
     snprintf(plugin, sizeof plugin, "SHADELAB_IMAGE_PLUGIN=%s", img_module_path());
-    const char *env[16] = {"PATH=/usr/bin:/bin", home, tmpdir, cache, plugin, "LC_ALL=C",
+    const char *env[16] = {"PATH=/usr/bin:/bin",
+                           home,
+                           tmpdir,
+                           cache,
+                           plugin,
+                           "LC_ALL=C",
                            shared_cache ? "MESA_SHADER_CACHE_DISABLE=false" : "MESA_SHADER_CACHE_DISABLE=true"};
     int ne = 7;
     /* The renderer's own settings pass through, so that producer and judge draw alike. */
@@ -435,4 +440,11 @@ bool judge_probe_run_(judge_probe_t *p, int n, float (*out)[4], judge_error_t *e
     if (ok) memcpy(out, v, sizeof(float) * 4 * (size_t)n);
     wire_free(&res), wire_free(&p->in);
     return ok;
+}
+
+void judge_add_view(wire_t *in, const mat4 view_proj, const vec3 eye, int width, int height) {
+    wire_add(in, "view_proj", WIRE_BYTES, view_proj, sizeof(mat4));
+    wire_add(in, "eye", WIRE_BYTES, eye, sizeof(vec3));
+    wire_add(in, "width", WIRE_BYTES, &width, sizeof width);
+    wire_add(in, "height", WIRE_BYTES, &height, sizeof height);
 }

@@ -72,6 +72,9 @@ app_t *judge_open(int width, int height, const char *camera, const char *const *
 /* Adds the records that make the producer open the lab as `app` is open:
  * its size, preset, every parameter's value and --model (prod_open_lab). */
 void judge_lab_request(const app_t *app, wire_t *in);
+/* Adds the view to render through (prod_in_view): the camera's view_proj,
+ * the eye, and the target's size. */
+void judge_add_view(wire_t *in, const mat4 view_proj, const vec3 eye, int width, int height);
 
 /* A view of the lab opened as `app` is, rendered by the producer: its colour
  * (RGBA), and when asked for (non-NULL) its depth and stencil buffers. */

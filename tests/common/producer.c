@@ -391,3 +391,11 @@ int prod_probe_batch(prod_t *p, const char *record, int per, int max, const char
     shd_set_int(&probe->prog, "u_mode", prod_in_int(p, "mode"));
     return n;
 }
+
+void prod_in_view(prod_t *p, int max, mat4 view_proj, mat4 inv_view_proj, vec3 eye, int *width, int *height) {
+    memcpy(view_proj, prod_in(p, "view_proj", sizeof(mat4)), sizeof(mat4));
+    memcpy(eye, prod_in(p, "eye", sizeof(vec3)), sizeof(vec3));
+    glm_mat4_inv(view_proj, inv_view_proj);
+    *width = prod_in_int(p, "width"), *height = prod_in_int(p, "height");
+    if (*width < 1 || *height < 1 || *width > max || *height > max) prod_fail(p, "a target of 1 to %d", max);
+}

@@ -87,6 +87,12 @@ app_t *prod_open_lab(prod_t *p);
  * with the lab's state. */
 app_t *prod_open_plain(prod_t *p, int width, int height);
 
+/* The view the judge asked to render through (judge_add_view): "view_proj"
+ * (mat4) into view_proj, its inverse into inv_view_proj, "eye" (vec3),
+ * and the target's "width" and "height", each 1 to max (else the case
+ * fails). */
+void prod_in_view(prod_t *p, int max, mat4 view_proj, mat4 inv_view_proj, vec3 eye, int *width, int *height);
+
 /* ---- GL state (glstate.h) */
 
 /* A student's pass state function (set_state) from each start state of

@@ -47,8 +47,7 @@ Test(sh, basis_is_orthonormal) {
     for (int i = 0; i < NT; i++) {
         double t = (i + 0.5) * PI_D / NT, w = sin(t) * (PI_D / NT) * (2.0 * PI_D / NP);
         for (int j = 0; j < NP; j++) {
-            double p = (j + 0.5) * 2.0 * PI_D / NP, d[3] = {sin(t) * cos(p), sin(t) * sin(p), cos(t)},
-                   y[SH_MAX_COEFFS];
+            double p = (j + 0.5) * 2.0 * PI_D / NP, d[3] = {sin(t) * cos(p), sin(t) * sin(p), cos(t)}, y[SH_MAX_COEFFS];
             sh_basis_d(d, SH_MAX_BANDS, y);
             for (int a = 0; a < SH_MAX_COEFFS; a++)
                 for (int b = 0; b <= a; b++) gram[a][b] += w * y[a] * y[b];
@@ -115,8 +114,9 @@ Test(sh, rotation_moves_the_function) {
         /* Each band keeps its energy: rotation mixes only within a band. */
         for (int l = 0; l < f.bands; l++) {
             double ef = 0, eg = 0;
-            for (int m = -l; m <= l; m++) ef += f.c[SH_INDEX(l, m)][0] * f.c[SH_INDEX(l, m)][0],
-                                         eg += g.c[SH_INDEX(l, m)][0] * g.c[SH_INDEX(l, m)][0];
+            for (int m = -l; m <= l; m++)
+                ef += f.c[SH_INDEX(l, m)][0] * f.c[SH_INDEX(l, m)][0],
+                    eg += g.c[SH_INDEX(l, m)][0] * g.c[SH_INDEX(l, m)][0];
             cr_expect(fabs(ef - eg) < 1e-4 * (1 + ef), "band %d's energy %f became %f", l, ef, eg);
         }
     }
@@ -205,8 +205,13 @@ Test(task, every_item_runs_once) {
         last_done = -1.0f, progress_calls = 0;
         double seconds = -1;
         int used = 0;
-        cr_assert(task_run(&(task_desc_t){.label = "visits", .count = N, .fn = visit, .user = &v, .threads = threads,
-                                          .quiet = true, .progress = on_progress},
+        cr_assert(task_run(&(task_desc_t){.label = "visits",
+                                          .count = N,
+                                          .fn = visit,
+                                          .user = &v,
+                                          .threads = threads,
+                                          .quiet = true,
+                                          .progress = on_progress},
                            &seconds, &used));
         int wrong = -1;
         for (int i = 0; i < N && wrong < 0; i++)

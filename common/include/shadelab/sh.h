@@ -33,8 +33,8 @@
 extern "C" {
 #endif
 
-#define SH_MAX_BANDS 5
-#define SH_MAX_COEFFS (SH_MAX_BANDS * SH_MAX_BANDS)
+#define SH_MAX_BANDS   5
+#define SH_MAX_COEFFS  (SH_MAX_BANDS * SH_MAX_BANDS)
 #define SH_INDEX(l, m) ((l) * (l) + (l) + (m))
 
 /* The coefficients of an RGB function on the sphere, bands 0..bands-1

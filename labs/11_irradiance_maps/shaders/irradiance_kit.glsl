@@ -6,7 +6,14 @@
 const float PI = 3.14159265358979;
 const int METHOD_MAP = 0, METHOD_SH9 = 1, METHOD_SH = 2;
 
-uniform int u_method;             // METHOD_*: where the diffuse irradiance comes from
+// METHOD_*: where the diffuse irradiance comes from. The lab compiles its
+// shaders once per method (LAB11_METHOD), so that a software rasteriser,
+// which runs every branch a uniform picks between, runs only the method's.
+#ifdef LAB11_METHOD
+const int u_method = LAB11_METHOD;
+#else
+uniform int u_method;
+#endif
 uniform samplerCube u_irradiance; // the brute-force irradiance map: E(n) itself (not E / pi), linear
 uniform vec3 u_sh[9];             // the environment's first nine SH coefficients (your project_sh)
 
