@@ -85,6 +85,14 @@ static struct {
 const img_t *lab11_env_faces(void) { return state.faces; }
 const sh_rgb_t *lab11_env_sh(void) { return &state.sh; }
 
+/* Text at a size that fits the window: `scale` at 1280 pixels wide. */
+static void say(app_t *app, int x, int y, float scale, const vec3 color, const char *text) {
+    int w, h;
+    app_size(app, &w, &h);
+    float fit = fminf(fmaxf((float)w / 1280.0f, 0.75f), 1.25f);
+    dbg_text(app_dbg(app), x, y, scale * fit, color, text);
+}
+
 static float luminance(const float *c) { return 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]; }
 
 static void free_faces(img_t faces[6]) {
@@ -492,29 +500,26 @@ static dbg_rect_t fit(dbg_rect_t cell, float aspect) {
     return (dbg_rect_t){cell.x + (cell.w - w) / 2, cell.y + (cell.h - h) / 2, w, h};
 }
 
-static void label(app_t *app, dbg_rect_t r, const char *text) {
-    dbg_text(app_dbg(app), r.x, r.y - 22, 1.4f, (vec3){1, 1, 1}, text);
-}
+static void label(app_t *app, dbg_rect_t r, const char *text) { say(app, r.x, r.y - 22, 1.4f, (vec3){1, 1, 1}, text); }
 
 static void draw_maps(app_t *app, int w, int h) {
-    static const char *const names[3] = {"environment", "irradiance map (brute force), E / pi",
-                                         "SH9 reconstruction, E / pi"};
+    static const char *const names[3] = {"environment", "irradiance, brute force", "irradiance, SH9"};
     for (int k = 0; k < 3; k++) {
         dbg_rect_t r = fit((dbg_rect_t){12 + k * (w - 24) / 3, 60, (w - 24) / 3 - 12, h - 140}, 4.0f / 3.0f);
         draw_panel(app, k, r);
         label(app, r, names[k]);
     }
     char text[160];
-    snprintf(text, sizeof text, "brute force: %d texels in, 6 x %d x %d out, %.2f s",
+    snprintf(text, sizeof text, "irradiance shown as E / pi; brute force: %d texels in, 6 x %d x %d out, %.2f s",
              6 * state.map_key[1] * state.map_key[1], state.map_key[2], state.map_key[2], state.map_seconds);
-    dbg_text(app_dbg(app), 12, h - 40, 1.4f, (vec3){0.8f, 0.8f, 0.8f}, text);
+    say(app, 12, h - 40, 1.4f, (vec3){0.8f, 0.8f, 0.8f}, text);
 }
 
 static void draw_difference(app_t *app, int w, int h) {
     float range = par_f(app_params(app), "range");
     dbg_rect_t r = fit((dbg_rect_t){12, 60, w - 24, h - 150}, 4.0f / 3.0f);
     draw_panel(app, 3, r);
-    label(app, r, "SH9 - brute force (luminance), in % of the brute force's maximum");
+    label(app, r, "SH9 - brute force (luminance)");
     /* The error over the map's texels, weighted by their solid angles. */
     double sum = 0.0, weight = 0.0, worst = 0.0;
     int n = state.irradiance[0].width;
@@ -532,7 +537,7 @@ static void draw_difference(app_t *app, int w, int h) {
     char text[160];
     snprintf(text, sizeof text, "mean |error| %.2f %%, max %.2f %% of the peak", 100.0 * sum / weight / peak,
              100.0 * worst / peak);
-    dbg_text(app_dbg(app), 12, h - 40, 1.4f, (vec3){1, 1, 1}, text);
+    say(app, 12, h - 40, 1.4f, (vec3){1, 1, 1}, text);
     dbg_legend(app_dbg(app), (dbg_rect_t){w - 300, h - 50, 260, 14}, DBG_CMAP_DIVERGING, -range, range,
                "SH9 - brute force, %");
 }
@@ -544,10 +549,9 @@ static void draw_glossy(app_t *app, int w, int h) {
         draw_panel(app, k == 0 ? 0 : 3 + k, r);
         char text[96];
         if (k == 0)
-            snprintf(text, sizeof text, "level 0 (%d): the environment, a mirror", LAB11_GLOSSY_SIZE);
+            snprintf(text, sizeof text, "0: environment (%d)", LAB11_GLOSSY_SIZE);
         else
-            snprintf(text, sizeof text, "level %d (%d): Phong exponent %g", k, LAB11_GLOSSY_SIZE >> k,
-                     lab11_glossy_exponent(k));
+            snprintf(text, sizeof text, "%d: s = %g (%d)", k, lab11_glossy_exponent(k), LAB11_GLOSSY_SIZE >> k);
         label(app, r, text);
     }
     char text[96];
@@ -559,7 +563,7 @@ static void draw_glossy(app_t *app, int w, int h) {
                                             1e-8f)),
                   0.0f),
             5.0f));
-    dbg_text(app_dbg(app), 12, h - 28, 1.4f, (vec3){0.8f, 0.8f, 0.8f}, text);
+    say(app, 12, h - 28, 1.4f, (vec3){0.8f, 0.8f, 0.8f}, text);
 }
 
 /* The coefficients as bars (red, green, blue per coefficient), and the
@@ -574,7 +578,7 @@ static void draw_coefficients(app_t *app, int w, int h) {
         for (int c = 0; c < 3; c++) top = fmaxf(top, fabsf(state.sh.c[k][c]));
     top = top > 0 ? top : 1.0f;
     int x0 = 30, y0 = 80, pw = w / 2 - 60, ph = h - 180, zero = y0 + ph / 2;
-    dbg_text(dbg, x0, 40, 1.5f, (vec3){1, 1, 1}, "the nine coefficients L_lm (red, green, blue)");
+    say(app, x0, 40, 1.5f, (vec3){1, 1, 1}, "L_lm: red, green, blue");
     dbg_fill(dbg, (dbg_rect_t){x0, zero, pw, 1}, (vec4){0.6f, 0.6f, 0.6f, 1});
     for (int k = 0; k < 9; k++) {
         int gx = x0 + k * pw / 9;
@@ -584,14 +588,14 @@ static void draw_coefficients(app_t *app, int w, int h) {
                                     : (dbg_rect_t){bx, zero, (pw / 9 - 8) / 3, -bar};
             dbg_fill(dbg, r, (vec4){rgb[c][0], rgb[c][1], rgb[c][2], 1});
         }
-        dbg_text(dbg, gx + 2, y0 + ph + 10, 1.2f, (vec3){1, 1, 1}, names[k]);
+        say(app, gx + 2, y0 + ph + 10, 0.95f, (vec3){1, 1, 1}, names[k]);
     }
     char text[64];
     snprintf(text, sizeof text, "bars to +-%.3g", (double)top);
-    dbg_text(dbg, x0, y0 + ph + 36, 1.2f, (vec3){0.8f, 0.8f, 0.8f}, text);
+    say(app, x0, y0 + ph + 36, 1.2f, (vec3){0.8f, 0.8f, 0.8f}, text);
     /* The basis on discs, band by band. */
-    int cell = (h - 140) / 3 < (w / 2 - 40) / 5 ? (h - 140) / 3 : (w / 2 - 40) / 5;
-    dbg_text(dbg, w / 2 + 20, 40, 1.5f, (vec3){1, 1, 1}, "the basis Y_lm, seen from +z (warm +, blue -)");
+    int cell = (h - 140) / 3 < (w / 2 - 100) / 5 ? (h - 140) / 3 : (w / 2 - 100) / 5;
+    say(app, w / 2 + 20, 40, 1.5f, (vec3){1, 1, 1}, "basis Y_lm (orange +, blue -)");
     if (!state.panels[PANEL_BASIS].id) {
         enum { S = 64 };
         img_t disc = {0};
@@ -619,10 +623,10 @@ static void draw_coefficients(app_t *app, int w, int h) {
         upload_panel(PANEL_BASIS, &disc);
         img_free(&disc);
     }
-    draw_panel(app, PANEL_BASIS, (dbg_rect_t){w / 2 + 20, 70, 5 * cell, 3 * cell});
+    draw_panel(app, PANEL_BASIS, (dbg_rect_t){w / 2 + 80, 70, 5 * cell, 3 * cell});
     for (int l = 0; l < 3; l++) {
         snprintf(text, sizeof text, "l = %d", l);
-        dbg_text(dbg, w / 2 + 24, 70 + l * cell + cell / 2 - 8, 1.3f, (vec3){0.9f, 0.9f, 0.9f}, text);
+        say(app, w / 2 + 24, 70 + l * cell + cell / 2 - 8, 1.3f, (vec3){0.9f, 0.9f, 0.9f}, text);
     }
 }
 
@@ -651,8 +655,8 @@ static void draw_light_vs_env(app_t *app, int w, int h) {
     }
     glViewport(0, 0, w, h);
     dbg_fill(app_dbg(app), (dbg_rect_t){w / 2 - 1, 0, 2, h}, (vec4){1, 1, 1, 1});
-    dbg_text(app_dbg(app), 12, 12, 1.5f, (vec3){1, 1, 1}, "one directional light");
-    dbg_text(app_dbg(app), w / 2 + 12, 12, 1.5f, (vec3){1, 1, 1}, "the environment");
+    say(app, 12, 12, 1.5f, (vec3){1, 1, 1}, "one directional light");
+    say(app, w / 2 + 12, 12, 1.5f, (vec3){1, 1, 1}, "the environment");
 }
 
 static bool init(app_t *app) {
@@ -718,7 +722,7 @@ static void frame(app_t *app) {
     snprintf(text, sizeof text, "%s%s", methods[m], m == METHOD_SH ? "" : "");
     if (m == METHOD_SH)
         snprintf(text, sizeof text, "SH, %d bands%s", par_i(p, "bands"), par_b(p, "window") ? ", Hann window" : "");
-    if (view != VIEW_NORMALS) dbg_text(app_dbg(app), 12, h - 30, 1.4f, (vec3){1, 1, 1}, text);
+    if (view != VIEW_NORMALS) say(app, 12, h - 30, 1.4f, (vec3){1, 1, 1}, text);
 }
 
 /* ---- --report: the error of SH9 on each map, and what each method costs -------------- */
