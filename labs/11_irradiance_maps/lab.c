@@ -77,6 +77,7 @@ static struct {
     img_t glossy[LAB11_GLOSSY_LEVELS][6];
     tex_t glossy_cube;
     double glossy_seconds;
+    double sh_mean, sh_worst; /* the SH reconstruction's error against the map, % of its peak */
     /* The CPU-drawn views. */
     tex_t panels[PANELS];
     char panel_key[160];
@@ -443,19 +444,44 @@ static void draw_panel(app_t *app, int k, dbg_rect_t r) {
     dbg_draw_texture(app_dbg(app), &state.panels[k], &(dbg_tex_view_t){.mode = DBG_TEX_COLOR, .rect = r});
 }
 
-/* The SH9 reconstruction of the irradiance at the map's texels, by your
- * irradiance_sh9(). */
-static bool sh9_faces(img_t out[6]) {
+/* The name of the SH reconstruction the views compare: SH9, or the `sh`
+ * method's bands. */
+static void sh_name(app_t *app, char *out, size_t size) {
+    par_set_t *p = app_params(app);
+    if (par_i(p, "method") == METHOD_SH)
+        snprintf(out, size, "SH, %d bands%s", par_i(p, "bands"), par_b(p, "window") ? ", windowed" : "");
+    else
+        snprintf(out, size, "SH9");
+}
+
+/* The SH reconstruction of the irradiance at the map's texels: your
+ * irradiance_sh9(), or with the `sh` method the bands through your
+ * cosine_band(); and its error against the map (luminance, in % of the
+ * map's peak: the mean weighted by solid angle, and the largest). */
+static bool sh_faces(app_t *app, img_t out[6]) {
     int n = state.irradiance[0].width;
+    bool bands = par_i(app_params(app), "method") == METHOD_SH;
+    sh_rgb_t e;
+    bands_irradiance(app, &state.sh, &e);
+    double sum = 0.0, weight = 0.0, worst = 0.0;
     for (int f = 0; f < 6; f++) {
         if (!img_alloc(&out[f], n, n, 3)) return false;
         for (int y = 0; y < n; y++)
             for (int x = 0; x < n; x++) {
                 vec3 d;
+                float *o = img_px(&out[f], x, y);
                 texel_dir(f, n, x, y, d);
-                irradiance_sh9(&state.sh, d, img_px(&out[f], x, y));
+                if (bands)
+                    sh_eval(&e, d, o);
+                else
+                    irradiance_sh9(&state.sh, d, o);
+                double err = fabs(luminance(o) - luminance(img_px(&state.irradiance[f], x, y))),
+                       dw = env_texel_solid_angle(n, x, y);
+                sum += err * dw, weight += dw, worst = fmax(worst, err);
             }
     }
+    double peak = state.irradiance_peak > 0 ? state.irradiance_peak : 1.0;
+    state.sh_mean = 100.0 * sum / weight / peak, state.sh_worst = 100.0 * worst / peak;
     return true;
 }
 
@@ -464,11 +490,13 @@ static bool update_panels(app_t *app) {
     par_set_t *p = app_params(app);
     char key[160];
     float exposure = par_f(p, "exposure"), range = par_f(p, "range");
-    snprintf(key, sizeof key, "%d %d %d %d %g %g", state.generation, state.map_key[1], state.map_key[2],
-             state.glossy_key, exposure, range);
+    char method[64];
+    sh_name(app, method, sizeof method);
+    snprintf(key, sizeof key, "%d %d %d %d %g %g %s", state.generation, state.map_key[1], state.map_key[2],
+             state.glossy_key, exposure, range, method);
     if (!strcmp(key, state.panel_key)) return true;
     img_t sh9[6] = {{0}}, diff[6] = {{0}}, img = {0};
-    bool ok = sh9_faces(sh9);
+    bool ok = sh_faces(app, sh9);
     int n = state.irradiance[0].width;
     for (int f = 0; f < 6 && ok; f++) {
         ok = img_alloc(&diff[f], n, n, 3);
@@ -503,7 +531,9 @@ static dbg_rect_t fit(dbg_rect_t cell, float aspect) {
 static void label(app_t *app, dbg_rect_t r, const char *text) { say(app, r.x, r.y - 22, 1.4f, (vec3){1, 1, 1}, text); }
 
 static void draw_maps(app_t *app, int w, int h) {
-    static const char *const names[3] = {"environment", "irradiance, brute force", "irradiance, SH9"};
+    char method[64];
+    sh_name(app, method, sizeof method);
+    const char *const names[3] = {"environment", "irradiance, brute force", method};
     for (int k = 0; k < 3; k++) {
         dbg_rect_t r = fit((dbg_rect_t){12 + k * (w - 24) / 3, 60, (w - 24) / 3 - 12, h - 140}, 4.0f / 3.0f);
         draw_panel(app, k, r);
@@ -519,27 +549,14 @@ static void draw_difference(app_t *app, int w, int h) {
     float range = par_f(app_params(app), "range");
     dbg_rect_t r = fit((dbg_rect_t){12, 60, w - 24, h - 150}, 4.0f / 3.0f);
     draw_panel(app, 3, r);
-    label(app, r, "SH9 - brute force (luminance)");
-    /* The error over the map's texels, weighted by their solid angles. */
-    double sum = 0.0, weight = 0.0, worst = 0.0;
-    int n = state.irradiance[0].width;
-    for (int f = 0; f < 6; f++)
-        for (int y = 0; y < n; y++)
-            for (int x = 0; x < n; x++) {
-                vec3 d, e9;
-                texel_dir(f, n, x, y, d);
-                irradiance_sh9(&state.sh, d, e9);
-                double err = fabs(luminance(e9) - luminance(img_px(&state.irradiance[f], x, y))),
-                       dw = env_texel_solid_angle(n, x, y);
-                sum += err * dw, weight += dw, worst = fmax(worst, err);
-            }
-    double peak = state.irradiance_peak > 0 ? state.irradiance_peak : 1.0;
-    char text[160];
-    snprintf(text, sizeof text, "mean |error| %.2f %%, max %.2f %% of the peak", 100.0 * sum / weight / peak,
-             100.0 * worst / peak);
+    char method[64], text[160];
+    sh_name(app, method, sizeof method);
+    snprintf(text, sizeof text, "%s - brute force (luminance)", method);
+    label(app, r, text);
+    snprintf(text, sizeof text, "mean |error| %.2f %%, max %.2f %% of the peak", state.sh_mean, state.sh_worst);
     say(app, 12, h - 40, 1.4f, (vec3){1, 1, 1}, text);
     dbg_legend(app_dbg(app), (dbg_rect_t){w - 300, h - 50, 260, 14}, DBG_CMAP_DIVERGING, -range, range,
-               "SH9 - brute force, %");
+               "SH - brute force, %");
 }
 
 static void draw_glossy(app_t *app, int w, int h) {
@@ -714,7 +731,7 @@ static void frame(app_t *app) {
     if (view == VIEW_OBJECT_ERROR) {
         float range = par_f(p, "range");
         dbg_legend(app_dbg(app), (dbg_rect_t){w - 300, h - 50, 260, 14}, DBG_CMAP_DIVERGING, -range, range,
-                   "SH9 - map, % of the map's peak");
+                   "SH - map, % of the map's peak");
     }
     static const char *const methods[3] = {"irradiance map (brute force)", "SH9 (quadratic form)", "SH, bands"};
     char text[128];

@@ -49,14 +49,16 @@ static const par_def_t params[] = {
 
 static const dbg_view_def_t views[] = {
     {"final", "the objects lit by the environment (method: map, sh9 or sh), in front of it"},
-    {"maps", "unfolded cubes: the environment, its irradiance map (brute force) and the SH reconstruction"},
+    {"maps", "unfolded cubes: the environment, its irradiance map (brute force) and the SH reconstruction (SH9, "
+             "or the sh method's bands)"},
     {"difference", "SH minus brute-force irradiance, unfolded, as signed heat in % of the brute force's maximum"},
     {"coefficients", "the nine SH coefficients as bars per channel, and the nine basis functions on spheres"},
     {"light_vs_env", "the same objects under one directional light (left) and under the environment (right)"},
     {"glossy", "the glossy chain: the environment and its five Phong-filtered levels, unfolded"},
     {"normals", "the world normal on the objects as colour: n * 0.5 + 0.5"},
     {"irradiance", "the irradiance on the objects, E / pi (a white matte surface), by the chosen method"},
-    {"object_error", "on the objects: SH9 minus the brute-force map, signed heat in % of the map's maximum"},
+    {"object_error", "on the objects: SH (SH9, or the sh method's bands) minus the brute-force map, signed heat in % "
+                     "of the map's maximum"},
 };
 
 static const cam_preset_t presets[] = {

@@ -32,8 +32,10 @@ void main() {
     const vec3 luma = vec3(0.2126, 0.7152, 0.0722);
     if (u_output == 2) c = n * 0.5 + 0.5;
     else if (u_output == 3) c = env_display(irradiance(n) / PI);
-    else if (u_output == 4)
-        c = cmap_diverging(0.5 + 0.5 * dot(irradiance_sh9(u_sh, n) - texture(u_irradiance, n).rgb, luma) / u_range);
+    else if (u_output == 4) { // the SH reconstruction the views compare: SH9, or the sh method's bands
+        vec3 e = u_method == METHOD_SH ? irradiance_bands(n) : irradiance_sh9(u_sh, n);
+        c = cmap_diverging(0.5 + 0.5 * dot(e - texture(u_irradiance, n).rgb, luma) / u_range);
+    }
     else if (u_output == 5) c = irradiance(n);
     else c = n;
 #endif
