@@ -855,10 +855,10 @@ static void report(app_t *app, FILE *out) {
                  "weighted by solid angle; both from the same 6 x 64 x 64 faces.\n\n");
     fprintf(out, "| input -> map | threads | brute force | ns per texel pair | SH9 (project + evaluate) | ratio |\n");
     fprintf(out, "|---|---|---|---|---|---|\n");
-    static const int sizes[3][2] = {{32, 32}, {64, 32}, {128, 32}};
-    for (int k = 0; k < 3; k++)
+    static const int sizes[5][2] = {{32, 32}, {64, 32}, {128, 32}, {64, 64}, {128, 64}};
+    for (int k = 0; k < 5; k++)
         for (int threads = 1; threads <= 2; threads++) {
-            if (k == 2 && threads == 1) continue;
+            if (k >= 2 && threads == 1) continue; /* the larger ones on two threads only */
             double brute, sh9;
             costs(app, sizes[k][0], sizes[k][1], threads, &brute, &sh9);
             double pairs = 36.0 * sizes[k][0] * sizes[k][0] * sizes[k][1] * sizes[k][1];

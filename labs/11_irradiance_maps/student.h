@@ -35,7 +35,8 @@ void irradiance_sh9(const sh_rgb_t *l, const vec3 n, vec3 e);
 
 /* (5) The glossy prefilter: the environment seen through a normalised
  * Phong lobe of exponent s >= 0 about the unit direction r,
- * (s + 1) / (2 pi) * sum of L dw max(0, r . w)^s (README, Glossy). */
+ * (s + 1) / (2 pi) * sum of L dw (r . w)^s over the texels in front of r
+ * (r . w > 0; none behind it, also for s = 0) (README, Glossy). */
 void phong_at(const sh_texels_t *t, const vec3 r, float s, vec3 out);
 
 /* Going further: the clamped cosine's SH coefficient A_l for any band l >=

@@ -24,15 +24,29 @@ void cube_texels(const img_t faces[6], sh_texels_t *t) {
             }
 }
 
+/* The clamped cosine, without a branch. */
+static inline float clamped(float c) { return c > 0.0f ? c : 0.0f; }
+
 void irradiance_at(const sh_texels_t *t, const vec3 n, vec3 e) {
-    /* Three sums over separate arrays: the compiler vectorises the loop. */
-    float r = 0.0f, g = 0.0f, b = 0.0f;
+    /* Eight partial sums per channel over the separate arrays: a loop the
+     * compiler runs on eight texels at once. (It may not reorder one
+     * floating-point sum into eight by itself, without -ffast-math: the
+     * lanes are written out.) */
+    enum { LANES = 8 };
+    float r[LANES] = {0}, g[LANES] = {0}, b[LANES] = {0};
     const float nx = n[0], ny = n[1], nz = n[2];
-    for (int k = 0; k < t->count; k++) {
-        float c = fmaxf(nx * t->x[k] + ny * t->y[k] + nz * t->z[k], 0.0f);
-        r += c * t->r[k], g += c * t->g[k], b += c * t->b[k];
+    int k = 0;
+    for (; k + LANES <= t->count; k += LANES)
+        for (int j = 0; j < LANES; j++) {
+            float c = clamped(nx * t->x[k + j] + ny * t->y[k + j] + nz * t->z[k + j]);
+            r[j] += c * t->r[k + j], g[j] += c * t->g[k + j], b[j] += c * t->b[k + j];
+        }
+    for (; k < t->count; k++) { /* the last few */
+        float c = clamped(nx * t->x[k] + ny * t->y[k] + nz * t->z[k]);
+        r[0] += c * t->r[k], g[0] += c * t->g[k], b[0] += c * t->b[k];
     }
-    e[0] = r, e[1] = g, e[2] = b;
+    e[0] = e[1] = e[2] = 0.0f;
+    for (int j = 0; j < LANES; j++) e[0] += r[j], e[1] += g[j], e[2] += b[j];
 }
 
 void project_sh(const sh_texels_t *t, int bands, sh_rgb_t *out) {

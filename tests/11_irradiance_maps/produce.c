@@ -191,8 +191,8 @@ static void draw_objects(void *user) {
 
 /* The lab opened as the judge asked; "view_proj" (mat4), "eye" (vec3),
  * "width", "height", "output" (lab.h's OUTPUT_*), "irradiance" and
- * "glossy" (CUBE_*: what the objects look up) and optionally "coeffs" (9 x
- * 3 floats: the coefficients instead of the lab's): the objects alone
+ * "glossy" (CUBE_*: what the objects look up) and optionally "coeffs" (9 or
+ * 25 x 3 floats: the coefficients instead of the lab's): the objects alone
  * drawn by the lab with the student's shaders into a float target (alpha 0
  * where there are none), environment lighting only: "image". */
 static void objects_case(prod_t *p) {
@@ -210,9 +210,12 @@ static void objects_case(prod_t *p) {
     d.draw.glossy = kg != CUBE_LAB ? &glossy : NULL;
     sh_rgb_t l;
     if (prod_has(p, "coeffs")) {
+        int n;
+        const float(*c)[3] = prod_in_array(p, "coeffs", sizeof(float[3]), &n);
+        if (n != 9 && n != 25) prod_fail(p, "9 or 25 coefficients");
         memset(&l, 0, sizeof l);
-        l.bands = 3;
-        memcpy(l.c, prod_in(p, "coeffs", sizeof(float[9][3])), sizeof(float[9][3]));
+        l.bands = n == 9 ? 3 : 5;
+        memcpy(l.c, c, sizeof(float[3]) * (size_t)n);
         d.draw.sh = &l;
     }
     img_t out = {0};

@@ -119,7 +119,7 @@ static void oracle_irradiance(const texels_t *t, const double n[3], double e[3])
 static void oracle_phong(const texels_t *t, const double r[3], double s, double out[3]) {
     out[0] = out[1] = out[2] = 0;
     for (int k = 0; k < t->count; k++) {
-        double c = fmax(dot3(r, t->d[k]), 0), w = c > 0 ? pow(c, s) : (s == 0 ? 1 : 0);
+        double c = dot3(r, t->d[k]), w = c > 0 ? pow(c, s) : 0; /* the lobe ends at r . w = 0, also for s = 0 */
         for (int ch = 0; ch < 3; ch++) out[ch] += (s + 1) / (2 * PI_D) * w * t->l[k][ch];
     }
 }
@@ -730,7 +730,7 @@ static void look_at(const vec3 eye, const vec3 target, float fov, mat4 view_proj
  * `target`: `output`, looking up the cubes (CUBE_*), with the coefficients
  * l when not NULL. */
 static void render(const char *const *sets, const vec3 eye, const vec3 target, int output, int irradiance, int glossy,
-                   const float (*l)[3], img_t *img) {
+                   const float (*l)[3], int coeffs, img_t *img) {
     app_t *app = judge_open(RENDER_PX, RENDER_PX, NULL, sets);
     wire_t in = {0}, out;
     judge_lab_request(app, &in);
@@ -740,7 +740,7 @@ static void render(const char *const *sets, const vec3 eye, const vec3 target, i
     wire_add(&in, "output", WIRE_BYTES, &output, sizeof output);
     wire_add(&in, "irradiance", WIRE_BYTES, &irradiance, sizeof irradiance);
     wire_add(&in, "glossy", WIRE_BYTES, &glossy, sizeof glossy);
-    if (l) wire_add(&in, "coeffs", WIRE_BYTES, l, sizeof(float[9][3]));
+    if (l) wire_add(&in, "coeffs", WIRE_BYTES, l, sizeof(float[3]) * (size_t)coeffs);
     produce("objects", &in, 10.0, &out);
     judge_get_image(&out, "image", RENDER_PX, RENDER_PX, img);
     wire_free(&out);
@@ -811,7 +811,7 @@ static void expect_normal_colour(const double n[3], const double v[3], const voi
 Test(render, irradiance_looked_up_by_normal) {
     const char *const sets[] = {"object=spheres", "method=map", "spin=0", "yaw=0", NULL};
     img_t img = {0};
-    render(sets, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, NULL, &img);
+    render(sets, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, NULL, 0, &img);
     check_sphere("the white sphere, method map, the direction cube as its irradiance map", &img, 0, white_eye,
                  white_target, expect_normal_colour, lab11_sphere_albedo[0], 0.004,
                  "irradiance() looks the map up by the world normal; diffuse() is albedo times E over pi (README, "
@@ -819,7 +819,7 @@ Test(render, irradiance_looked_up_by_normal) {
     img_free(&img);
     /* Turned: a sphere looks the same, so the normal's colour must not turn either. */
     const char *const turned[] = {"object=spheres", "method=map", "spin=0", "yaw=70", NULL};
-    render(turned, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, NULL, &img);
+    render(turned, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, NULL, 0, &img);
     check_sphere("the white sphere turned 70 degrees", &img, 0, white_eye, white_target, expect_normal_colour,
                  lab11_sphere_albedo[0], 0.004,
                  "the irradiance depends on the world normal only: a turned object looks the map up at its turned "
@@ -847,7 +847,7 @@ Test(render, sh9_shading_matches) {
     for (int k = 0; k < 9; k++)
         for (int c = 0; c < 3; c++) l[k][c] = (float)(k == 0 ? 3.0 + rnd() : rnd() - 0.5), u.l[k][c] = l[k][c];
     img_t img = {0};
-    render(sets, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, (const float(*)[3])l, &img);
+    render(sets, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, (const float(*)[3])l, 9, &img);
     check_sphere("the white sphere, method sh9, the judge's coefficients", &img, 0, white_eye, white_target, expect_sh9,
                  &u, 0.003,
                  "irradiance() with METHOD_SH9: your irradiance_sh9() of u_sh at the world normal; diffuse(): albedo "
@@ -872,7 +872,7 @@ static void expect_level(const double n[3], const double v[3], const void *user,
 Test(render, glossy_reflection_lookup) {
     const char *const sets[] = {"object=spheres", "roughness=0", "spin=0", NULL};
     img_t img = {0};
-    render(sets, silver_eye, silver_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, NULL, &img);
+    render(sets, silver_eye, silver_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, NULL, 0, &img);
     check_sphere("the silver sphere at roughness 0, the direction cube as its chain", &img, 3, silver_eye,
                  silver_target, expect_mirror, lab11_sphere_albedo[3], 0.01,
                  "glossy(): the tint times the chain at the mirror direction of v about n, reflect(-v, n) (README, "
@@ -882,7 +882,7 @@ Test(render, glossy_reflection_lookup) {
     static const double values[3] = {0.1, 0.3, 0.55};
     for (int k = 0; k < 3; k++) {
         const char *const s2[] = {"object=spheres", roughness[k], "spin=0", NULL};
-        render(s2, silver_eye, silver_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_LEVELS, NULL, &img);
+        render(s2, silver_eye, silver_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_LEVELS, NULL, 0, &img);
         double u[4] = {oracle_level(values[k]), lab11_sphere_albedo[3][0], lab11_sphere_albedo[3][1],
                        lab11_sphere_albedo[3][2]};
         char what[96];
@@ -891,4 +891,39 @@ Test(render, glossy_reflection_lookup) {
                      "glossy(): the chain looked up at glossy_level(roughness), between levels linearly (textureLod)");
         img_free(&img);
     }
+}
+
+/* Going further, rendered: the lab's `sh` method with five bands and the
+ * judge's 25 coefficients: the white sphere shows albedo times the sum of
+ * A_l L_lm Y_lm(n) over pi, A_l from the integral. */
+typedef struct bands_expect_t {
+    double l[SH_MAX_COEFFS][3];
+    const float *albedo;
+} bands_expect_t;
+static void expect_bands(const double n[3], const double v[3], const void *user, double want[3]) {
+    (void)v;
+    const bands_expect_t *u = user;
+    double y[SH_MAX_COEFFS];
+    sh_basis_d(n, SH_MAX_BANDS, y);
+    for (int c = 0; c < 3; c++) {
+        want[c] = 0;
+        for (int k = 0; k < SH_MAX_COEFFS; k++) want[c] += oracle_band((int)floor(sqrt(k + 0.5))) * u->l[k][c] * y[k];
+        want[c] *= u->albedo[c] / PI_D;
+    }
+}
+
+Test(sh, five_bands_rendered) {
+    const char *const sets[] = {"object=spheres", "method=sh", "bands=5", "window=0", "spin=0", NULL};
+    float l[SH_MAX_COEFFS][3];
+    bands_expect_t u = {.albedo = lab11_sphere_albedo[0]};
+    rng = 93u;
+    for (int k = 0; k < SH_MAX_COEFFS; k++)
+        for (int c = 0; c < 3; c++) l[k][c] = (float)(k == 0 ? 3.0 + rnd() : rnd() - 0.5), u.l[k][c] = l[k][c];
+    img_t img = {0};
+    render(sets, white_eye, white_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_DIRECTION, (const float(*)[3])l,
+           SH_MAX_COEFFS, &img);
+    check_sphere("the white sphere, method sh with 5 bands, the judge's 25 coefficients", &img, 0, white_eye,
+                 white_target, expect_bands, &u, 0.004,
+                 "irradiance() with METHOD_SH: the kit's irradiance_bands(n), which your cosine_band() builds");
+    img_free(&img);
 }
