@@ -733,12 +733,12 @@ static void frame(app_t *app) {
         dbg_legend(app_dbg(app), (dbg_rect_t){w - 300, h - 50, 260, 14}, DBG_CMAP_DIVERGING, -range, range,
                    "SH - map, % of the map's peak");
     }
-    static const char *const methods[3] = {"irradiance map (brute force)", "SH9 (quadratic form)", "SH, bands"};
+    /* Which irradiance the objects show. */
     char text[128];
-    int m = par_i(p, "method");
-    snprintf(text, sizeof text, "%s%s", methods[m], m == METHOD_SH ? "" : "");
-    if (m == METHOD_SH)
-        snprintf(text, sizeof text, "SH, %d bands%s", par_i(p, "bands"), par_b(p, "window") ? ", Hann window" : "");
+    if (par_i(p, "method") == METHOD_MAP)
+        snprintf(text, sizeof text, "irradiance map (brute force)");
+    else
+        sh_name(app, text, sizeof text);
     if (view != VIEW_NORMALS) say(app, 12, h - 30, 1.4f, (vec3){1, 1, 1}, text);
 }
 

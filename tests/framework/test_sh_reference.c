@@ -79,3 +79,36 @@ Test(sh_ref, brute_force_and_phong_on_a_constant_cube) {
     sh_texels_free(&t);
     for (int f = 0; f < 6; f++) img_free(&faces[f]);
 }
+
+/* A function made of the basis, sampled into a lat-long map: its own
+ * coefficients come back from the projection, every band to 4, and the
+ * band form of its irradiance is A_l times them. */
+Test(sh_ref, known_function_projects_to_its_coefficients) {
+    enum { W = 512, H = 256 };
+    sh_rgb_t f = {.bands = 5};
+    for (int k = 0; k < SH_MAX_COEFFS; k++)
+        for (int c = 0; c < 3; c++) f.c[k][c] = k == 0 ? 2.0f + (float)c : 0.3f * sinf(1.7f * (float)k + (float)c);
+    img_t img;
+    cr_assert(img_alloc(&img, W, H, 3));
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            vec3 d;
+            env_latlong_to_dir((vec2){((float)x + 0.5f) / W, ((float)y + 0.5f) / H}, d);
+            sh_eval(&f, d, img_px(&img, x, y));
+        }
+    sh_texels_t t;
+    cr_assert(sh_texels_alloc(&t, W * H));
+    sh_texels_from_latlong(&img, &t);
+    sh_rgb_t l, e;
+    sh_project(&t, 5, &l);
+    for (int k = 0; k < SH_MAX_COEFFS; k++)
+        for (int c = 0; c < 3; c++)
+            cr_expect(fabsf(l.c[k][c] - f.c[k][c]) < 2e-3f, "coefficient %d, channel %d: %f, want %f", k, c, l.c[k][c],
+                      f.c[k][c]);
+    sh_irradiance_coeffs(&l, &e);
+    cr_expect(fabsf(e.c[0][0] - (float)PI_D * l.c[0][0]) < 1e-5f && fabsf(e.c[12][1]) < 1e-6f &&
+                  fabsf(e.c[20][2] + (float)(PI_D / 24.0) * l.c[20][2]) < 1e-5f,
+              "E_lm = A_l L_lm: A_0 = pi, A_3 = 0, A_4 = -pi/24");
+    sh_texels_free(&t);
+    img_free(&img);
+}
