@@ -68,17 +68,21 @@ void scene_destroy(scene_t *s) {
     s->count = 0;
 }
 
+void scene_draw_object(const scene_object_t *o, const shd_t *shd) {
+    mat4 nm;
+    glm_mat4_inv((vec4 *)o->model, nm);
+    glm_mat4_transpose(nm);
+    shd_set_mat4(shd, "u_model", (const float *)o->model);
+    shd_set_mat4(shd, "u_normal_matrix", (const float *)nm);
+    shd_set_vec3(shd, "u_color", o->color);
+    mesh_draw(&o->gpu);
+}
+
 void scene_draw(const scene_t *s, const shd_t *shd, bool casters_only) {
     for (int i = 0; i < s->count; i++) {
         const scene_object_t *o = &s->objects[i];
         if (o->hidden || (casters_only && !o->caster)) continue;
-        mat4 nm;
-        glm_mat4_inv((vec4 *)o->model, nm);
-        glm_mat4_transpose(nm);
-        shd_set_mat4(shd, "u_model", (const float *)o->model);
-        shd_set_mat4(shd, "u_normal_matrix", (const float *)nm);
-        shd_set_vec3(shd, "u_color", o->color);
-        mesh_draw(&o->gpu);
+        scene_draw_object(o, shd);
     }
 }
 

@@ -369,14 +369,7 @@ void lab11_draw_objects(app_t *app, const lab11_draw_t *d) {
                                                        : KIND_MATTE;
             if (wanted != kind) continue;
             if (!s && !(s = use_objects_program(app, d, kind))) break;
-            const scene_object_t *o = &state.scene.objects[k];
-            mat4 nm;
-            glm_mat4_inv((vec4 *)o->model, nm);
-            glm_mat4_transpose(nm);
-            shd_set_mat4(s, "u_model", (const float *)o->model);
-            shd_set_mat4(s, "u_normal_matrix", (const float *)nm);
-            shd_set_vec3(s, "u_color", o->color);
-            mesh_draw(&o->gpu);
+            scene_draw_object(&state.scene.objects[k], s);
         }
     }
     glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);

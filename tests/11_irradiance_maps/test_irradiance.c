@@ -517,21 +517,28 @@ static void run_pipeline(app_t *app, pipeline_t *p) {
 
 static const char *const env_names[5] = {"courtyard", "sunrise", "interior", "studio", "night"};
 
+/* Shipped map m through the lab's pipeline (input and map 16 x 16), and
+ * the grader's own texels of the same environment at n x n. */
+static void shipped(int m, int n, float *faces, pipeline_t *p, texels_t *t) {
+    char set[32];
+    snprintf(set, sizeof set, "env=%s", env_names[m]);
+    const char *const sets[] = {set, "input=16", "map_size=16", NULL};
+    app_t *app = judge_open(64, 64, NULL, sets);
+    run_pipeline(app, p);
+    env_faces(app, n, faces);
+    make_texels(n, faces, NULL, NULL, t);
+    app_close(app);
+}
+
 /* The brute-force map made by the lab with the student's code, against the
  * sum in double over the same input; neighbours across every face edge
  * close (the map is continuous). */
 Test(pipeline, map_matches_brute_force_and_is_continuous) {
     for (int m = 0; m < 5; m += 2) {
-        char set[32];
-        snprintf(set, sizeof set, "env=%s", env_names[m]);
-        const char *const sets[] = {set, "input=16", "map_size=16", NULL};
-        app_t *app = judge_open(64, 64, NULL, sets);
         pipeline_t p;
-        run_pipeline(app, &p);
-        static float faces[6 * 16 * 16 * 3];
-        env_faces(app, 16, faces);
         texels_t t;
-        make_texels(16, faces, NULL, NULL, &t);
+        static float faces[6 * 16 * 16 * 3];
+        shipped(m, 16, faces, &p, &t);
         double peak = 0;
         for (int f = 0; f < 6; f++)
             for (int y = 0; y < 16; y++)
@@ -576,7 +583,6 @@ Test(pipeline, map_matches_brute_force_and_is_continuous) {
             }
         free_texels(&t);
         for (int f = 0; f < 6; f++) img_free(&p.map[f]);
-        app_close(app);
     }
 }
 
@@ -586,16 +592,10 @@ Test(pipeline, map_matches_brute_force_and_is_continuous) {
  * texel of a 16 x 16 map. */
 Test(pipeline, sh9_within_the_bound_on_real_maps) {
     for (int m = 0; m < 5; m++) {
-        char set[32];
-        snprintf(set, sizeof set, "env=%s", env_names[m]);
-        const char *const sets[] = {set, "input=16", "map_size=16", NULL};
-        app_t *app = judge_open(64, 64, NULL, sets);
         pipeline_t p;
-        run_pipeline(app, &p);
-        static float faces[6 * 64 * 64 * 3];
-        env_faces(app, 64, faces);
         texels_t t;
-        make_texels(64, faces, NULL, NULL, &t);
+        static float faces[6 * 64 * 64 * 3];
+        shipped(m, 64, faces, &p, &t);
         double l[9][3] = {{0}}, power[3] = {0};
         for (int k = 0; k < t.count; k++) {
             double y[9];
@@ -631,7 +631,6 @@ Test(pipeline, sh9_within_the_bound_on_real_maps) {
                     100 * sum / samples / peak, 100 * worst / peak);
         free_texels(&t);
         for (int f = 0; f < 6; f++) img_free(&p.map[f]);
-        app_close(app);
     }
 }
 

@@ -47,6 +47,9 @@ bool scene_set_mesh(scene_t *scene, scene_object_t *object, mesh_cpu_t *mesh);
 /* Draws the visible objects with `shd` bound, setting u_model, u_normal_matrix
  * (mat4) and u_color. casters_only: the depth pass. */
 void scene_draw(const scene_t *scene, const shd_t *shd, bool casters_only);
+/* One object so (its uniforms set, then drawn), hidden or not: for labs
+ * that pick a program per object. */
+void scene_draw_object(const scene_object_t *object, const shd_t *shd);
 
 /* All visible objects' triangles in world space, as one mesh. */
 bool scene_world_mesh(const scene_t *scene, bool casters_only, mesh_cpu_t *out);
