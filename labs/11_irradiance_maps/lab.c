@@ -598,7 +598,7 @@ static void draw_coefficients(app_t *app, int w, int h) {
                                     : (dbg_rect_t){bx, zero, (pw / 9 - 8) / 3, -bar};
             dbg_fill(dbg, r, (vec4){rgb[c][0], rgb[c][1], rgb[c][2], 1});
         }
-        say(app, gx + 2, y0 + ph + 10, 0.95f, (vec3){1, 1, 1}, names[k]);
+        say(app, gx + 2, y0 + ph + 10, 1.25f, (vec3){1, 1, 1}, names[k]);
     }
     char text[64];
     snprintf(text, sizeof text, "bars to +-%.3g", (double)top);

@@ -8,7 +8,7 @@
 #ifndef LAB11_STUDENT_H
 #define LAB11_STUDENT_H
 
-#include <cglm/cglm.h>
+#include <cglm/cglm.h> /* GLM_PIf is pi (M_PI is not C11) */
 
 #include "shadelab/img.h"
 #include "shadelab/sh.h"

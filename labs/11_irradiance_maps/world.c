@@ -52,7 +52,8 @@ static const dbg_view_def_t views[] = {
     {"maps", "unfolded cubes: the environment, its irradiance map (brute force) and the SH reconstruction (SH9, "
              "or the sh method's bands)"},
     {"difference", "SH minus brute-force irradiance, unfolded, as signed heat in % of the brute force's maximum"},
-    {"coefficients", "the nine SH coefficients as bars per channel, and the nine basis functions on spheres"},
+    {"coefficients",
+     "the nine SH coefficients as bars per channel, and the nine basis functions on discs seen from +z"},
     {"light_vs_env", "the same objects under one directional light (left) and under the environment (right)"},
     {"glossy", "the glossy chain: the environment and its five Phong-filtered levels, unfolded"},
     {"normals", "the world normal on the objects as colour: n * 0.5 + 0.5"},

@@ -772,8 +772,8 @@ static bool sphere_pixel(int k, const vec3 eye, const vec3 target, int x, int y,
 typedef void (*pixel_fn)(const double n[3], const double v[3], const void *user, double want[3]);
 static void check_sphere(const char *what, const img_t *img, int k, const vec3 eye, const vec3 target, pixel_fn expect,
                          const void *user, double tol, const char *hint) {
-    int counted = 0, wrong = 0, wx = 0, wy = 0;
-    double worst = -1, wv[3] = {0}, gv[3] = {0};
+    int counted = 0, wrong = 0, wx = 0, wy = 0, ratio_n = 0;
+    double worst = -1, wv[3] = {0}, gv[3] = {0}, ratio_sum = 0;
     for (int y = 0; y < RENDER_PX; y++)
         for (int x = 0; x < RENDER_PX; x++) {
             double n[3], v[3], want[3];
@@ -783,6 +783,7 @@ static void check_sphere(const char *what, const img_t *img, int k, const vec3 e
             double err = g[3] < 0.5f ? 1e9 : 0;
             for (int c = 0; c < 3; c++) err = fmax(err, isfinite(g[c]) ? fabs(g[c] - want[c]) : 1e9);
             counted++;
+            if (want[1] > 0.02 && isfinite(g[1])) ratio_sum += g[1] / want[1], ratio_n++;
             if (err > tol) wrong++;
             if (err > worst) {
                 worst = err, wx = x, wy = y;
@@ -790,10 +791,17 @@ static void check_sphere(const char *what, const img_t *img, int k, const vec3 e
             }
         }
     cr_assert(counted > 300, "test setup: the sphere covers %d pixels", counted);
+    /* A whole factor of pi off is the usual slip between E and E / pi: say so. */
+    double ratio = ratio_n > 0 ? ratio_sum / ratio_n : 0;
+    const char *pi_note =
+        fabs(ratio - PI_D) < 0.03 * PI_D ? " The rendered values are pi times the expected: E where E / pi belongs?"
+        : fabs(ratio - 1 / PI_D) < 0.03 / PI_D
+            ? " The rendered values are 1 / pi of the expected: E / pi where E belongs, or divided twice?"
+            : "";
     cr_assert(wrong <= 0.02 * counted,
               "%s: %d of the sphere's %d pixels differ by more than %.3g; worst at (%d, %d): expected (%.4f, %.4f, "
-              "%.4f), rendered (%.4f, %.4f, %.4f). %s",
-              what, wrong, counted, tol, wx, wy, wv[0], wv[1], wv[2], gv[0], gv[1], gv[2], hint);
+              "%.4f), rendered (%.4f, %.4f, %.4f).%s %s",
+              what, wrong, counted, tol, wx, wy, wv[0], wv[1], wv[2], gv[0], gv[1], gv[2], pi_note, hint);
 }
 
 static const vec3 white_eye = {-2.2f, 0.6f, 2.4f}, white_target = {-2.2f, 0.0f, 0.0f};

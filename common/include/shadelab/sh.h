@@ -1,9 +1,9 @@
 /* sh — functions on the sphere: real spherical harmonics, and the
  * convolutions that turn an environment into irradiance.
  *
- * Conventions (docs: REFERENCE "Irradiance"):
+ * Conventions (lab 11's README, Background):
  *   - The real SH basis Y_lm of Ramamoorthi & Hanrahan, written in a unit
- *     direction's components (x, y, z) exactly as REFERENCE gives them
+ *     direction's components (x, y, z) exactly as their paper gives them
  *     (their formulas take z up; the kit applies them to world x, y, z
  *     unchanged: any orthonormal basis serves, and rotation does not care
  *     which axis is "up"). Bands l = 0..4, coefficient index l*l + l + m
