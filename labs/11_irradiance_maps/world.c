@@ -66,7 +66,7 @@ static const cam_preset_t presets[] = {
     {"row", "the five spheres", {0.0f, 0.0f, 0.0f}, 0.0f, 8.0f, 6.2f, 40.0f},
     {"close", "close to the white sphere", {-2.2f, 0.0f, 0.0f}, 20.0f, 10.0f, 2.0f, 40.0f},
     {"above",
-     "from above and behind: the undersides are the ground's light",
+     "from above and behind the spheres: the side the courtyard's sun lights",
      {0.0f, 0.0f, 0.0f},
      150.0f,
      35.0f,
