@@ -20,6 +20,8 @@ set(SHADELAB_ANSWER_LIBS shadelab_volume shadelab_env shadelab_sh)
 set(SHADELAB_ANSWER_OF_shadelab_volume 06_shadow_volumes)
 set(SHADELAB_ANSWER_OF_shadelab_env 08_environment_maps)
 set(SHADELAB_ANSWER_OF_shadelab_sh 11_irradiance_maps)
+# What an answer library itself links (it builds on an earlier lab's).
+set(SHADELAB_ANSWER_DEPENDS_shadelab_sh shadelab_env)
 set(SHADELAB_USES_07_shadow_volumes_zfail shadelab_volume)
 set(SHADELAB_USES_09_reflection_mapping shadelab_env)
 set(SHADELAB_USES_10_refraction shadelab_env)

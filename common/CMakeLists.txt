@@ -94,7 +94,7 @@ endif()
 # lat-long texels and the band-by-band irradiance on them. They build on
 # lab 08's texel directions and solid angles.
 if(TARGET shadelab_env AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/sh_reference.c")
-    shadelab_answer_library(shadelab_sh 11_irradiance_maps KIT src/sh_reference.c DEPENDS shadelab_env
+    shadelab_answer_library(shadelab_sh 11_irradiance_maps KIT src/sh_reference.c DEPENDS ${SHADELAB_ANSWER_DEPENDS_shadelab_sh}
         RENAME cube_texels=sh_texels_from_faces irradiance_at=sh_irradiance_at project_sh=sh_project
                irradiance_sh9=sh_irradiance9 phong_at=sh_phong_at cosine_band=sh_cosine_band)
 endif()

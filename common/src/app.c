@@ -743,7 +743,12 @@ static int run_bench(app_t *app) {
            (const char *)glGetString(GL_RENDERER));
     /* The frame a student sees is the frame without the baseline pass,
      * which only --bench draws: per frame, before the medians are taken. */
-    double *net = calloc((size_t)frames, sizeof(double));
+    double *net = calloc((size_t)frames, sizeof(double)), *empty = calloc((size_t)frames, sizeof(double));
+    if (!net || !empty) {
+        free(totals), free(net), free(empty);
+        log_error("--bench: no memory for %d frames' timings", frames);
+        return 1;
+    }
     for (int p = 0; p < app->pass_count; p++)
         if (!strncmp(app->pass_names[p], "baseline", 8))
             for (int f = 0; f < frames; f++) net[f] -= app->pass_samples[p][f];
@@ -751,7 +756,6 @@ static int run_bench(app_t *app) {
     qsort(net, (size_t)frames, sizeof(double), compare_double);
     /* The least any pass costs at this size: the target cleared, then the
      * wait for the rasteriser (what app_pass_end's glFinish adds). */
-    double *empty = calloc((size_t)frames, sizeof(double));
     app_bind_target(app);
     for (int f = 0; f < frames; f++) {
         glFinish();

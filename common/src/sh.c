@@ -52,6 +52,7 @@ void sh_basis_d(const double d[3], int bands, double *y) {
 
 void sh_basis(const vec3 d, int bands, float *y) {
     double dd[3] = {d[0], d[1], d[2]}, yd[SH_MAX_COEFFS];
+    if (bands < 1) return;
     if (bands > SH_MAX_BANDS) bands = SH_MAX_BANDS;
     sh_basis_d(dd, bands, yd);
     for (int k = 0; k < bands * bands; k++) y[k] = (float)yd[k];

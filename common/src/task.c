@@ -1,4 +1,5 @@
 /* task — a job over threads with a progress bar (task.h). */
+#include <limits.h>
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
@@ -51,11 +52,16 @@ static void draw_bar(const char *label, float done, double elapsed) {
 
 bool task_run(const task_desc_t *desc, double *seconds, int *threads_used) {
     double t0 = now_seconds();
+    if (desc->count < 0 || desc->count > INT_MAX / 2) { /* the counter below must not wrap */
+        log_error("%s: %d items: a job has 0 to %d", desc->label ? desc->label : "task", desc->count, INT_MAX / 2);
+        return false;
+    }
     int threads = task_threads(desc->threads);
     if (threads > desc->count) threads = desc->count > 0 ? desc->count : 1;
     job_t job = {.desc = desc};
     job.chunk = desc->chunk > 0 ? desc->chunk : desc->count / (threads * 64);
     if (job.chunk < 1) job.chunk = 1;
+    if (job.chunk > desc->count / 2 + 1) job.chunk = desc->count / 2 + 1; /* next + chunk stays below INT_MAX */
     atomic_init(&job.next, 0);
     atomic_init(&job.done, 0);
     pthread_t ids[TASK_MAX_THREADS];

@@ -65,7 +65,7 @@ static struct {
     int generation; /* counts the environments loaded */
     img_t faces[6];
     sh_rgb_t sh;
-    vec3 light_dir, light_e; /* the directional light: from the coefficients' band 1 */
+    vec3 light_dir, light_e; /* the directional light: from the brightest texel, and the map's E there */
     /* The brute-force map, made for (generation, input, map size). */
     int map_key[3];
     img_t irradiance[6];
@@ -173,7 +173,7 @@ static bool bake(app_t *app, const char *label, bake_t *b, int threads, bool qui
                                    .user = b,
                                    .threads = threads,
                                    .quiet = quiet,
-                                   .progress = app ? app_progress : NULL,
+                                   .progress = app && !quiet ? app_progress : NULL,
                                    .progress_user = app},
                     seconds, NULL);
 }
@@ -218,7 +218,7 @@ bool lab11_glossy_chain(app_t *app, const img_t faces[6], int threads, bool quie
  * directional light of the comparison. */
 static bool load_env(app_t *app) {
     if (!env_lab_cube(app, "env", 4096, SKY_SIZE, &state.env, &state.env_cube)) return false;
-    state.env_shown = par_i(app_params(app), "env");
+    state.env_shown = par_i(app_params(app), "env"); /* the sky shows it now: not tried again every frame */
     img_t big[6] = {{0}}, faces[6] = {{0}};
     sh_texels_t t = {0};
     bool ok = env_to_cube(&state.env, SKY_SIZE, big) && lab11_downsample(big, LAB11_GLOSSY_SIZE, faces) &&
@@ -266,6 +266,7 @@ static bool update_maps(app_t *app) {
                   env_cube_upload(&cube, map);
         free_faces(small);
         sh_texels_free(&t);
+        memcpy(state.map_key, key, sizeof key); /* a failure is not tried again every frame */
         if (!ok) {
             free_faces(map);
             return false;
@@ -274,7 +275,6 @@ static bool update_maps(app_t *app) {
         memcpy(state.irradiance, map, sizeof map);
         tex_destroy(&state.irradiance_cube);
         state.irradiance_cube = cube;
-        memcpy(state.map_key, key, sizeof key);
         state.irradiance_peak = 0.0f;
         for (int f = 0; f < 6; f++)
             for (int i = 0; i < key[2] * key[2]; i++)
@@ -288,6 +288,7 @@ static bool update_maps(app_t *app) {
         tex_t cube = {0};
         bool ok = lab11_glossy_chain(app, state.faces, threads, false, levels, &state.glossy_seconds) &&
                   env_cube_upload_levels(&cube, (const img_t(*)[6])levels, LAB11_GLOSSY_LEVELS);
+        state.glossy_key = state.generation; /* a failure is not tried again every frame */
         if (!ok) {
             for (int k = 0; k < LAB11_GLOSSY_LEVELS; k++) free_faces(levels[k]);
             return false;
@@ -296,7 +297,6 @@ static bool update_maps(app_t *app) {
         memcpy(state.glossy, levels, sizeof levels);
         tex_destroy(&state.glossy_cube);
         state.glossy_cube = cube;
-        state.glossy_key = state.generation;
     }
     return true;
 }

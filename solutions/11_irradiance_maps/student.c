@@ -18,9 +18,10 @@ void cube_texels(const img_t faces[6], sh_texels_t *t) {
                 vec3 d;
                 env_cube_dir(f, st, d);
                 float dw = (float)env_texel_solid_angle(n, col, row);
-                const float *l = faces[f].data + 3 * ((size_t)row * (size_t)n + (size_t)col);
+                const float *l = img_px(&faces[f], col, row); /* RGB, or RGBA as tex_read gives */
+                int green = faces[f].channels > 1 ? 1 : 0, blue = faces[f].channels > 2 ? 2 : 0;
                 t->x[k] = d[0], t->y[k] = d[1], t->z[k] = d[2];
-                t->r[k] = l[0] * dw, t->g[k] = l[1] * dw, t->b[k] = l[2] * dw;
+                t->r[k] = l[0] * dw, t->g[k] = l[green] * dw, t->b[k] = l[blue] * dw;
             }
 }
 

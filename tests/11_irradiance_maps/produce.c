@@ -52,11 +52,10 @@ static void texels_case(prod_t *p) {
     sh_texels_t t;
     if (!sh_texels_alloc(&t, 6 * n * n)) prod_fail(p, "no memory");
     cube_texels(faces, &t);
-    texel_record_t *out = results(p, t.count, sizeof *out);
-    for (int k = 0; k < t.count; k++) {
-        out[k] = (texel_record_t){{t.x[k], t.y[k], t.z[k]}, {t.r[k], t.g[k], t.b[k]}};
-    }
-    prod_out(p, "texels", out, sizeof *out * (size_t)t.count);
+    int total = 6 * n * n; /* what was allocated, whatever the student's code did to t.count */
+    texel_record_t *out = results(p, total, sizeof *out);
+    for (int k = 0; k < total; k++) out[k] = (texel_record_t){{t.x[k], t.y[k], t.z[k]}, {t.r[k], t.g[k], t.b[k]}};
+    prod_out(p, "texels", out, sizeof *out * (size_t)total);
     free(out);
     sh_texels_free(&t);
     for (int f = 0; f < 6; f++) img_free(&faces[f]);

@@ -170,7 +170,8 @@ static void check_texels(int n) {
     for (int k = 0; k < count; k++) {
         int f = k / (n * n), y = (k / n) % n, x = k % n;
         double err = 0;
-        for (int c = 0; c < 3; c++) err = fmax(err, fabs(got[k].d[c] - want.d[k][c]));
+        for (int c = 0; c < 3; c++)
+            err = isfinite(got[k].d[c]) ? fmax(err, fabs(got[k].d[c] - want.d[k][c])) : INFINITY;
         cr_assert(err < 1e-5,
                   "%dx%d faces: texel %d (face %d, row %d, column %d) has direction (%.5f, %.5f, %.5f); its centre "
                   "looks along (%.5f, %.5f, %.5f). Rows run from t = 1 down; the centre is at + 0.5; the face's axes "
@@ -178,7 +179,7 @@ static void check_texels(int n) {
                   n, n, k, f, y, x, got[k].d[0], got[k].d[1], got[k].d[2], want.d[k][0], want.d[k][1], want.d[k][2]);
         for (int c = 0; c < 3; c++) {
             double w = want.l[k][c], g = got[k].l[c];
-            cr_assert(fabs(g - w) <= 1e-4 * fabs(w) + 1e-9,
+            cr_assert(isfinite(g) && fabs(g - w) <= 1e-4 * fabs(w) + 1e-9,
                       "%dx%d faces: texel %d (face %d, row %d, column %d), channel %d: L dw = %.7g, want %.7g "
                       "(radiance %.4f times the texel's exact solid angle %.7g; the solid angle is not the same for "
                       "every texel: README, Texels)",
@@ -490,7 +491,7 @@ static void env_faces(app_t *app, int n, float *faces) {
                     double sum = 0;
                     for (int j = 0; j < k; j++)
                         for (int i = 0; i < k; i++) sum += img_px(&big[f], x * k + i, y * k + j)[c];
-                    /* averaged in two halvings to 64, then on, as the lab does */
+                    /* one box average, as the lab's 256 -> 64 (and 64 -> n) give */
                     faces[((size_t)(f * n + y) * n + x) * 3 + c] = (float)(sum / (k * k));
                 }
     for (int f = 0; f < 6; f++) img_free(&big[f]);
@@ -510,6 +511,8 @@ static void run_pipeline(app_t *app, pipeline_t *p) {
         char name[8];
         snprintf(name, sizeof name, "face%d", f);
         judge_get_image(&out, name, 16, 16, &p->map[f]);
+        cr_assert(p->map[f].channels >= 3, "the lab's process sent %s with %d channels, not RGB", name,
+                  p->map[f].channels);
     }
     judge_get(&out, "coeffs", p->coeffs, sizeof p->coeffs);
     wire_free(&out);
@@ -611,22 +614,32 @@ Test(pipeline, sh9_within_the_bound_on_real_maps) {
                           "%s: the lab's coefficient %d (channel %d) from your cube_texels() and project_sh() is "
                           "%.5f; projecting the same 64 x 64 faces gives %.5f",
                           env_names[m], i, c, p.coeffs[i][c], l[i][c]);
+        /* Your irradiance_sh9() of the lab's coefficients at every texel of
+         * a 16 x 16 map, against the brute force over the 64 x 64 faces. */
+        enum { MAP = 6 * 16 * 16 };
+        static float normals[MAP][3], e9[MAP][3];
+        for (int k = 0; k < MAP; k++) {
+            double d[3];
+            gl_face_dir(k / 256, ((k % 16) + 0.5) / 16, 1 - ((k / 16) % 16 + 0.5) / 16, d);
+            normalize3(d);
+            for (int c = 0; c < 3; c++) normals[k][c] = (float)d[c];
+        }
+        sh9_of((const float(*)[3])p.coeffs, (const float(*)[3])normals, MAP, e9);
         double worst = 0, sum = 0, peak = 0;
-        int samples = 0;
-        for (int f = 0; f < 6; f++)
-            for (int y = 0; y < 16; y++)
-                for (int x = 0; x < 16; x++, samples++) {
-                    double d[3], e[3], e9[3];
-                    gl_face_dir(f, (x + 0.5) / 16, 1 - (y + 0.5) / 16, d);
-                    normalize3(d);
-                    oracle_irradiance(&t, d, e);
-                    oracle_e9(l, d, e9);
-                    for (int c = 0; c < 3; c++)
-                        cr_assert(fabs(e9[c] - e[c]) <= 3.0 / 32.0 * power[c] * (1 + 1e-6),
-                                  "%s: |E9 - E| = %.5f exceeds (3/32) * the integral of L = %.5f (channel %d)",
-                                  env_names[m], fabs(e9[c] - e[c]), 3.0 / 32.0 * power[c], c);
-                    worst = fmax(worst, fabs(e9[1] - e[1])), sum += fabs(e9[1] - e[1]), peak = fmax(peak, e[1]);
-                }
+        for (int k = 0; k < MAP; k++) {
+            double d[3] = {normals[k][0], normals[k][1], normals[k][2]}, e[3];
+            oracle_irradiance(&t, d, e);
+            for (int c = 0; c < 3; c++) {
+                double err = isfinite(e9[k][c]) ? fabs(e9[k][c] - e[c]) : INFINITY;
+                cr_assert(err <= 3.0 / 32.0 * power[c] + 2e-3 * fabs(l[0][c]),
+                          "%s: E9 = %.5f from your irradiance_sh9() of the lab's coefficients at (%.3f, %.3f, %.3f), "
+                          "channel %d, is %.5f from the brute force's %.5f: more than (3/32) * the integral of L = "
+                          "%.5f, which no SH9 of this light can exceed",
+                          env_names[m], e9[k][c], d[0], d[1], d[2], c, err, e[c], 3.0 / 32.0 * power[c]);
+            }
+            worst = fmax(worst, fabs(e9[k][1] - e[1])), sum += fabs(e9[k][1] - e[1]), peak = fmax(peak, e[1]);
+        }
+        int samples = MAP;
         cr_log_info("%s: SH9 against the brute force, green: mean %.2f%%, max %.2f%% of the peak", env_names[m],
                     100 * sum / samples / peak, 100 * worst / peak);
         free_texels(&t);
@@ -742,6 +755,7 @@ static void render(const char *const *sets, const vec3 eye, const vec3 target, i
     if (l) wire_add(&in, "coeffs", WIRE_BYTES, l, sizeof(float[3]) * (size_t)coeffs);
     produce("objects", &in, 10.0, &out);
     judge_get_image(&out, "image", RENDER_PX, RENDER_PX, img);
+    cr_assert(img->channels == 4, "the lab's process sent an image of %d channels, not RGBA", img->channels);
     wire_free(&out);
     app_close(app);
 }

@@ -231,9 +231,11 @@ void app_set_scene(app_t *app, scene_t *scene);
 scene_t *app_scene(const app_t *app);
 
 /* A long computation's progress in the window (a bake through task_run
- * calls it as its `progress`): the label, a bar at `done` (0..1) and the
- * time so far, shown at once (the lab's frame is not drawn meanwhile);
- * nothing headless. Pass the app as the callback's user pointer. */
+ * calls it as its `progress`): the label and a bar at `done` (0..1), shown
+ * at once (the lab's frame is not drawn meanwhile); nothing headless. Pass
+ * the app as the callback's user pointer. It draws into the window's
+ * target and leaves GL state as the overlay does: call it (bake) before
+ * the frame binds its own target and state, as lab 11 does. */
 void app_progress(void *app, const char *label, float done);
 
 /* Named pass timings for --bench (CPU time around glFinish). */

@@ -21,7 +21,7 @@ typedef void (*task_fn)(void *user, int begin, int end);
 
 typedef struct task_desc_t {
     const char *label; /* what is computed, for the bar: "irradiance map" */
-    int count;         /* items, >= 0 */
+    int count;         /* items, 0 .. INT_MAX / 2 */
     task_fn fn;
     void *user;
     int threads; /* workers; 0 = task_threads(0) */

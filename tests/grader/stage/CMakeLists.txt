@@ -41,7 +41,8 @@ foreach(answer IN LISTS SHADELAB_ANSWER_LIBS)
     set(lib "${CMAKE_SOURCE_DIR}/prebuilt/answers/${SHADELAB_ANSWER_OF_${answer}}/lib${answer}.a")
     if(EXISTS "${lib}")
         add_library(${answer} STATIC IMPORTED)
-        set_target_properties(${answer} PROPERTIES IMPORTED_LOCATION "${lib}" INTERFACE_LINK_LIBRARIES shadelab_common)
+        set_target_properties(${answer} PROPERTIES IMPORTED_LOCATION "${lib}"
+            INTERFACE_LINK_LIBRARIES "${SHADELAB_ANSWER_DEPENDS_${answer}};shadelab_common")
     endif()
 endforeach()
 
