@@ -53,6 +53,7 @@ struct app_t {
     /* --bench */
     const char *pass_names[APP_MAX_PASSES];
     double *pass_samples[APP_MAX_PASSES];
+    bool pass_extra[APP_MAX_PASSES]; /* drawn only while benchmarking: not part of the frame as shown */
     int pass_count, sample_count, current_pass;
     double pass_start;
     bool benching;
@@ -515,6 +516,11 @@ void app_baseline_end(app_t *app) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* the real pass starts afresh */
 }
 
+void app_extra_pass_begin(app_t *app, const char *name) {
+    app_pass_begin(app, name);
+    if (app->benching && app->current_pass >= 0) app->pass_extra[app->current_pass] = true;
+}
+
 void app_pass_begin(app_t *app, const char *name) {
     if (!app->benching) return;
     glFinish();
@@ -750,7 +756,7 @@ static int run_bench(app_t *app) {
         return 1;
     }
     for (int p = 0; p < app->pass_count; p++)
-        if (!strncmp(app->pass_names[p], "baseline", 8))
+        if (!strncmp(app->pass_names[p], "baseline", 8) || app->pass_extra[p])
             for (int f = 0; f < frames; f++) net[f] -= app->pass_samples[p][f];
     for (int f = 0; f < frames; f++) net[f] += totals[f];
     qsort(net, (size_t)frames, sizeof(double), compare_double);
@@ -782,7 +788,7 @@ static int run_bench(app_t *app) {
     for (int p = 0; p < app->pass_count; p++) {
         printf("  %-*s %10.3f %7.1f%%", name_width, app->pass_names[p], medians[p], 100.0 * medians[p] / frame_ms);
         if (baseline > 0.0) printf(" %10.2f", medians[p] / baseline);
-        printf("\n");
+        printf("%s\n", app->pass_extra[p] ? "   (only while benchmarking)" : "");
     }
     printf("  %-*s %10.3f %8s", name_width, "frame, with the baseline", frame_ms, "");
     if (baseline > 0.0) printf(" %10.2f", frame_ms / baseline);

@@ -276,9 +276,12 @@ static void frame(app_t *app) {
     bool reloaded = state.convert_built == CONVERT_GPU && state.convert_prog.id != state.prog_built;
     /* --bench times the conversion every frame (at the chosen convert and
      * face_size, e.g. --set face_size=512 --set convert=gpu). */
-    if (lab08_face_size(app) != state.size_built || par_i(p, "convert") != state.convert_built || reloaded ||
-        app_benching(app)) {
-        app_pass_begin(app, "lat-long to cube");
+    bool due = lab08_face_size(app) != state.size_built || par_i(p, "convert") != state.convert_built || reloaded;
+    if (due || app_benching(app)) {
+        if (due)
+            app_pass_begin(app, "lat-long to cube");
+        else /* only to time it: not part of the frame a student sees */
+            app_extra_pass_begin(app, "lat-long to cube");
         build_cube(app);
         app_pass_end(app);
     }

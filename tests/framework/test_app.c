@@ -37,6 +37,11 @@ static void frame(app_t *app) {
         mesh_draw_fullscreen();
         app_baseline_end(app);
     }
+    if (app_benching(app)) { /* work done only to be timed */
+        app_extra_pass_begin(app, "timed only");
+        mesh_draw_fullscreen();
+        app_pass_end(app);
+    }
     app_pass_begin(app, "flat colour");
     float blue = app_view(app) == 1;
     shd_set_vec3(&prog, "u_color", (float[3]){blue ? 0 : par_f(app_params(app), "red"), 0, blue});
@@ -310,10 +315,13 @@ Test(render, bench_prints_the_frame_as_shown_and_its_rate) {
     cr_assert(read(fd, text, sizeof text - 1) > 0);
     close(fd);
     unlink(path);
-    double base = -1, pass = -1, with = -1, shown = -1, fps = -1, empty = -1;
+    double base = -1, pass = -1, with = -1, shown = -1, fps = -1, empty = -1, extra = -1;
+    bool extra_marked = false;
     for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
         sscanf(line, " baseline: lit, no shadows %lf", &base);
         sscanf(line, " flat colour %lf", &pass);
+        if (sscanf(line, " timed only %lf", &extra) == 1)
+            extra_marked = strstr(line, "only while benchmarking") != NULL;
         sscanf(line, " frame, with the baseline %lf", &with);
         sscanf(line, " frame as shown %lf %*f %lf fps", &shown, &fps);
         sscanf(line, " empty pass: clear and wait %lf", &empty);
@@ -321,6 +329,7 @@ Test(render, bench_prints_the_frame_as_shown_and_its_rate) {
     cr_expect(base > 0 && pass > 0 && empty >= 0, "every pass is timed: %f %f %f", base, pass, empty);
     cr_expect(shown > 0 && with >= shown, "the frame without the baseline is no longer than with it: %f %f", shown,
               with);
+    cr_expect(extra > 0 && extra_marked, "a pass timed only while benchmarking is listed and marked");
     cr_expect(fabs(fps - 1000.0 / shown) < 0.051 * fps, "fps is the frame as shown's rate: %f for %f ms", fps, shown);
 }
 

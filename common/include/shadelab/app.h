@@ -240,6 +240,10 @@ void app_progress(void *app, const char *label, float done);
 
 /* Named pass timings for --bench (CPU time around glFinish). */
 void app_pass_begin(app_t *app, const char *name);
+/* The same for work the lab does only to time it (lab 08's conversion,
+ * redone every benchmarked frame): timed and listed, but left out of the
+ * frame as shown, as the baseline is. End it with app_pass_end. */
+void app_extra_pass_begin(app_t *app, const char *name);
 void app_pass_end(app_t *app);
 /* True while --bench times frames. */
 bool app_benching(const app_t *app);
