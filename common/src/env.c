@@ -79,15 +79,8 @@ bool env_layout_infer(int w, int h, env_layout_t requested, env_layout_t *layout
 
 /* Halves an image (2x2 box filter; an odd last row or column is dropped). */
 static bool halve(img_t *img) {
-    img_t out = {0};
-    int w = img->width / 2, h = img->height / 2, c = img->channels;
-    if (w < 1 || h < 1 || !img_alloc(&out, w, h, c)) return false;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-            for (int k = 0; k < c; k++)
-                img_px(&out, x, y)[k] =
-                    0.25f * (img_px(img, 2 * x, 2 * y)[k] + img_px(img, 2 * x + 1, 2 * y)[k] +
-                             img_px(img, 2 * x, 2 * y + 1)[k] + img_px(img, 2 * x + 1, 2 * y + 1)[k]);
+    img_t out;
+    if (!img_box_downsample(img, 2, &out)) return false;
     img_free(img);
     *img = out;
     return true;

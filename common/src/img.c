@@ -43,6 +43,26 @@ void img_free(img_t *img) {
     memset(img, 0, sizeof *img);
 }
 
+bool img_box_downsample(const img_t *in, int factor, img_t *out) {
+    memset(out, 0, sizeof *out);
+    int w = factor > 0 ? in->width / factor : 0, h = factor > 0 ? in->height / factor : 0, c = in->channels;
+    if (w < 1 || h < 1) {
+        log_error("img_box_downsample: a %dx%d image has no %dx%d block", in->width, in->height, factor, factor);
+        return false;
+    }
+    if (!img_alloc(out, w, h, c)) return false;
+    float scale = 1.0f / (float)(factor * factor);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            for (int k = 0; k < c; k++) {
+                float sum = 0.0f; /* row by row, as a 2 x 2 halving adds its four */
+                for (int j = 0; j < factor; j++)
+                    for (int i = 0; i < factor; i++) sum += img_px(in, factor * x + i, factor * y + j)[k];
+                img_px(out, x, y)[k] = scale * sum;
+            }
+    return true;
+}
+
 const char *img_module_path(void) {
     const char *env = getenv("SHADELAB_IMAGE_PLUGIN");
     return env && *env ? env : SHADELAB_IMAGE_PLUGIN_PATH;
@@ -60,8 +80,8 @@ static const img_plugin_t *module(const char *what) {
     if (!p || p->version != IMG_PLUGIN_VERSION) {
         log_error("%s: cannot load the image module %s: %s (rebuild the kit with ./lab build, or point "
                   "SHADELAB_IMAGE_PLUGIN at libshadelab_image.so)",
-                  what, path, so ? (p ? "it was built for another version of the kit" : "it has no entry point")
-                                 : dlerror());
+                  what, path,
+                  so ? (p ? "it was built for another version of the kit" : "it has no entry point") : dlerror());
         if (so) dlclose(so);
         return NULL;
     }

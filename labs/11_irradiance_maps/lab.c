@@ -108,18 +108,8 @@ bool lab11_downsample(const img_t in[6], int size, img_t out[6]) {
         log_error("lab11_downsample: %d x %d faces cannot be averaged to %d x %d", n, n, size, size);
         return false;
     }
-    for (int f = 0; f < 6; f++) {
-        if (!img_alloc(&out[f], size, size, 3)) return false;
-        for (int y = 0; y < size; y++)
-            for (int x = 0; x < size; x++) {
-                float *o = img_px(&out[f], x, y);
-                for (int j = 0; j < k; j++)
-                    for (int i = 0; i < k; i++) {
-                        const float *p = img_px(&in[f], x * k + i, y * k + j);
-                        for (int c = 0; c < 3; c++) o[c] += p[c] / (float)(k * k);
-                    }
-            }
-    }
+    for (int f = 0; f < 6; f++)
+        if (!img_box_downsample(&in[f], k, &out[f])) return false;
     return true;
 }
 

@@ -17,8 +17,9 @@ enum {
     OUTPUT_NORMAL              /* n */
 };
 
-/* Six n x n faces of `in` averaged down to size x size (size divides n);
- * out[k] allocated here. False when it cannot be had. */
+/* Six n x n faces of `in` averaged down to size x size (size divides n;
+ * img_box_downsample, the same channels); out[k] allocated here. False
+ * when it cannot be had. */
 bool lab11_downsample(const img_t in[6], int size, img_t out[6]);
 
 /* Your cube_texels() of six faces, into texels allocated here. */

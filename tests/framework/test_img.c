@@ -214,3 +214,22 @@ Test(img, write_failures_are_reported) {
     cr_assert_not_null(strstr(log_last_error(), "x.bmpx"), "%s", log_last_error());
     img_free(&a);
 }
+
+/* The box filter: each output the mean of its block, channels kept, the
+ * rows and columns left over dropped; nothing left is refused. */
+Test(img, box_downsample_averages_blocks) {
+    img_t in, out;
+    cr_assert(img_alloc(&in, 7, 4, 2));
+    for (int y = 0; y < 4; y++)
+        for (int x = 0; x < 7; x++) img_px(&in, x, y)[0] = (float)(x + 10 * y), img_px(&in, x, y)[1] = 1.0f;
+    cr_assert(img_box_downsample(&in, 3, &out));
+    cr_expect(out.width == 2 && out.height == 1 && out.channels == 2, "%dx%dx%d", out.width, out.height, out.channels);
+    /* block (0, 0): x 0..2, y 0..2: mean x 1, mean y 1 -> 11; block (1, 0): 4 + 10 = 14 */
+    cr_expect_float_eq(img_px(&out, 0, 0)[0], 11.0f, 1e-5f);
+    cr_expect_float_eq(img_px(&out, 1, 0)[0], 14.0f, 1e-5f);
+    cr_expect_float_eq(img_px(&out, 1, 0)[1], 1.0f, 1e-6f);
+    img_free(&out);
+    cr_expect(!img_box_downsample(&in, 5, &out), "a 7x4 image has no 5x5 block");
+    cr_expect(!img_box_downsample(&in, 0, &out));
+    img_free(&in);
+}

@@ -25,6 +25,10 @@ typedef struct img_t {
 /* Allocates a zero-filled image. Returns false (and logs) on bad sizes. */
 bool img_alloc(img_t *img, int width, int height, int channels);
 void img_free(img_t *img); /* safe on a zeroed img_t */
+/* A box filter: *out (allocated here) is in averaged over factor x factor
+ * blocks, (width / factor) x (height / factor), the same channels; rows or
+ * columns left over are dropped. False (logged) when nothing is left. */
+bool img_box_downsample(const img_t *in, int factor, img_t *out);
 
 static inline float *img_px(const img_t *img, int x, int y) {
     return img->data + ((size_t)y * (size_t)img->width + (size_t)x) * (size_t)img->channels;
