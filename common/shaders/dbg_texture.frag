@@ -5,7 +5,8 @@ in vec2 v_uv;
 out vec4 frag_color;
 uniform sampler2D u_tex;
 uniform samplerCube u_cube;
-uniform bool u_is_cube;
+uniform sampler2DArray u_array;
+uniform int u_kind;       // 0 2D, 1 cube (u_face), 2 array (u_face is the layer)
 uniform int u_face;
 uniform int u_mode;
 uniform int u_channel;
@@ -26,7 +27,9 @@ vec3 cube_dir(int face, vec2 uv) {
 }
 
 void main() {
-    vec4 t = u_is_cube ? texture(u_cube, cube_dir(u_face, v_uv)) : texture(u_tex, v_uv);
+    vec4 t = u_kind == 1   ? texture(u_cube, cube_dir(u_face, v_uv))
+             : u_kind == 2 ? texture(u_array, vec3(v_uv, float(u_face)))
+                           : texture(u_tex, v_uv);
     float v = t[u_channel];
     float span = max(u_range.y - u_range.x, 1e-20);
     if (u_mode == 0) frag_color = vec4(t.rgb, 1.0);

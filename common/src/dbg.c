@@ -94,7 +94,7 @@ static void set_viewport(const dbg_t *d, dbg_rect_t r) {
 void dbg_draw_texture(dbg_t *d, const tex_t *tex, const dbg_tex_view_t *v) {
     dbg_tex_view_t z = {0};
     if (!v) v = &z;
-    bool cube = tex->target == GL_TEXTURE_CUBE_MAP;
+    int kind = tex->target == GL_TEXTURE_CUBE_MAP ? 1 : tex->target == GL_TEXTURE_2D_ARRAY ? 2 : 0;
     set_viewport(d, v->rect);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
@@ -102,13 +102,14 @@ void dbg_draw_texture(dbg_t *d, const tex_t *tex, const dbg_tex_view_t *v) {
     /* A depth texture set up for sampler2DShadow cannot be read as a plain
      * sampler: switch comparison off while viewing and restore it after. */
     GLint compare = GL_NONE;
-    glActiveTexture(GL_TEXTURE0 + (cube ? 1 : 0));
+    glActiveTexture(GL_TEXTURE0 + (GLenum)kind); /* each sampler type on its own unit */
     glBindTexture(tex->target, tex->id);
     glGetTexParameteriv(tex->target, GL_TEXTURE_COMPARE_MODE, &compare);
     if (compare != GL_NONE) glTexParameteri(tex->target, GL_TEXTURE_COMPARE_MODE, GL_NONE);
     shd_set_int(&d->tex_prog, "u_tex", 0);
     shd_set_int(&d->tex_prog, "u_cube", 1);
-    shd_set_int(&d->tex_prog, "u_is_cube", cube);
+    shd_set_int(&d->tex_prog, "u_array", 2);
+    shd_set_int(&d->tex_prog, "u_kind", kind);
     shd_set_int(&d->tex_prog, "u_face", v->face);
     shd_set_int(&d->tex_prog, "u_mode", (int)v->mode);
     shd_set_int(&d->tex_prog, "u_channel", v->channel);

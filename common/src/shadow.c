@@ -1,8 +1,10 @@
 #include "shadelab/shadow.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "shadelab/gl.h"
+#include "shadelab/log.h"
 
 bool shadow_map_resize(shadow_map_t *m, int size, unsigned format) {
     if (!format) format = GL_DEPTH_COMPONENT24;
@@ -26,6 +28,49 @@ void shadow_map_destroy(shadow_map_t *m) {
     fbo_destroy(&m->fbo);
     tex_destroy(&m->depth);
     m->size = 0;
+}
+
+bool shadow_array_resize(shadow_array_t *a, int count, int size, unsigned format) {
+    if (!format) format = GL_DEPTH_COMPONENT24;
+    if (a->count == count && a->size == size && a->format == format && a->depth.id) return true;
+    if (count < 1 || count > SHADOW_ARRAY_MAX) {
+        log_error("shadow_array_resize: %d maps asked for; an array holds 1 to %d", count, SHADOW_ARRAY_MAX);
+        return false;
+    }
+    shadow_array_destroy(a);
+    if (!tex_create(&a->depth, &(tex_desc_t){.kind = TEX_DEPTH_ARRAY,
+                                             .width = size,
+                                             .height = size,
+                                             .layers = count,
+                                             .format = format,
+                                             .nearest = true,
+                                             .border_white = true}))
+        return false;
+    a->count = count;
+    a->size = size;
+    a->format = format;
+    for (int i = 0; i < count; i++) {
+        shadow_map_t *m = &a->maps[i];
+        m->depth = a->depth;
+        m->size = size;
+        m->format = format;
+        m->layer = i;
+        if (!fbo_create(&m->fbo, &(fbo_desc_t){.depth = &a->depth, .layer = i})) {
+            shadow_array_destroy(a);
+            return false;
+        }
+    }
+    return true;
+}
+
+void shadow_array_destroy(shadow_array_t *a) {
+    for (int i = 0; i < SHADOW_ARRAY_MAX; i++) {
+        fbo_destroy(&a->maps[i].fbo);
+        memset(&a->maps[i].depth, 0, sizeof a->maps[i].depth); /* the array's, freed below */
+        a->maps[i].size = 0;
+    }
+    tex_destroy(&a->depth);
+    a->count = a->size = 0;
 }
 
 void shadow_map_set_camera(shadow_map_t *m, const mat4 view, const mat4 proj) {
@@ -59,10 +104,13 @@ void shadow_map_bind(const shadow_map_t *m, const shd_t *prog, int unit) {
 }
 
 void shadow_map_show(const shadow_map_t *m, dbg_t *dbg, dbg_rect_t rect) {
-    dbg_draw_texture(
-        dbg, &m->depth,
-        &(dbg_tex_view_t){
-            .mode = DBG_TEX_DEPTH, .znear = m->znear, .zfar = m->zfar, .orthographic = m->orthographic, .rect = rect});
+    dbg_draw_texture(dbg, &m->depth,
+                     &(dbg_tex_view_t){.mode = DBG_TEX_DEPTH,
+                                       .znear = m->znear,
+                                       .zfar = m->zfar,
+                                       .orthographic = m->orthographic,
+                                       .face = m->layer,
+                                       .rect = rect});
 }
 
 void shadow_fit_directional(const vec3 direction, const mesh_bounds_t *b, mat4 view, mat4 proj) {

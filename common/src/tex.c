@@ -6,7 +6,7 @@
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 
-static bool is_depth_kind(tex_kind_t k) { return k == TEX_DEPTH || k == TEX_CUBE_DEPTH; }
+static bool is_depth_kind(tex_kind_t k) { return k == TEX_DEPTH || k == TEX_CUBE_DEPTH || k == TEX_DEPTH_ARRAY; }
 
 static GLenum upload_format(GLenum internal, bool depth) {
     if (depth) return internal == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT;
@@ -33,11 +33,17 @@ bool tex_create(tex_t *t, const tex_desc_t *d) {
         log_error("tex_create: size %dx%d is invalid (both sides must be > 0)", d->width, d->height);
         return false;
     }
+    if (d->kind == TEX_DEPTH_ARRAY && (d->layers < 1 || d->image)) {
+        log_error("tex_create: an array texture needs layers >= 1 (got %d) and takes no initial image", d->layers);
+        return false;
+    }
     t->width = d->width;
+    t->layers = d->kind == TEX_DEPTH_ARRAY ? d->layers : 0;
     t->height = d->kind == TEX_1D ? 1 : (d->kind == TEX_CUBE || d->kind == TEX_CUBE_DEPTH ? d->width : d->height);
     t->format = d->format ? d->format : (depth ? GL_DEPTH_COMPONENT24 : GL_RGBA8);
     t->target = d->kind == TEX_1D                                    ? GL_TEXTURE_1D
                 : (d->kind == TEX_CUBE || d->kind == TEX_CUBE_DEPTH) ? GL_TEXTURE_CUBE_MAP
+                : d->kind == TEX_DEPTH_ARRAY                         ? GL_TEXTURE_2D_ARRAY
                                                                      : GL_TEXTURE_2D;
     glGenTextures(1, &t->id);
     glBindTexture(t->target, t->id);
@@ -74,6 +80,8 @@ bool tex_create(tex_t *t, const tex_desc_t *d) {
         for (int f = 0; f < 6; f++)
             glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, (GLint)t->format, t->width, t->width, 0, fmt,
                          type, NULL);
+    } else if (t->target == GL_TEXTURE_2D_ARRAY) {
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, (GLint)t->format, t->width, t->height, t->layers, 0, fmt, type, NULL);
     } else if (t->target == GL_TEXTURE_1D) {
         glTexImage1D(GL_TEXTURE_1D, 0, (GLint)t->format, t->width, 0, fmt, type, pixels);
     } else {
@@ -119,18 +127,35 @@ bool tex_read(const tex_t *t, int face, img_t *out) {
                  t->format == GL_DEPTH_COMPONENT32;
     int ch = depth ? 1 : 4;
     if (!img_alloc(out, t->width, t->height, ch)) return false;
-    size_t row = (size_t)t->width * (size_t)ch;
-    float *tmp = malloc(row * (size_t)t->height * sizeof(float));
+    size_t row = (size_t)t->width * (size_t)ch, plane = row * (size_t)t->height;
+    bool array = t->target == GL_TEXTURE_2D_ARRAY;
+    if (array && (face < 0 || face >= t->layers)) {
+        log_error("tex_read: layer %d of an array of %d", face, t->layers);
+        img_free(out);
+        return false;
+    }
+    /* glGetTexImage returns every layer of an array. */
+    float *tmp = malloc(plane * (size_t)(array ? t->layers : 1) * sizeof(float));
     if (!tmp) return false;
     GLenum target = t->target == GL_TEXTURE_CUBE_MAP ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)face : t->target;
     glBindTexture(t->target, t->id);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glGetTexImage(target, 0, depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT, tmp);
     glBindTexture(t->target, 0);
+    const float *layer = tmp + (array ? plane * (size_t)face : 0);
     for (int y = 0; y < t->height; y++)
-        memcpy(out->data + (size_t)y * row, tmp + (size_t)(t->height - 1 - y) * row, row * sizeof(float));
+        memcpy(out->data + (size_t)y * row, layer + (size_t)(t->height - 1 - y) * row, row * sizeof(float));
     free(tmp);
     return gl_check("reading a texture back");
+}
+
+/* One attachment: a cube map's face, an array's layer, or a 2D texture. */
+static void attach(GLenum attachment, const tex_t *t, GLenum face, int layer) {
+    if (t->target == GL_TEXTURE_2D_ARRAY)
+        glFramebufferTextureLayer(GL_FRAMEBUFFER, attachment, t->id, 0, layer);
+    else
+        glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, t->target == GL_TEXTURE_CUBE_MAP ? face : GL_TEXTURE_2D,
+                               t->id, 0);
 }
 
 bool fbo_attach(fbo_t *f, const fbo_desc_t *d) {
@@ -142,18 +167,20 @@ bool fbo_attach(fbo_t *f, const fbo_desc_t *d) {
     }
     f->width = any->width;
     f->height = any->height;
+    if (any->target == GL_TEXTURE_2D_ARRAY && (d->layer < 0 || d->layer >= any->layers)) {
+        log_error("fbo: layer %d of an array of %d layers", d->layer, any->layers);
+        return false;
+    }
     GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)d->face;
     if (d->color) {
-        GLenum tt = d->color->target == GL_TEXTURE_CUBE_MAP ? face : GL_TEXTURE_2D;
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, tt, d->color->id, 0);
+        attach(GL_COLOR_ATTACHMENT0, d->color, face, d->layer);
     } else {
         glDrawBuffer(GL_NONE);
         glReadBuffer(GL_NONE);
     }
     if (d->depth) {
-        GLenum tt = d->depth->target == GL_TEXTURE_CUBE_MAP ? face : GL_TEXTURE_2D;
-        GLenum att = d->depth->format == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
-        glFramebufferTexture2D(GL_FRAMEBUFFER, att, tt, d->depth->id, 0);
+        attach(d->depth->format == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, d->depth,
+               face, d->layer);
     } else if (d->depth_stencil_rb) {
         if (!f->rb) glGenRenderbuffers(1, &f->rb);
         glBindRenderbuffer(GL_RENDERBUFFER, f->rb);

@@ -23,10 +23,14 @@
 #include "shadelab/rt.h"
 #include "shadelab/shadow.h"
 
+#define LAB04_MODES 8 /* the view modes of scene.frag (LAB04_MODE) */
+
 static struct {
     scene_t scene;
-    shd_t scene_prog, depth_prog;
-    shadow_map_t maps[4];
+    shd_t scene_progs[LAB04_MODES][2]; /* per view mode, without and with blending; compiled when first used */
+    char scene_defines[LAB04_MODES][2][64];
+    shd_t depth_prog;
+    shadow_array_t cascades; /* the maps, layers of one array texture */
     int count;
     float split_far[4];
     float blend_band; /* 0: switch at the splits; else the band, a fraction of each slice */
@@ -98,13 +102,13 @@ static void fit_points(const vec3 *p, int n, mat4 view, mat4 proj) {
 
 int lab04_light_maps(mat4 view_proj[4], float split_far[4]) {
     for (int i = 0; i < state.count; i++) {
-        glm_mat4_copy(state.maps[i].view_proj, view_proj[i]);
+        glm_mat4_copy(state.cascades.maps[i].view_proj, view_proj[i]);
         split_far[i] = state.split_far[i];
     }
     return state.count;
 }
 
-static void light_cameras(app_t *app) {
+static bool light_cameras(app_t *app) {
     par_set_t *p = app_params(app);
     lab04_light(p, state.light);
     int method = par_i(p, "method");
@@ -120,6 +124,7 @@ static void light_cameras(app_t *app) {
     const app_camera_t *cam = app_camera(app);
     vec3 view_dir = {-cam->view[0][2], -cam->view[1][2], -cam->view[2][2]};
     state.blend_band = par_b(p, "blend") ? par_f(p, "blend_band") : 0.0f;
+    if (!shadow_array_resize(&state.cascades, state.count, size, 0)) return false;
     for (int i = 0; i < state.count; i++) {
         vec3 corners[8], body[BODY_POINTS];
         /* Blending reads map i in the band at the end of slice i - 1, so its
@@ -128,7 +133,6 @@ static void light_cameras(app_t *app) {
         slice_corners(app, start, c[i + 1], corners);
         memcpy(state.frusta[i], corners, sizeof corners);
         state.split_far[i] = c[i + 1];
-        shadow_map_resize(&state.maps[i], size, 0);
         mat4 view, proj, vp;
         if (method == M_LISPSM || method == M_BOTH) {
             int n = body_points(app, start, c[i + 1], body);
@@ -146,38 +150,50 @@ static void light_cameras(app_t *app) {
             int n = body_points(app, start, c[i + 1], body) / 2;
             fit_cascade((const vec3 *)body, n, state.light, size, par_b(p, "stabilize"), view, proj);
         }
-        shadow_map_set_camera(&state.maps[i], view, proj);
+        shadow_map_set_camera(&state.cascades.maps[i], view, proj);
     }
+    return true;
 }
 
 /* ---- passes --------------------------------------------------------------- */
 
 static void depth_passes(app_t *app) {
     app_pass_begin(app, "shadow depth");
-    for (int i = 0; i < state.count; i++) shadow_map_render(&state.maps[i], &state.scene, &state.depth_prog);
+    for (int i = 0; i < state.count; i++) shadow_map_render(&state.cascades.maps[i], &state.scene, &state.depth_prog);
     app_pass_end(app);
 }
 
+/* scene.frag for a view mode, with or without blending, compiled the first
+ * time it is asked for (init compiles the two of the final view, so that an
+ * error in cascade_blend.glsl stops the lab at once). NULL, the message
+ * logged, when it does not compile. */
+static const shd_t *scene_program(app_t *app, int mode, bool blend) {
+    shd_t *s = &state.scene_progs[mode][blend];
+    if (s->id) return s;
+    char *defines = state.scene_defines[mode][blend];
+    snprintf(defines, sizeof state.scene_defines[0][0], "#define LAB04_MODE %d\n#define LAB04_BLEND %d\n", mode, blend);
+    return app_shader(app, s, "world.vert", "scene.frag", defines) ? s : NULL;
+}
+
 static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 eye) {
-    const shd_t *s = &state.scene_prog;
+    const shd_t *s = scene_program(app, mode, state.blend_band > 0.0f);
+    if (!s) return;
     const app_camera_t *cam = app_camera(app);
     glEnable(GL_DEPTH_TEST);
     shd_use(s);
-    shd_set_int(s, "u_mode", mode);
     shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
     shd_set_int(s, "u_count", state.count);
-    static const char *maps[4] = {"u_map0", "u_map1", "u_map2", "u_map3"};
+    tex_bind(&state.cascades.depth, 0);
+    shd_set_int(s, "u_maps", 0);
     for (int i = 0; i < 4; i++) {
-        const shadow_map_t *m = &state.maps[i < state.count ? i : 0];
-        tex_bind(&m->depth, i);
-        shd_set_int(s, maps[i], i);
+        const shadow_map_t *m = &state.cascades.maps[i < state.count ? i : 0];
         char name[32];
         snprintf(name, sizeof name, "u_light_vp[%d]", i);
         shd_set_mat4(s, name, (const float *)m->view_proj);
         snprintf(name, sizeof name, "u_split_far[%d]", i);
         shd_set_float(s, name, i < state.count ? state.split_far[i] : LAB04_FAR);
     }
-    shd_set_float(s, "u_map_size", (float)state.maps[0].size);
+    shd_set_float(s, "u_map_size", (float)state.cascades.maps[0].size);
     shd_set_float(s, "u_bias", par_f(app_params(app), "bias"));
     shd_set_float(s, "u_near", LAB04_NEAR);
     shd_set_float(s, "u_blend_band", state.blend_band);
@@ -210,7 +226,7 @@ static void overview(app_t *app) {
             for (int bit = 1; bit < 8; bit <<= 1)
                 if (!(k & bit)) dbg_line(dbg, c[k], c[k | bit], (vec3){1, 1, 1});
         mat4 inv;
-        glm_mat4_inv(state.maps[i].view_proj, inv);
+        glm_mat4_inv(state.cascades.maps[i].view_proj, inv);
         dbg_frustum(dbg, inv, (float *)colors[i]);
     }
     dbg_flush_lines(dbg, vp, false);
@@ -221,13 +237,13 @@ static void overview(app_t *app) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
-    return app_build_scene(app, &state.scene) && app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
+    return app_build_scene(app, &state.scene) && scene_program(app, 0, false) && scene_program(app, 0, true) &&
            app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL);
 }
 
 static void frame(app_t *app) {
-    light_cameras(app);
-    depth_passes(app);
+    bool maps = light_cameras(app);
+    if (maps) depth_passes(app);
     app_bind_target(app);
     const app_camera_t *cam = app_camera(app);
     const char *view = app_view_name(app);
@@ -236,6 +252,10 @@ static void frame(app_t *app) {
     dbg_t *dbg = app_dbg(app);
     glClearColor(0.16f, 0.18f, 0.26f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!maps) {
+        dbg_text(dbg, 12, 12, 1.5f, (vec3){1, 0.4f, 0.3f}, "the shadow maps could not be created (see the log)");
+        return;
+    }
     if (app_baseline_begin(app)) { /* what the ratios of --bench refer to */
         draw_scene(app, 6, cam->view_proj, cam->eye);
         app_baseline_end(app);
@@ -245,7 +265,7 @@ static void frame(app_t *app) {
         int cols = state.count > 1 ? 2 : 1, side = state.count > 1 ? h / 2 : h;
         for (int i = 0; i < state.count; i++)
             shadow_map_show(
-                &state.maps[i], dbg,
+                &state.cascades.maps[i], dbg,
                 (dbg_rect_t){(w - cols * side) / 2 + (i % cols) * side, (i / cols) * side, side - 2, side - 2});
     } else if (!strcmp(view, "overview")) {
         overview(app);
@@ -323,9 +343,10 @@ static void report(app_t *app, FILE *out) {
 static void cleanup(app_t *app) {
     (void)app;
     scene_destroy(&state.scene);
-    shd_destroy(&state.scene_prog);
+    for (int m = 0; m < LAB04_MODES; m++)
+        for (int b = 0; b < 2; b++) shd_destroy(&state.scene_progs[m][b]);
     shd_destroy(&state.depth_prog);
-    for (int i = 0; i < 4; i++) shadow_map_destroy(&state.maps[i]);
+    shadow_array_destroy(&state.cascades);
 }
 
 LAB_MAIN(.init = init, .frame = frame, .cleanup = cleanup, .report = report);

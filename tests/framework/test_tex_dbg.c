@@ -10,6 +10,7 @@
 #include "shadelab/dbg.h"
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
+#include "shadelab/shadow.h"
 #include "shadelab/tex.h"
 
 static ctx_t *ctx;
@@ -63,6 +64,53 @@ Test(tex, depth_reads_back_cleared_value) {
     img_free(&img);
     fbo_destroy(&fbo);
     tex_destroy(&depth);
+}
+
+/* A depth array: each layer is a target of its own, reads back alone, and
+ * the viewer shows the layer asked for; shadow_array_t's maps are its
+ * layers. */
+Test(tex, depth_array_layers_are_separate_targets) {
+    shadow_array_t a = {0};
+    cr_assert(shadow_array_resize(&a, 3, 8, 0), "%s", log_last_error());
+    cr_expect_eq(a.depth.target, (unsigned)GL_TEXTURE_2D_ARRAY);
+    cr_expect_eq(a.depth.layers, 3);
+    for (int i = 0; i < 3; i++) {
+        cr_expect_eq(a.maps[i].layer, i);
+        cr_expect_eq(a.maps[i].depth.id, a.depth.id, "map %d does not share the array", i);
+        fbo_bind(&a.maps[i].fbo);
+        glClearDepth(0.2 + 0.3 * i);
+        glClear(GL_DEPTH_BUFFER_BIT);
+    }
+    glClearDepth(1.0);
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/common/shaders", SHADELAB_ROOT_DIR);
+    dbg_t *dbg = dbg_create(dir);
+    cr_assert(dbg);
+    for (int i = 0; i < 3; i++) {
+        img_t img = {0};
+        cr_assert(tex_read(&a.depth, i, &img));
+        cr_expect_float_eq(img_px(&img, 5, 2)[0], 0.2f + 0.3f * (float)i, 1e-6f, "layer %d reads %f", i,
+                           img_px(&img, 5, 2)[0]);
+        img_free(&img);
+        ctx_bind_target(ctx);
+        dbg_begin(dbg, 16, 16);
+        a.maps[i].orthographic = true; /* the viewer shows the stored depth itself, ^0.6 */
+        shadow_map_show(&a.maps[i], dbg, (dbg_rect_t){0});
+        cr_assert(ctx_read_rgba(ctx, &img));
+        float want = powf(0.2f + 0.3f * (float)i, 0.6f);
+        cr_expect_float_eq(img_px(&img, 8, 8)[0], want, 2.0f / 255.0f, "layer %d is shown as %f, not %f", i,
+                           img_px(&img, 8, 8)[0], want);
+        img_free(&img);
+    }
+    img_t img = {0};
+    log_clear_error();
+    cr_expect(!tex_read(&a.depth, 3, &img), "a layer past the last is refused");
+    cr_expect(log_last_error()[0] != '\0');
+    cr_expect(!shadow_array_resize(&(shadow_array_t){0}, SHADOW_ARRAY_MAX + 1, 8, 0));
+    dbg_destroy(dbg);
+    shadow_array_destroy(&a);
+    cr_expect_eq(a.depth.id, 0u);
+    shadow_array_destroy(&a); /* twice is harmless */
 }
 
 Test(tex, bad_sizes_are_refused) {

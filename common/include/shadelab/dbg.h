@@ -48,7 +48,7 @@ typedef struct dbg_tex_view_t {
     float min, max;    /* HEAT/DIVERGING range; both 0 = 0..1 */
     float znear, zfar; /* DEPTH: the projection's planes */
     bool orthographic; /* DEPTH: depth is already linear */
-    int face;          /* cube maps: 0..5 */
+    int face;          /* cube maps: 0..5; array textures: the layer */
     dbg_rect_t rect;
 } dbg_tex_view_t;
 

@@ -29,11 +29,30 @@ typedef struct shadow_map_t {
     mat4 view, proj, view_proj;
     float znear, zfar; /* of proj */
     bool orthographic;
+    int layer; /* a map of a shadow_array_t: its layer of `depth` (which the array owns) */
 } shadow_map_t;
 
 /* (Re)creates the map when its size or depth format changes; 0 format = 24 bit. */
 bool shadow_map_resize(shadow_map_t *map, int size, unsigned format);
 void shadow_map_destroy(shadow_map_t *map);
+
+/* Several maps of one size in the layers of one depth array texture: a
+ * shader that picks a map per fragment (cascades) reads it with one
+ * sampler2DArray look-up, where one sampler per map costs a branch per map
+ * (a software renderer runs every branch). maps[i] are ordinary maps for
+ * shadow_map_set_camera, _render and _show, whose `depth` is the shared
+ * array; free them with shadow_array_destroy, not shadow_map_destroy. */
+#define SHADOW_ARRAY_MAX 4
+typedef struct shadow_array_t {
+    tex_t depth; /* TEX_DEPTH_ARRAY, nearest, white border */
+    shadow_map_t maps[SHADOW_ARRAY_MAX];
+    int count, size;
+    unsigned format;
+} shadow_array_t;
+
+/* (Re)creates the array when its count, size or format changes (0 format = 24 bit). */
+bool shadow_array_resize(shadow_array_t *array, int count, int size, unsigned format);
+void shadow_array_destroy(shadow_array_t *array);
 
 /* Sets the light camera and derives view_proj, near/far and whether it is
  * orthographic. */

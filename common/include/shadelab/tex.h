@@ -14,7 +14,10 @@
 extern "C" {
 #endif
 
-typedef enum tex_kind_t { TEX_2D = 0, TEX_DEPTH, TEX_CUBE, TEX_CUBE_DEPTH, TEX_1D } tex_kind_t;
+/* TEX_DEPTH_ARRAY: `layers` depth maps of one size in one GL_TEXTURE_2D_ARRAY
+ * (sampler2DArray), so that a shader choosing a map per fragment reads it
+ * with one look-up instead of a branch per sampler. */
+typedef enum tex_kind_t { TEX_2D = 0, TEX_DEPTH, TEX_CUBE, TEX_CUBE_DEPTH, TEX_1D, TEX_DEPTH_ARRAY } tex_kind_t;
 
 typedef struct tex_desc_t {
     tex_kind_t kind;
@@ -25,11 +28,13 @@ typedef struct tex_desc_t {
     bool compare;       /* depth only: GL_COMPARE_REF_TO_TEXTURE, for sampler2DShadow */
     bool border_white;  /* clamp to a border of 1.0 (depth maps: outside = far = lit) */
     const img_t *image; /* optional initial contents (2D/1D, same size; row 0 = top, i.e. t = 1) */
+    int layers;         /* TEX_DEPTH_ARRAY: the number of layers (>= 1) */
 } tex_desc_t;
 
 typedef struct tex_t {
     unsigned id, target;
     int width, height;
+    int layers; /* array textures; 0 otherwise */
     unsigned format;
 } tex_t;
 
@@ -38,7 +43,8 @@ void tex_destroy(tex_t *tex);
 void tex_bind(const tex_t *tex, int unit);
 
 /* Reads level 0 back as float: depth textures as 1 channel, others as RGBA.
- * For cube maps, `face` is 0..5 in GL order (+X, -X, +Y, -Y, +Z, -Z). Rows
+ * For cube maps, `face` is 0..5 in GL order (+X, -X, +Y, -Y, +Z, -Z); for
+ * array textures, the layer. Rows
  * top-down as in img_t (i.e. flipped from GL's order). */
 bool tex_read(const tex_t *tex, int face, img_t *out);
 
@@ -46,6 +52,7 @@ typedef struct fbo_desc_t {
     const tex_t *color;    /* optional colour attachment */
     const tex_t *depth;    /* optional depth (or depth-stencil) attachment */
     int face;              /* cube face for cube-map attachments (0..5) */
+    int layer;             /* the layer for array-texture attachments */
     bool depth_stencil_rb; /* add a DEPTH24_STENCIL8 renderbuffer (colour-only targets) */
 } fbo_desc_t;
 
