@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,7 +20,7 @@
 #include "shadelab/tex.h"
 #include "shadelab/ui.h"
 
-#define APP_MAX_SHADERS 32
+#define APP_MAX_SHADERS 128
 #define APP_MAX_PASSES  16
 #define APP_MAX_BENCH   4096
 
@@ -496,6 +497,41 @@ bool app_shader_gs(app_t *app, shd_t *shd, const char *vs, const char *gs, const
     bool ok = shd_create(shd, &d);
     if (ok && app->shader_count < APP_MAX_SHADERS) app->shaders[app->shader_count++] = shd;
     return ok;
+}
+
+const shd_t *app_variant(app_t *app, app_variants_t *vs, const char *defines_fmt, ...) {
+    char defines[APP_VARIANT_DEFINES_MAX];
+    va_list ap;
+    va_start(ap, defines_fmt);
+    int n = vsnprintf(defines, sizeof defines, defines_fmt, ap);
+    va_end(ap);
+    if (n < 0 || n >= (int)sizeof defines) {
+        log_error("app_variant: %s: the defines are longer than %d characters", vs->fs, APP_VARIANT_DEFINES_MAX - 1);
+        return NULL;
+    }
+    for (int i = 0; i < vs->count; i++)
+        if (!strcmp(vs->v[i].defines, defines)) return vs->v[i].shd.id ? &vs->v[i].shd : NULL;
+    if (vs->count == APP_VARIANTS_MAX) {
+        log_error("app_variant: %s: more than %d variants asked for", vs->fs, APP_VARIANTS_MAX);
+        return NULL;
+    }
+    struct app_variant_t *v = &vs->v[vs->count++];
+    memcpy(v->defines, defines, (size_t)n + 1);
+    shd_desc_t d = {.vs = vs->vs,
+                    .gs = vs->gs,
+                    .fs = vs->fs,
+                    .defines = v->defines,
+                    .dirs = {app->dirs_storage[0], app->dirs_storage[1], app->dirs_storage[2]}};
+    bool ok = shd_create(&v->shd, &d);
+    /* Registered even when it failed: the window lists its error, and the
+     * hot reload retries it when one of its files changes. */
+    if (app->shader_count < APP_MAX_SHADERS) app->shaders[app->shader_count++] = &v->shd;
+    return ok ? &v->shd : NULL;
+}
+
+void app_variants_destroy(app_variants_t *vs) {
+    for (int i = 0; i < vs->count; i++) shd_destroy(&vs->v[i].shd);
+    vs->count = 0;
 }
 
 void app_shader_dirs(const app_t *app, const char *dirs[SHD_MAX_DIRS]) {

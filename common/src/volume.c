@@ -183,10 +183,10 @@ void vol_default_state(void) {
     glCullFace(GL_BACK);
 }
 
-void vol_draw_scene(const scene_t *scene, const shd_t *s, int mode, const mat4 view_proj, const vol_light_t *light,
+void vol_draw_scene(const scene_t *scene, const shd_t *s, const mat4 view_proj, const vol_light_t *light,
                     const vec3 eye) {
+    if (!s) return;
     shd_use(s);
-    shd_set_int(s, "u_mode", mode);
     shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
     light_t l = {.type = light->directional ? LIGHT_DIRECTIONAL : LIGHT_POINT};
     glm_vec3_copy((float *)light->vector, light->directional ? l.direction : l.position);

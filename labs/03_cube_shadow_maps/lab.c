@@ -29,7 +29,8 @@ static const char *face_names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 
 static struct {
     scene_t scene;
-    shd_t scene_prog, depth_prog, bulb_prog;
+    app_variants_t scene_progs; /* scene.frag per view (LAB03_MODE) */
+    shd_t depth_prog, bulb_prog;
     shd_t layered_prog; /* cube_layers.vert + the student's cube_layers.geom + cube_depth.frag */
     tex_t cube;
     fbo_t fbo;         /* one face at a time (six passes) */
@@ -123,10 +124,10 @@ static void cube_pass(app_t *app) {
 
 static void draw_scene(app_t *app, int mode) {
     const app_camera_t *cam = app_camera(app);
-    const shd_t *s = &state.scene_prog;
+    const shd_t *s = app_variant(app, &state.scene_progs, "#define LAB03_MODE %d\n", mode);
+    if (!s) return;
     glEnable(GL_DEPTH_TEST);
     shd_use(s);
-    shd_set_int(s, "u_mode", mode);
     shd_set_mat4(s, "u_view_proj", (const float *)cam->view_proj);
     shd_set_vec3(s, "u_eye", cam->eye);
     set_light_uniforms(s, app_params(app));
@@ -189,7 +190,9 @@ static bool init(app_t *app) {
     mesh_free(&bulb);
     /* Filter across face edges as one surface. */
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
+    state.scene_progs.vs = "world.vert";
+    state.scene_progs.fs = "scene.frag";
+    return app_variant(app, &state.scene_progs, "#define LAB03_MODE 0\n") &&
            app_shader(app, &state.depth_prog, "world.vert", "cube_depth.frag", NULL) &&
            app_shader(app, &state.bulb_prog, "world.vert", "bulb.frag", NULL) &&
            app_shader_gs(app, &state.layered_prog, "cube_layers.vert", "cube_layers.geom", "cube_depth.frag", NULL) &&
@@ -226,7 +229,7 @@ static void frame(app_t *app) {
 static void cleanup(app_t *app) {
     (void)app;
     scene_destroy(&state.scene);
-    shd_destroy(&state.scene_prog);
+    app_variants_destroy(&state.scene_progs);
     shd_destroy(&state.depth_prog);
     shd_destroy(&state.bulb_prog);
     shd_destroy(&state.layered_prog);

@@ -23,12 +23,9 @@
 #include "shadelab/rt.h"
 #include "shadelab/shadow.h"
 
-#define LAB04_MODES 8 /* the view modes of scene.frag (LAB04_MODE) */
-
 static struct {
     scene_t scene;
-    shd_t scene_progs[LAB04_MODES][2]; /* per view mode, without and with blending; compiled when first used */
-    char scene_defines[LAB04_MODES][2][64];
+    app_variants_t scene_progs; /* scene.frag per view mode and blend setting */
     shd_t depth_prog;
     shadow_array_t cascades; /* the maps, layers of one array texture */
     int count;
@@ -163,16 +160,11 @@ static void depth_passes(app_t *app) {
     app_pass_end(app);
 }
 
-/* scene.frag for a view mode, with or without blending, compiled the first
- * time it is asked for (init compiles the two of the final view, so that an
- * error in cascade_blend.glsl stops the lab at once). NULL, the message
- * logged, when it does not compile. */
+/* scene.frag for a view mode, with or without blending (init compiles the
+ * two of the final view, so that an error in cascade_blend.glsl stops the
+ * lab at once). */
 static const shd_t *scene_program(app_t *app, int mode, bool blend) {
-    shd_t *s = &state.scene_progs[mode][blend];
-    if (s->id) return s;
-    char *defines = state.scene_defines[mode][blend];
-    snprintf(defines, sizeof state.scene_defines[0][0], "#define LAB04_MODE %d\n#define LAB04_BLEND %d\n", mode, blend);
-    return app_shader(app, s, "world.vert", "scene.frag", defines) ? s : NULL;
+    return app_variant(app, &state.scene_progs, "#define LAB04_MODE %d\n#define LAB04_BLEND %d\n", mode, blend);
 }
 
 static void draw_scene(app_t *app, int mode, const mat4 view_proj, const vec3 eye) {
@@ -237,6 +229,8 @@ static void overview(app_t *app) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
+    state.scene_progs.vs = "world.vert";
+    state.scene_progs.fs = "scene.frag";
     return app_build_scene(app, &state.scene) && scene_program(app, 0, false) && scene_program(app, 0, true) &&
            app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL);
 }
@@ -343,8 +337,7 @@ static void report(app_t *app, FILE *out) {
 static void cleanup(app_t *app) {
     (void)app;
     scene_destroy(&state.scene);
-    for (int m = 0; m < LAB04_MODES; m++)
-        for (int b = 0; b < 2; b++) shd_destroy(&state.scene_progs[m][b]);
+    app_variants_destroy(&state.scene_progs);
     shd_destroy(&state.depth_prog);
     shadow_array_destroy(&state.cascades);
 }

@@ -24,7 +24,8 @@ static const char *method_names[M_COUNT] = {"hard", "hardware 2x2", "grid", "Poi
 
 static struct {
     scene_t scene;
-    shd_t scene_prog, depth_prog;
+    app_variants_t scene_progs; /* scene.frag per view mode and filter */
+    shd_t depth_prog;
     shadow_map_t map;
     unsigned nearest_sampler, compare_sampler;
     vec2 poisson[LAB05_POISSON];
@@ -71,12 +72,12 @@ void lab05_bind_filter(app_t *app, const shd_t *s) {
 }
 
 static void draw_scene(app_t *app, int mode, int method, const mat4 view_proj) {
-    const shd_t *s = &state.scene_prog;
+    const shd_t *s =
+        app_variant(app, &state.scene_progs, "#define LAB05_MODE %d\n#define LAB05_METHOD %d\n", mode, method);
+    if (!s) return;
     const shadow_map_t *m = &state.map;
     glEnable(GL_DEPTH_TEST);
     shd_use(s);
-    shd_set_int(s, "u_mode", mode);
-    shd_set_int(s, "u_method", method);
     shd_set_mat4(s, "u_view_proj", (const float *)view_proj);
     shd_set_mat4(s, "u_light_view_proj", (const float *)m->view_proj);
     lab05_bind_filter(app, s);
@@ -179,7 +180,11 @@ static bool init(app_t *app) {
         glSamplerParameterfv(samplers[i], GL_TEXTURE_BORDER_COLOR, white);
     }
     configure_compare_sampler(state.compare_sampler);
-    return app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
+    /* One variant now: every variant compiles all of pcf.glsl, so an error
+     * in any filter stops the lab at once. */
+    state.scene_progs.vs = "world.vert";
+    state.scene_progs.fs = "scene.frag";
+    return app_variant(app, &state.scene_progs, "#define LAB05_MODE 0\n#define LAB05_METHOD 0\n") &&
            app_shader(app, &state.depth_prog, "shadow_depth.vert", "shadow_depth.frag", NULL);
 }
 
@@ -212,36 +217,49 @@ static void frame(app_t *app) {
 }
 
 /* --report: ms per frame per method (software rendering, as graded) beside
- * a close-up of what each gives. */
+ * a close-up of what each gives; for the kernels, what each look-up past
+ * the first costs (their frame against the hard test's). */
 static void report(app_t *app, FILE *out) {
     par_set_t *p = app_params(app);
     int final = app_find_view(app, "final");
     int w, h;
     app_size(app, &w, &h);
     app_set_camera(app, "close");
-    fprintf(out, "| method | settings | ms per frame (%dx%d, llvmpipe) | close-up |\n|---|---|---|---|\n", w, h);
+    fprintf(
+        out,
+        "| method | settings | look-ups | ms per frame (%dx%d, llvmpipe) | ms per look-up past the first | close-up "
+        "|\n|---|---|---|---|---|---|\n",
+        w, h);
+    double hard_ms = 0;
     for (int m = 0; m < M_COUNT; m++) {
         float v[3] = {(float)m, 0, 0};
         par_set_value(p, par_find(p, "method"), v);
         double ms = app_time_view(app, final, 15);
+        if (m == M_HARD) hard_ms = ms;
         img_t img = {0};
-        char path[600], settings[128] = "";
+        char path[600], settings[128] = "", lookups[32] = "1", per[32] = "";
         snprintf(path, sizeof path, "%s/method_%s.png", app_out_dir(app), app_world(app)->params[0].items[m]);
         if (app_render(app, final, &img)) img_write(&img, path);
         img_free(&img);
+        int n = par_i(p, "kernel");
         if (m == M_GRID || m == M_PCSS)
-            snprintf(settings, sizeof settings, "%dx%d%s", par_i(p, "kernel"), par_i(p, "kernel"),
-                     m == M_GRID ? ", spacing 1.5" : ", light 4°");
+            snprintf(settings, sizeof settings, "%dx%d%s", n, n, m == M_GRID ? ", spacing 1.5" : ", light 4°");
         if (m == M_POISSON) snprintf(settings, sizeof settings, "%d samples, radius 3", par_i(p, "poisson_count"));
-        fprintf(out, "| `%s` | %s | %.1f | ![](images/method_%s.png) |\n", app_world(app)->params[0].items[m], settings,
-                ms, app_world(app)->params[0].items[m]);
+        int taps = m == M_GRID ? n * n : m == M_POISSON ? par_i(p, "poisson_count") : 1;
+        if (m == M_PCSS) snprintf(lookups, sizeof lookups, "search + %d", n * n);
+        if (taps > 1) {
+            snprintf(lookups, sizeof lookups, "%d", taps);
+            snprintf(per, sizeof per, "%.2f", (ms - hard_ms) / (taps - 1));
+        }
+        fprintf(out, "| `%s` | %s | %s | %.1f | %s | ![](images/method_%s.png) |\n", app_world(app)->params[0].items[m],
+                settings, lookups, ms, per, app_world(app)->params[0].items[m]);
     }
 }
 
 static void cleanup(app_t *app) {
     (void)app;
     scene_destroy(&state.scene);
-    shd_destroy(&state.scene_prog);
+    app_variants_destroy(&state.scene_progs);
     shd_destroy(&state.depth_prog);
     shadow_map_destroy(&state.map);
     glDeleteSamplers(1, &state.nearest_sampler);

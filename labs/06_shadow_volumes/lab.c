@@ -47,7 +47,8 @@ typedef struct adjacent_mesh_t {
 static struct {
     scene_t scene;
     vol_caster_t casters[VOL_CASTERS];
-    shd_t scene_prog, volume_prog;
+    app_variants_t scene_progs; /* volume_scene.frag per pass (VOL_SCENE_MODE) */
+    shd_t volume_prog;
     /* The volumes of this frame, all casters in one vertex buffer. */
     vec3 *volume_vertices;
     int volume_vertex_count;
@@ -421,9 +422,16 @@ static const vec3 *read_back_gpu_volumes(const app_t *app) {
 
 /* ---- passes ------------------------------------------------------------------- */
 
+/* volume_scene.frag for a pass (VOL_SCENE_*), bound; NULL when it did not compile. */
+static const shd_t *scene_program(app_t *app, int mode) {
+    const shd_t *s = app_variant(app, &state.scene_progs, "#define VOL_SCENE_MODE %d\n", mode);
+    if (s) shd_use(s);
+    return s;
+}
+
 static void draw_scene(app_t *app, int mode) {
     const app_camera_t *cam = app_camera(app);
-    vol_draw_scene(&state.scene, &state.scene_prog, mode, cam->view_proj, &state.light, cam->eye);
+    vol_draw_scene(&state.scene, scene_program(app, mode), cam->view_proj, &state.light, cam->eye);
 }
 
 typedef struct volume_draw_t {
@@ -464,9 +472,8 @@ static void draw_bulb(app_t *app) {
     mat4 m;
     glm_translate_make(m, state.light.vector);
     glm_scale_uni(m, 0.09f);
-    const shd_t *s = &state.scene_prog;
-    shd_use(s);
-    shd_set_int(s, "u_mode", VOL_SCENE_EMISSIVE);
+    const shd_t *s = scene_program(app, VOL_SCENE_EMISSIVE);
+    if (!s) return;
     shd_set_mat4(s, "u_view_proj", (const float *)app_camera(app)->view_proj);
     shd_set_mat4(s, "u_model", (float *)m);
     shd_set_mat4(s, "u_normal_matrix", (float *)m);
@@ -477,8 +484,8 @@ static void draw_bulb(app_t *app) {
 /* ---- views ------------------------------------------------------------------- */
 
 static void draw_flat(void *app, const vec4 rgba) {
-    shd_use(&state.scene_prog);
-    shd_set_vec4(&state.scene_prog, "u_flat", rgba);
+    const shd_t *s = scene_program(app, VOL_SCENE_FLAT);
+    if (s) shd_set_vec4(s, "u_flat", rgba);
     draw_scene(app, VOL_SCENE_FLAT);
 }
 
@@ -526,9 +533,7 @@ static void volumes_view(app_t *app) {
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    shd_use(&state.scene_prog);
-    shd_set_vec4(&state.scene_prog, "u_flat", (vec4){0.0f, 0.0f, 0.05f, 0.2f});
-    draw_scene(app, VOL_SCENE_FLAT);
+    draw_flat(app, (vec4){0.0f, 0.0f, 0.05f, 0.2f});
     glDepthFunc(GL_LESS);
     const unsigned programs[2] = {state.volume_prog.id, state.extrude_prog};
     for (int i = 0; i < 2; i++) {
@@ -683,7 +688,9 @@ static bool init(app_t *app) {
     mesh_cpu_t bulb;
     if (!mesh_sphere(&bulb, NULL) || !mesh_upload(&state.bulb, &bulb)) return false;
     mesh_free(&bulb);
-    if (!app_shader(app, &state.scene_prog, "world.vert", "volume_scene.frag", NULL) ||
+    state.scene_progs.vs = "world.vert";
+    state.scene_progs.fs = "volume_scene.frag";
+    if (!scene_program(app, VOL_SCENE_AMBIENT) ||
         !app_shader(app, &state.volume_prog, "volume.vert", "volume.frag", NULL))
         return false;
     /* The GPU's extrusion: the casters with their neighbours, room to read
@@ -817,7 +824,7 @@ static void cleanup(app_t *app) {
     vol_caster_free(&state.bench_knot);
     free(state.bench_vertices);
     scene_destroy(&state.scene);
-    shd_destroy(&state.scene_prog);
+    app_variants_destroy(&state.scene_progs);
     shd_destroy(&state.volume_prog);
     mesh_gpu_free(&state.bulb);
     vol_buffer_destroy(&state.buffer);

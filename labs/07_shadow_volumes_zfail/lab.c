@@ -36,7 +36,8 @@ static struct {
     vec4 *vertices;
     int vertex_count;
     vol_buffer_t buffer;
-    shd_t scene_prog, volume_prog;
+    app_variants_t scene_progs; /* volume_scene.frag per pass (VOL_SCENE_MODE) */
+    shd_t volume_prog;
     vol_light_t light;
     /* `scissor`: the point light reaches light_reach units, and its passes
      * are cut to light_scissor()'s rectangle (x, y, w, h; empty if none). */
@@ -179,17 +180,20 @@ static void scissor_outline(app_t *app) {
 
 /* ---- passes ----------------------------------------------------------------------- */
 
-/* The scene's program, its point light reaching light_reach with `scissor`
- * on, everywhere (u_reach 0) otherwise. */
-static const shd_t *scene_program(app_t *app) {
-    shd_use(&state.scene_prog);
-    shd_set_float(&state.scene_prog, "u_reach", state.scissor ? par_f(app_params(app), "light_reach") : 0.0f);
-    return &state.scene_prog;
+/* The scene's program for a pass (VOL_SCENE_*), bound, its point light
+ * reaching light_reach with `scissor` on, everywhere (u_reach 0) otherwise;
+ * NULL when it did not compile. */
+static const shd_t *scene_program(app_t *app, int mode) {
+    const shd_t *s = app_variant(app, &state.scene_progs, "#define VOL_SCENE_MODE %d\n", mode);
+    if (!s) return NULL;
+    shd_use(s);
+    shd_set_float(s, "u_reach", state.scissor ? par_f(app_params(app), "light_reach") : 0.0f);
+    return s;
 }
 
 static void draw_scene(app_t *app, int mode) {
     const app_camera_t *cam = app_camera(app);
-    vol_draw_scene(&state.scene, scene_program(app), mode, cam->view_proj, &state.light, cam->eye);
+    vol_draw_scene(&state.scene, scene_program(app, mode), cam->view_proj, &state.light, cam->eye);
 }
 
 /* Which volumes a stencil draw covers: those of casters counted with z-fail
@@ -247,9 +251,8 @@ static void force_method(int method) {
 /* ---- views ------------------------------------------------------------------------- */
 
 static void draw_flat(void *app, const vec4 rgba) {
-    const shd_t *s = scene_program(app);
-    shd_use(s);
-    shd_set_vec4(s, "u_flat", rgba);
+    const shd_t *s = scene_program(app, VOL_SCENE_FLAT);
+    if (s) shd_set_vec4(s, "u_flat", rgba);
     draw_scene(app, VOL_SCENE_FLAT);
 }
 
@@ -320,6 +323,8 @@ static void caps_view(app_t *app) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
+    state.scene_progs.vs = "world.vert";
+    state.scene_progs.fs = "volume_scene.frag";
     if (!app_build_scene(app, &state.scene) ||
         !vol_casters_init(state.casters, &state.scene, app_model_path(app), vol_build_adjacency))
         return false;
@@ -327,8 +332,7 @@ static bool init(app_t *app) {
     for (int i = 0; i < VOL_CASTERS; i++) /* sides for every edge, and each cap may claim every triangle */
         capacity += VOL_VERTICES_PER_EDGE * state.casters[i].adj.edge_count + state.casters[i].mesh.index_count * 2;
     state.vertices = calloc((size_t)capacity, sizeof(vec4));
-    return state.vertices && vol_buffer_create(&state.buffer, 4) &&
-           app_shader(app, &state.scene_prog, "world.vert", "volume_scene.frag", NULL) &&
+    return state.vertices && vol_buffer_create(&state.buffer, 4) && scene_program(app, VOL_SCENE_AMBIENT) &&
            app_shader(app, &state.volume_prog, "volume.vert", "volume.frag", NULL);
 }
 
@@ -412,7 +416,7 @@ static void cleanup(app_t *app) {
     (void)app;
     for (int i = 0; i < VOL_CASTERS; i++) vol_caster_free(&state.casters[i]);
     scene_destroy(&state.scene);
-    shd_destroy(&state.scene_prog);
+    app_variants_destroy(&state.scene_progs);
     shd_destroy(&state.volume_prog);
     vol_buffer_destroy(&state.buffer);
     free(state.vertices);

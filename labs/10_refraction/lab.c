@@ -30,9 +30,8 @@
 #include "shadelab/log.h"
 #include "shadelab/rt.h"
 
-#define ENV_FACE       256 /* the environment's own cube */
-#define SURROUND_FACE  512 /* the surroundings seen from the glass */
-#define GLASS_PROGRAMS 6
+#define ENV_FACE      256 /* the environment's own cube */
+#define SURROUND_FACE 512 /* the surroundings seen from the glass */
 
 typedef struct back_target_t {
     tex_t normal, depth;
@@ -48,11 +47,10 @@ static void back_target_destroy(back_target_t *b) {
 static struct {
     scene_t scene;
     shd_t scene_prog, back_prog, surround_prog;
-    /* glass.frag per combination (glass_program()): the shading with one or
+    /* glass.frag per combination (glass_shader()): the shading with one or
      * two interfaces, with or without dispersion, and the debug outputs
      * with one or two. */
-    shd_t glass_progs[GLASS_PROGRAMS];
-    char glass_defines[GLASS_PROGRAMS][96];
+    app_variants_t glass_progs;
     env_sky_t sky;
     env_image_t env;
     tex_t env_cube, surround;
@@ -204,20 +202,13 @@ static const back_target_t *draw_back_faces(const app_camera_t *cam, int w, int 
 }
 
 /* The glass program for the debug outputs or the shading, with one or two
- * interfaces, with or without dispersion (the shading only). */
-static int glass_program(bool debug, bool two, bool dispersion) { return debug ? 4 + two : 2 * two + dispersion; }
-
-/* Glass program k, compiled when first used (all of them include your
- * refract.glsl: init compiles one, so that an error in it stops the lab at
- * once). NULL, the message logged, when it does not compile. */
-static const shd_t *glass_shader(app_t *app, int k) {
-    if (state.glass_progs[k].id) return &state.glass_progs[k];
-    snprintf(state.glass_defines[k], sizeof state.glass_defines[k],
-             "#define GLASS_DEBUG %d\n#define GLASS_TWO %d\n#define GLASS_DISPERSION %d\n", k >= 4,
-             k >= 4 ? k - 4 : k / 2, k < 4 ? k % 2 : 0);
-    return app_shader(app, &state.glass_progs[k], "world.vert", "glass.frag", state.glass_defines[k])
-               ? &state.glass_progs[k]
-               : NULL;
+ * interfaces, with or without dispersion (the shading only). All of them
+ * include your refract.glsl: init compiles one, so that an error in it
+ * stops the lab at once. NULL when it does not compile. */
+static const shd_t *glass_shader(app_t *app, bool debug, bool two, bool dispersion) {
+    return app_variant(app, &state.glass_progs,
+                       "#define GLASS_DEBUG %d\n#define GLASS_TWO %d\n#define GLASS_DISPERSION %d\n", debug, two,
+                       !debug && dispersion);
 }
 
 bool lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
@@ -232,8 +223,7 @@ bool lab10_draw_glass(app_t *app, const lab10_glass_draw_t *d) {
         log_error("the glass's back faces could not be drawn: one interface instead");
         two = false, back = &none;
     }
-    const shd_t *s =
-        glass_shader(app, glass_program(d->output > OUTPUT_RADIANCE, two, par_b(p, "dispersion") || d->ior_rgb));
+    const shd_t *s = glass_shader(app, d->output > OUTPUT_RADIANCE, two, par_b(p, "dispersion") || d->ior_rgb);
     if (!s) return false;
     float ior, abbe;
     vec3 rgb, sigma, size;
@@ -630,11 +620,13 @@ enum {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
+    state.glass_progs.vs = "world.vert";
+    state.glass_progs.fs = "glass.frag";
     if (!app_build_scene(app, &state.scene)) return false;
     state.glass_object = par_i(app_params(app), "object");
     par_set_t *p = app_params(app);
     bool ok = app_shader(app, &state.scene_prog, "world.vert", "scene.frag", NULL) &&
-              glass_shader(app, glass_program(false, two_interfaces(app), par_b(p, "dispersion"))) &&
+              glass_shader(app, false, two_interfaces(app), par_b(p, "dispersion")) &&
               app_shader(app, &state.back_prog, "world.vert", "back.frag", NULL) &&
               app_shader(app, &state.surround_prog, "fullscreen.vert", "surround.frag", NULL) &&
               app_shader(app, &state.sky.prog, "env_sky.vert", "env_sky.frag", NULL);
@@ -717,7 +709,7 @@ static void cleanup(app_t *app) {
     (void)app;
     scene_destroy(&state.scene);
     shd_destroy(&state.scene_prog);
-    for (int k = 0; k < GLASS_PROGRAMS; k++) shd_destroy(&state.glass_progs[k]);
+    app_variants_destroy(&state.glass_progs);
     shd_destroy(&state.back_prog);
     shd_destroy(&state.surround_prog);
     env_sky_destroy(&state.sky);

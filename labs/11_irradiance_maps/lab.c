@@ -54,8 +54,7 @@ enum { KIND_MATTE, KIND_GLOSSY, KIND_DEBUG, KINDS };
 
 static struct {
     scene_t scene;
-    shd_t objects_progs[3][KINDS];
-    char objects_defines[3][KINDS][64];
+    app_variants_t objects_progs; /* objects.frag per method and kind */
     env_sky_t sky;
     /* The environment, from its file: the sky's cube, and its faces at
      * LAB11_GLOSSY_SIZE with your texels and coefficients. */
@@ -305,17 +304,11 @@ static void bands_irradiance(app_t *app, const sh_rgb_t *l, sh_rgb_t *e) {
 
 /* ---- the objects --------------------------------------------------------------------- */
 
-/* objects.frag for a method and kind, compiled the first time it is
- * asked for (init compiles the first, so that an error in irradiance.glsl
- * stops the lab at once). NULL, the message logged, when it does not
+/* objects.frag for a method and kind (init compiles the first, so that an
+ * error in irradiance.glsl stops the lab at once); NULL when it does not
  * compile. */
 static const shd_t *objects_program(app_t *app, int method, int kind) {
-    shd_t *s = &state.objects_progs[method][kind];
-    if (s->id) return s;
-    char *defines = state.objects_defines[method][kind];
-    snprintf(defines, sizeof state.objects_defines[0][0], "#define LAB11_METHOD %d\n#define OBJ_KIND %d\n", method,
-             kind);
-    return app_shader(app, s, "world.vert", "objects.frag", defines) ? s : NULL;
+    return app_variant(app, &state.objects_progs, "#define LAB11_METHOD %d\n#define OBJ_KIND %d\n", method, kind);
 }
 
 /* Binds and sets up the program for one kind of object. */
@@ -661,6 +654,8 @@ static void draw_light_vs_env(app_t *app, int w, int h) {
 
 static bool init(app_t *app) {
     memset(&state, 0, sizeof state);
+    state.objects_progs.vs = "world.vert";
+    state.objects_progs.fs = "objects.frag";
     state.env_shown = -1;
     if (!app_build_scene(app, &state.scene)) return false;
     return objects_program(app, par_i(app_params(app), "method"), KIND_MATTE) &&
@@ -857,8 +852,7 @@ static void report(app_t *app, FILE *out) {
 static void cleanup(app_t *app) {
     (void)app;
     scene_destroy(&state.scene);
-    for (int m = 0; m < 3; m++)
-        for (int k = 0; k < KINDS; k++) shd_destroy(&state.objects_progs[m][k]);
+    app_variants_destroy(&state.objects_progs);
     env_sky_destroy(&state.sky);
     env_free(&state.env);
     tex_destroy(&state.env_cube);

@@ -247,6 +247,63 @@ Test(render, views_and_parameters) {
     app_close(app);
 }
 
+/* app_variant: one program per set of defines, compiled once; a failed one
+ * is not compiled again (nor its error logged again) on the next call. */
+static app_variants_t variants;
+static bool variant_init(app_t *app) {
+    memset(&variants, 0, sizeof variants);
+    variants.vs = "fullscreen.vert";
+    variants.fs = "variant.frag";
+    return app_variant(app, &variants, "#define LEVEL %d\n", 0) != NULL;
+}
+static void variant_frame(app_t *app) {
+    const shd_t *s = app_variant(app, &variants, "#define LEVEL %d\n", (int)(2.0f * par_f(app_params(app), "red")));
+    if (!s) return;
+    shd_use(s);
+    mesh_draw_fullscreen();
+}
+static void variant_cleanup(app_t *app) {
+    (void)app;
+    app_variants_destroy(&variants);
+}
+
+Test(render, variants_compile_once_per_defines) {
+    const lab_def_t lab = {.world = &test_world,
+                           .init = variant_init,
+                           .frame = variant_frame,
+                           .cleanup = variant_cleanup,
+                           .variant = &(const lab_variant_t){.dir = TESTLAB}};
+    app_t *app = app_open(&lab, &(app_opts_t){.backend = CTX_HEADLESS, .width = 8, .height = 8, .quiet = true});
+    cr_assert(app, "%s", log_last_error());
+    for (int level = 0; level <= 2; level++) {
+        char set[32];
+        snprintf(set, sizeof set, "red=%g", level / 2.0);
+        cr_assert(app_set(app, set));
+        img_t img = {0};
+        cr_assert(app_render(app, 0, &img));
+        cr_expect_float_eq(img_px(&img, 4, 4)[0], level / 2.0f, 0.01f, "LEVEL %d drew %f", level,
+                           img_px(&img, 4, 4)[0]);
+        img_free(&img);
+    }
+    cr_expect_eq(variants.count, 3, "three sets of defines, three programs (not %d)", variants.count);
+    const shd_t *again = app_variant(app, &variants, "#define LEVEL %d\n", 1);
+    cr_expect(again && again == &variants.v[1].shd, "the same defines give the same program");
+    cr_expect_eq(variants.count, 3);
+    log_clear_error();
+    cr_expect_null(app_variant(app, &variants, "#define LEVEL %d\n", 3), "LEVEL 3 does not compile");
+    cr_expect(strstr(log_last_error(), "variant.frag") != NULL, "the error names the file: %s", log_last_error());
+    cr_expect(variants.v[3].shd.error[0], "the failed variant keeps its error for the window");
+    log_clear_error();
+    cr_expect_null(app_variant(app, &variants, "#define LEVEL %d\n", 3));
+    cr_expect_str_empty(log_last_error(), "a failed variant is not compiled again");
+    cr_expect_eq(variants.count, 4);
+    for (int k = variants.count; k < APP_VARIANTS_MAX; k++)
+        cr_assert(app_variant(app, &variants, "#define LEVEL 0\n#define UNUSED %d\n", k));
+    cr_expect_null(app_variant(app, &variants, "#define LEVEL 0\n#define UNUSED %d\n", -1), "past the limit");
+    cr_expect(strstr(log_last_error(), "more than") != NULL, "%s", log_last_error());
+    app_close(app);
+}
+
 Test(render, reload_keeps_last_good_program) {
     char dir[] = "/tmp/shadelab_reload_XXXXXX";
     cr_assert(mkdtemp(dir));

@@ -190,6 +190,7 @@ typedef struct {
     Buf log; /* the binary's stdout and stderr */
     double score, max, extra_max; /* max: the lab's points without the extra ones */
     int passed, failed;
+    double seconds; /* the wall time of its tests (the judge and its producers) */
 } Lab;
 
 static struct {
@@ -680,8 +681,8 @@ static void print_lab(const Lab *lab) {
     }
     char extra[64] = "";
     if (lab->extra_max > 0) snprintf(extra, sizeof extra, ", up to %.10g extra for going further", lab->extra_max);
-    printf("  %s: %.10g / %.10g%s (%d passed, %d failed%s)\n", lab->name, lab->score, lab->max, extra, lab->passed,
-           lab->failed, lab->nonly ? "; the others were not run: --only" : "");
+    printf("  %s: %.10g / %.10g%s (%d passed, %d failed%s; tests ran %.1f s)\n", lab->name, lab->score, lab->max, extra,
+           lab->passed, lab->failed, lab->nonly ? "; the others were not run: --only" : "", lab->seconds);
 }
 
 /* --summary: a line per test, tab-separated, for scripts (the known-bug
@@ -760,7 +761,10 @@ static void close_out(FILE *f, char *path) {
 static void write_json(double total) {
     char *path;
     FILE *f = open_out("results.json", &path);
-    fprintf(f, "{\n  \"score\": %.10g,\n  \"stdout_visibility\": \"visible\",\n  \"tests\": [", total);
+    double seconds = 0;
+    for (size_t l = 0; l < cfg.nlabs; l++) seconds += cfg.labs[l].seconds;
+    fprintf(f, "{\n  \"score\": %.10g,\n  \"execution_time\": %.0f,\n  \"stdout_visibility\": \"visible\",\n  \"tests\": [",
+            total, seconds);
     const char *sep = "\n";
     for (size_t l = 0; l < cfg.nlabs; l++)
         for (size_t i = 0; i < cfg.labs[l].ntests; i++, sep = ",\n") {
@@ -786,7 +790,8 @@ static void write_junit(int passed, int failed) {
     fprintf(f, "\" tests=\"%d\" failures=\"%d\">\n", passed + failed, failed);
     for (size_t l = 0; l < cfg.nlabs; l++) {
         const Lab *lab = &cfg.labs[l]; /* lab and test names were checked: nothing to escape */
-        fprintf(f, "  <testsuite name=\"%s\" tests=\"%zu\" failures=\"%d\">\n", lab->name, lab->ntests, lab->failed);
+        fprintf(f, "  <testsuite name=\"%s\" tests=\"%zu\" failures=\"%d\" time=\"%.1f\">\n", lab->name, lab->ntests,
+                lab->failed, lab->seconds);
         for (size_t i = 0; i < lab->ntests; i++) {
             const Test *t = &lab->tests[i];
             const char *out = str(&t->output);
@@ -893,7 +898,9 @@ int main(int argc, char **argv) {
         mkdir_p(lab->report_dir);
         scan_report_dir(lab, SCAN_REMOVE);
         lab->cache_dir = cfg.producer_cache ? xasprintf("%s", cfg.producer_cache) : make_cache_dir();
+        double start = now();
         run_lab(lab);
+        lab->seconds = now() - start;
         /* Nothing of the lab may outlive it: the producers' users, and
          * whatever reached this process as an orphan. */
         sandbox_sweep_all();
@@ -931,7 +938,10 @@ int main(int argc, char **argv) {
         if (want) printf("expected %s, but %s scored %.10g / %.10g\n", want, lab->name, lab->score, lab->max);
         if (want) status = 1;
     }
+    double seconds = 0;
+    for (size_t l = 0; l < cfg.nlabs; l++) seconds += cfg.labs[l].seconds;
     printf("\nscore: %.10g / %.10g\n", score, max);
+    printf("tests ran %.1f s\n", seconds);
     printf("%d passed, %d failed\n", passed, failed);
     return status;
 }

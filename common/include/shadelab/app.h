@@ -220,6 +220,32 @@ bool app_shader(app_t *app, shd_t *shd, const char *vs, const char *fs, const ch
  * extrusion on the GPU). */
 bool app_shader_gs(app_t *app, shd_t *shd, const char *vs, const char *gs, const char *fs, const char *defines);
 
+/* Variants: one program compiled per set of #defines, each the first time
+ * it is asked for. A view mode or an option that would be a uniform branch
+ * becomes a constant, and each variant holds only what it computes: a
+ * software renderer runs every side of a branch, so an "uber" shader costs
+ * all its modes at once. A variant that fails to compile is not tried again
+ * every frame: its error is logged once and shown in the window, and the
+ * hot reload rebuilds it when its files change. Keep the struct where it
+ * stays put (the lab's state): the programs are registered by address. */
+#define APP_VARIANTS_MAX        32
+#define APP_VARIANT_DEFINES_MAX 160
+typedef struct app_variants_t {
+    const char *vs, *gs, *fs; /* the sources (gs optional), set before the first call */
+    int count;
+    struct app_variant_t {
+        char defines[APP_VARIANT_DEFINES_MAX];
+        shd_t shd;
+    } v[APP_VARIANTS_MAX];
+} app_variants_t;
+
+/* The variant for `defines_fmt` (printf-style, e.g. "#define MODE %d\n"),
+ * compiled when first asked for; NULL, the error logged, when it did not
+ * compile. */
+const shd_t *app_variant(app_t *app, app_variants_t *variants, const char *defines_fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+void app_variants_destroy(app_variants_t *variants);
+
 /* The lab's shader search path (variant, lab, common), NULL-ended, for
  * framework calls that build their own programs (env_make_cube). */
 void app_shader_dirs(const app_t *app, const char *dirs[SHD_MAX_DIRS]);

@@ -65,7 +65,8 @@ typedef void (*vol_draw_fn)(void *user);
 
 /* ---- casters, buffers and views of the shadow-volume labs ---------------- */
 
-/* u_mode of common/shaders/volume_scene.frag, the scene's passes. */
+/* VOL_SCENE_MODE of common/shaders/volume_scene.frag, the scene's passes
+ * (one program each: compile it with "#define VOL_SCENE_MODE n"). */
 enum {
     VOL_SCENE_AMBIENT = 0,      /* the ambient pass: the ambient term, display-encoded */
     VOL_SCENE_LIT = 1,          /* the lit pass: what the light adds to the display value */
@@ -151,9 +152,10 @@ int vol_checked_count(int n, int max, const char *what);
  * blending or culling. */
 void vol_default_state(void);
 
-/* Draws the scene with volume_scene.frag in pass `mode` (VOL_SCENE_*): the
- * camera's matrix, the light's uniforms for lighting.glsl, every visible object. */
-void vol_draw_scene(const scene_t *scene, const shd_t *shd, int mode, const mat4 view_proj, const vol_light_t *light,
+/* Draws the scene with volume_scene.frag compiled for one pass: the
+ * camera's matrix, the light's uniforms for lighting.glsl, every visible
+ * object. Nothing when shd is NULL (it did not compile). */
+void vol_draw_scene(const scene_t *scene, const shd_t *shd, const mat4 view_proj, const vol_light_t *light,
                     const vec3 eye);
 
 /* The light of the parameters light_type (point / directional),
