@@ -12,13 +12,25 @@
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 
-/* "pairs" (2n vec4: a0, b0, a1, b1, ...) and "mode": the GLSL function on
- * each pair, "results". */
+/* "pairs" (2n vec4: a0, b0, a1, b1, ...) and "modes" (1 to 4): each GLSL
+ * function on each pair, "results" (n per mode, in the order of the modes). */
 static void functions_case(prod_t *p) {
     prod_probe_t probe;
     tex_t input;
-    int n = prod_probe_batch(p, "pairs", 2, PROBE_INPUTS_MAX, "probe_refract.frag", &probe, &input);
-    prod_probe_send(p, &probe, n);
+    int n = prod_probe_batch(p, "pairs", 2, PROBE_INPUTS_MAX, "probe_refract.frag", &probe, &input), count;
+    const int *modes = prod_in_array(p, "modes", sizeof(int), &count);
+    if (count < 1 || count > 4) prod_fail(p, "1 to 4 modes");
+    float(*results)[4] = calloc((size_t)probe.width * (size_t)count, sizeof *results);
+    if (!results) prod_fail(p, "no memory");
+    for (int j = 0; j < count; j++) {
+        tex_bind(&input, 0); /* reading the last results back unbound it */
+        shd_use(&probe.prog);
+        shd_set_int(&probe.prog, "u_mode", modes[j]);
+        prod_probe_draw(p, &probe, n, results + (size_t)j * (size_t)n);
+    }
+    prod_out(p, "results", results, sizeof *results * (size_t)n * (size_t)count);
+    free(results);
+    prod_probe_close(&probe);
     tex_destroy(&input);
 }
 

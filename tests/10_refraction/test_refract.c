@@ -123,14 +123,22 @@ static void run_c(const char *name, const float *inputs, int n, int size, void *
     wire_free(&in), wire_free(&res);
 }
 
-/* The GLSL function `mode` on n pairs (a, b): out[i] its result. */
-static void run_probe(int mode, const float (*pairs)[4], int n, float (*out)[4]) {
+/* The GLSL functions modes[0..count) on n pairs (a, b), in one run of the
+ * producer (each run opens the lab, its environment and shaders, which
+ * costs more than the probes): out[j * n + i] is mode j's result on pair i. */
+static void run_probes(const int *modes, int count, const float (*pairs)[4], int n, float (*out)[4]) {
     wire_t in = {0}, res;
     wire_add(&in, "pairs", WIRE_BYTES, pairs, sizeof(float[4]) * 2 * (size_t)n);
-    wire_add(&in, "mode", WIRE_BYTES, &mode, sizeof mode);
-    judge_produce_limited("functions", &in, 6.0, &res); /* the lab opens first: its environment and shaders */
-    judge_get(&res, "results", out, sizeof(float[4]) * (size_t)n);
+    wire_add(&in, "mode", WIRE_BYTES, &modes[0], sizeof modes[0]);
+    wire_add(&in, "modes", WIRE_BYTES, modes, sizeof modes[0] * (size_t)count);
+    judge_produce_limited("functions", &in, 6.0, &res);
+    judge_get(&res, "results", out, sizeof(float[4]) * (size_t)n * (size_t)count);
     wire_free(&in), wire_free(&res);
+}
+
+/* The GLSL function `mode` on n pairs (a, b): out[i] its result. */
+static void run_probe(int mode, const float (*pairs)[4], int n, float (*out)[4]) {
+    run_probes(&mode, 1, pairs, n, out);
 }
 
 /* ---- Snell's law --------------------------------------------------------------------- */
@@ -395,15 +403,15 @@ typedef struct got_crossing_t {
 /* The C and GLSL crossings of the inputs. */
 static void run_crossings(const float (*in)[8], int n, got_crossing_t *c_out, got_crossing_t *glsl_out) {
     static cross_record_t rec[CROSS_N];
-    static float pairs[2 * CROSS_N][4], a[CROSS_N][4], b[CROSS_N][4], f[CROSS_N][4];
+    static float pairs[2 * CROSS_N][4], got[3 * CROSS_N][4];
     run_c("cross", &in[0][0], n, 8, rec, sizeof rec[0]);
     for (int k = 0; k < n; k++) {
         for (int c = 0; c < 3; c++) pairs[2 * k][c] = in[k][c], pairs[2 * k + 1][c] = in[k][3 + c];
         pairs[2 * k][3] = in[k][6], pairs[2 * k + 1][3] = in[k][7];
     }
-    run_probe(PROBE_CROSS_REFRACTED, (const float(*)[4])pairs, n, a);
-    run_probe(PROBE_CROSS_REFLECTED, (const float(*)[4])pairs, n, b);
-    run_probe(PROBE_CROSS_FLAGS, (const float(*)[4])pairs, n, f);
+    static const int modes[3] = {PROBE_CROSS_REFRACTED, PROBE_CROSS_REFLECTED, PROBE_CROSS_FLAGS};
+    run_probes(modes, 3, (const float(*)[4])pairs, n, got);
+    const float(*a)[4] = got, (*b)[4] = got + n, (*f)[4] = got + 2 * n;
     for (int k = 0; k < n; k++) {
         to_double(rec[k].reflected, c_out[k].reflected), to_double(rec[k].refracted, c_out[k].refracted);
         c_out[k].R = rec[k].reflectance, c_out[k].T = rec[k].transmittance;
