@@ -536,19 +536,93 @@ static void look_at(const vec3 eye, const vec3 target, float fov, mat4 view_proj
 /* The glass alone as the producer renders it: the lab opened with `sets`,
  * the camera, `output`, looking up `cube` (CUBE_*), with the indices
  * ior_rgb when not NULL. */
+/* Where the sphere tests look from. */
+static const double sphere_eye[3] = {0.9, 1.3, 2.4};
+
+/* One render of the glass the judge asks for: the lab's settings, the
+ * view, what the glass writes, the cube it looks up and the indices per
+ * channel (NULL: the lab's). */
+typedef struct glass_request_t {
+    const char *const *sets;
+    mat4 view_proj;
+    vec3 eye;
+    int output, cube;
+    const float *ior_rgb;
+} glass_request_t;
+
+static void glass_inputs(const glass_request_t *r, wire_t *in) {
+    app_t *app = judge_open(GLASS_PX, GLASS_PX, NULL, r->sets);
+    judge_lab_request(app, in);
+    judge_add_view(in, r->view_proj, r->eye, GLASS_PX, GLASS_PX);
+    wire_add(in, "output", WIRE_BYTES, &r->output, sizeof r->output);
+    wire_add(in, "cube", WIRE_BYTES, &r->cube, sizeof r->cube);
+    if (r->ior_rgb) wire_add(in, "ior_rgb", WIRE_BYTES, r->ior_rgb, sizeof(float[3]));
+    app_close(app);
+}
+
+/* The renders a test will ask for, made beforehand by one run of the lab
+ * (judge_produce_series: opening the lab costs more than a render);
+ * render_glass() takes each from here once. */
+#define PREFETCH_MAX 4
+static struct {
+    glass_request_t request;
+    img_t image;
+    bool taken;
+} prefetched[PREFETCH_MAX];
+static int prefetched_count;
+
+static bool same_request(const glass_request_t *a, const glass_request_t *b) {
+    return a->sets == b->sets && a->output == b->output && a->cube == b->cube && a->ior_rgb == b->ior_rgb &&
+           !memcmp(a->view_proj, b->view_proj, sizeof(mat4)) && !memcmp(a->eye, b->eye, sizeof(vec3));
+}
+
+static void prefetch_glass(const glass_request_t *requests, int n) {
+    cr_assert(n <= PREFETCH_MAX);
+    static wire_t in[PREFETCH_MAX], out[PREFETCH_MAX];
+    for (int k = 0; k < n; k++) memset(&in[k], 0, sizeof in[k]), glass_inputs(&requests[k], &in[k]);
+    judge_produce_series("glass", in, n, 10.0, out);
+    for (int k = 0; k < n; k++) {
+        prefetched[k].request = requests[k];
+        prefetched[k].taken = false;
+        judge_get_image(&out[k], "image", GLASS_PX, GLASS_PX, &prefetched[k].image);
+        wire_free(&in[k]), wire_free(&out[k]);
+    }
+    prefetched_count = n;
+}
+
 static void render_glass(const char *const *sets, const mat4 view_proj, const vec3 eye, int output, int cube,
                          const float *ior_rgb, img_t *img) {
-    app_t *app = judge_open(GLASS_PX, GLASS_PX, NULL, sets);
+    glass_request_t r = {.sets = sets, .output = output, .cube = cube, .ior_rgb = ior_rgb};
+    glm_mat4_copy((vec4 *)view_proj, r.view_proj);
+    glm_vec3_copy((float *)eye, r.eye);
+    for (int k = 0; k < prefetched_count; k++)
+        if (!prefetched[k].taken && same_request(&prefetched[k].request, &r)) {
+            prefetched[k].taken = true;
+            *img = prefetched[k].image; /* the caller frees it */
+            return;
+        }
     wire_t in = {0}, out;
-    judge_lab_request(app, &in);
-    judge_add_view(&in, view_proj, eye, GLASS_PX, GLASS_PX);
-    wire_add(&in, "output", WIRE_BYTES, &output, sizeof output);
-    wire_add(&in, "cube", WIRE_BYTES, &cube, sizeof cube);
-    if (ior_rgb) wire_add(&in, "ior_rgb", WIRE_BYTES, ior_rgb, sizeof(float[3]));
+    glass_inputs(&r, &in);
     judge_produce_limited("glass", &in, 10.0, &out);
     judge_get_image(&out, "image", GLASS_PX, GLASS_PX, img);
     wire_free(&in), wire_free(&out);
-    app_close(app);
+}
+
+/* The view of check_sphere(): from sphere_eye at the glass. */
+static void sphere_view(mat4 vp, vec3 eye) {
+    glm_vec3_copy((vec3){(float)sphere_eye[0], (float)sphere_eye[1], (float)sphere_eye[2]}, eye);
+    look_at(eye, lab10_glass_centre, 40.0f, vp);
+}
+
+/* check_sphere()'s renders for n settings (sets[k] with cubes[k] and the
+ * indices per channel ior_rgb[k]) in one run of the lab. */
+static void prefetch_spheres(const char *const *const *sets, const int *cubes, const float *const *ior_rgb, int n) {
+    glass_request_t r[PREFETCH_MAX];
+    for (int k = 0; k < n; k++) {
+        r[k] = (glass_request_t){.sets = sets[k], .output = OUT_RADIANCE, .cube = cubes[k], .ior_rgb = ior_rgb[k]};
+        sphere_view(r[k].view_proj, r[k].eye);
+    }
+    prefetch_glass(r, n);
 }
 
 /* The unit direction of pixel (x, y)'s ray from the eye. */
@@ -589,16 +663,14 @@ static bool sphere_path(const double o[3], const double d[3], double ior, int mo
  * rgb, false where no expectation is made. */
 typedef bool (*expect_fn)(const double d[3], const double eye[3], double ior, const void *user, double rgb[3]);
 
-static const double sphere_eye[3] = {0.9, 1.3, 2.4};
-
 /* The glass rendered with `sets` against expect() on the inner pixels of
  * the sphere (a 2-pixel rim left out): at most 2% may differ by more than
  * tol in any channel. */
 static void check_sphere(const char *what, const char *const *sets, int cube, const float *ior_rgb, double ior,
                          expect_fn expect, const void *user, double tol, const char *report, const char *hint) {
-    vec3 eye = {(float)sphere_eye[0], (float)sphere_eye[1], (float)sphere_eye[2]};
+    vec3 eye;
     mat4 vp, inv;
-    look_at(eye, lab10_glass_centre, 40.0f, vp);
+    sphere_view(vp, eye);
     glm_mat4_inv(vp, inv);
     img_t img = {0}, want = {0}, diff = {0};
     render_glass(sets, vp, eye, OUT_RADIANCE, cube, ior_rgb, &img);
@@ -719,16 +791,19 @@ static bool expect_absorbed(const double d[3], const double eye[3], double ior, 
 Test(render, glass_vanishes_at_index_1) {
     static const char *const single[] = {SPHERE_SETS("1", "exact", "single"), NULL};
     static const char *const two[] = {SPHERE_SETS("1", "exact", "two"), NULL};
+    static const char *const glass[] = {SPHERE_SETS("1.5", "off", "single"), NULL};
+    prefetch_spheres((const char *const *const[]){single, two, glass},
+                     (const int[]){CUBE_DIRECTION, CUBE_DIRECTION, CUBE_DIRECTION},
+                     (const float *const[]){NULL, NULL, NULL}, 3);
     const char *hint = "with n = 1 nothing bends and nothing is reflected: the sphere shows what lies behind it";
     check_sphere("the sphere of index 1, one interface", single, CUBE_DIRECTION, NULL, 1.0, expect_background, NULL,
                  0.01, "render__index_1_single", hint);
     check_sphere("the sphere of index 1, two interfaces", two, CUBE_DIRECTION, NULL, 1.0, expect_background, NULL, 0.01,
                  "render__index_1_two", hint);
     /* ... and only then: at 1.5 it bends the view behind it. */
-    static const char *const glass[] = {SPHERE_SETS("1.5", "off", "single"), NULL};
-    vec3 eye = {(float)sphere_eye[0], (float)sphere_eye[1], (float)sphere_eye[2]};
+    vec3 eye;
     mat4 vp, inv;
-    look_at(eye, lab10_glass_centre, 40.0f, vp);
+    sphere_view(vp, eye);
     glm_mat4_inv(vp, inv);
     img_t img = {0};
     render_glass(glass, vp, eye, OUT_RADIANCE, CUBE_DIRECTION, NULL, &img);
@@ -763,6 +838,8 @@ Test(render, single_interface_matches_snell) {
 Test(render, fresnel_mix_matches) {
     static const char *const exact[] = {SPHERE_SETS("1.5", "exact", "single"), NULL};
     static const char *const schlick[] = {SPHERE_SETS("2.4", "schlick", "single"), NULL};
+    prefetch_spheres((const char *const *const[]){exact, schlick}, (const int[]){CUBE_DIRECTION, CUBE_DIRECTION},
+                     (const float *const[]){NULL, NULL}, 2);
     int mode = MODE_EXACT;
     const char *hint = "shade_single(): R times the reflected look-up plus T times the refracted one";
     check_sphere("one interface, n = 1.5, exact Fresnel", exact, CUBE_DIRECTION, NULL, 1.5, expect_single, &mode, 0.02,
@@ -779,6 +856,9 @@ Test(render, two_interfaces_match_the_trace) {
     const char *hint = "shade_two(): refract in at the front, back_surface() along the refracted ray, refract out "
                        "there (leaving: the back's outward normal, the index inside over the one outside) and look "
                        "that direction up";
+    prefetch_spheres((const char *const *const[]){sets, dense, exact},
+                     (const int[]){CUBE_DIRECTION, CUBE_DIRECTION, CUBE_DIRECTION},
+                     (const float *const[]){NULL, NULL, NULL}, 3);
     int mode = MODE_OFF;
     check_sphere("two interfaces, n = 1.5, Fresnel off", sets, CUBE_DIRECTION, NULL, 1.5, expect_two, &mode, 0.03,
                  "render__two", hint);
@@ -796,6 +876,8 @@ Test(render, dispersion_refracts_each_channel) {
     static const char *const single[] = {SPHERE_SETS("1.5", "off", "single"), NULL};
     static const char *const two[] = {SPHERE_SETS("1.5", "off", "two"), NULL};
     dispersed_t u = {{1.35f, 1.5f, 1.75f}, false};
+    prefetch_spheres((const char *const *const[]){single, two}, (const int[]){CUBE_DIRECTION, CUBE_DIRECTION},
+                     (const float *const[]){u.iors, u.iors}, 2);
     const char *hint = "shade_dispersed(): each channel k shaded with its own index ior_rgb[k], by one interface or "
                        "two as `two` says, and only channel k of that shading kept";
     check_sphere("one interface, dispersion with the indices (1.35, 1.5, 1.75)", single, CUBE_DIRECTION, u.iors, 1.5,
@@ -811,6 +893,8 @@ Test(absorption, tinted_glass_follows_beer_lambert) {
     static const char *const exact[] = {"object=sphere",  "yaw=0",         "material=custom", "ior=2.4", "dispersion=0",
                                         "absorption=1.5", "fresnel=exact", "interfaces=two",  NULL};
     absorbed_t u = {{1.5f, 0.35f * 1.5f, 0.12f * 1.5f}, MODE_OFF}; /* lab.c's tint */
+    prefetch_spheres((const char *const *const[]){off, exact}, (const int[]){CUBE_WHITE, CUBE_WHITE},
+                     (const float *const[]){NULL, NULL}, 2);
     const char *hint = "shade_two() (going further): what crosses the inside is multiplied by exp(-sigma d), d the "
                        "distance from the front point to the exit point; what the front reflects never entered";
     check_sphere("tinted glass (absorption 1.5), two interfaces, a white surroundings", off, CUBE_WHITE, NULL, 1.5,
@@ -895,6 +979,10 @@ Test(tir, prism_back_face) {
     look_at(eye, lab10_glass_centre, 36.0f, vp);
     glm_mat4_inv(vp, inv);
     img_t img = {0}, colour = {0};
+    glass_request_t both[2] = {{.sets = sets, .output = OUT_TIR, .cube = CUBE_DIRECTION},
+                               {.sets = sets, .output = OUT_RADIANCE, .cube = CUBE_DIRECTION}};
+    for (int k = 0; k < 2; k++) glm_mat4_copy(vp, both[k].view_proj), glm_vec3_copy(eye, both[k].eye);
+    prefetch_glass(both, 2);
     render_glass(sets, vp, eye, OUT_TIR, CUBE_DIRECTION, NULL, &img);
     render_glass(sets, vp, eye, OUT_RADIANCE, CUBE_DIRECTION, NULL, &colour);
     double planes[5][4], e[3] = {eye[0], eye[1], eye[2]};

@@ -249,6 +249,41 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
     return ok;
 }
 
+bool judge_produce_series_(const char *case_name, const wire_t *inputs, int count, double cpu_each, wire_t *outs,
+                           judge_error_t *e) {
+    for (int k = 0; k < count; k++) memset(&outs[k], 0, sizeof outs[k]);
+    if (count < 1 || count > WIRE_SERIES_MAX) return FAIL("a series of %d requests (1 to %d)", count, WIRE_SERIES_MAX);
+    wire_t all = {0}, out = {0};
+    bool ok = wire_add(&all, "series", WIRE_BYTES, &count, sizeof count);
+    for (int k = 0; k < count && ok; k++)
+        for (int i = 0; i < inputs[k].count && ok; i++) {
+            const wire_rec_t *r = &inputs[k].recs[i];
+            char name[WIRE_NAME_MAX + 16];
+            snprintf(name, sizeof name, "%d:%s", k, r->name);
+            ok = wire_add(&all, name, r->type, r->data, r->size);
+        }
+    if (!ok) return wire_free(&all), FAIL("cannot assemble the series' inputs");
+    ok = judge_produce_(case_name, &all, cpu_each * count, &out, e);
+    wire_free(&all);
+    if (!ok) return wire_free(&out), false; /* the message is the run's */
+    /* Each result to its element by its prefix; the end marker to all. */
+    for (int i = 0; i < out.count && ok; i++) {
+        const wire_rec_t *r = &out.recs[i];
+        char *colon;
+        long k = strtol(r->name, &colon, 10);
+        if (r->type == WIRE_END) {
+            for (int j = 0; j < count && ok; j++) ok = wire_add(&outs[j], r->name, r->type, r->data, r->size);
+        } else if (colon != r->name && *colon == ':' && k >= 0 && k < count)
+            ok = wire_add(&outs[k], colon + 1, r->type, r->data, r->size);
+    }
+    wire_free(&out);
+    if (!ok) {
+        for (int k = 0; k < count; k++) wire_free(&outs[k]);
+        FAIL("no memory for the series' results");
+    }
+    return ok;
+}
+
 static const wire_rec_t *find(const wire_t *out, const char *name, judge_error_t *e) {
     const wire_rec_t *r = wire_find(out, name);
     if (!r) {

@@ -49,6 +49,15 @@ extern const lab_world_t lab_world;
 #define judge_produce_limited(case_name, inputs, cpu_seconds, out)                                                     \
     JUDGE_DO(judge_produce_(case_name, inputs, cpu_seconds, out, &judge_err_))
 
+/* `count` requests of one case (inputs[0..count)) answered by one run of
+ * the producer, each into its own outs[k] as judge_produce() would fill it:
+ * a run that opens the lab costs more than what most cases then do, and the
+ * elements that share the lab's size, camera and model share one opening
+ * (the producer resets the parameters between them). CPU limit: cpu_each
+ * per element. At most WIRE_SERIES_MAX elements. */
+#define judge_produce_series(case_name, inputs, count, cpu_each, outs)                                                 \
+    JUDGE_DO(judge_produce_series_(case_name, inputs, count, cpu_each, outs, &judge_err_))
+
 /* A result of exactly `size` bytes, copied to dst; fails the test otherwise. */
 #define judge_get(out, name, dst, size) JUDGE_DO(judge_get_(out, name, dst, size, &judge_err_))
 #define JUDGE_GET(out, name, var)       judge_get(out, name, &(var), sizeof(var))
@@ -123,6 +132,8 @@ typedef struct judge_error_t {
     } while (0)
 
 bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu_seconds, wire_t *out, judge_error_t *e);
+bool judge_produce_series_(const char *case_name, const wire_t *inputs, int count, double cpu_each, wire_t *outs,
+                           judge_error_t *e);
 bool judge_get_(const wire_t *out, const char *name, void *dst, size_t size, judge_error_t *e);
 bool judge_get_array_(const wire_t *out, const char *name, size_t elem, const void **ptr, int *count, judge_error_t *e);
 bool judge_get_image_(const wire_t *out, const char *name, int width, int height, img_t *img, judge_error_t *e);

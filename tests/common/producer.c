@@ -23,7 +23,35 @@ struct prod_t {
     const char *case_name;
     wire_t in;
     app_t *app;
+    /* A series (the judge's "series" records): element k's inputs are
+     * named "k:NAME" (NAME alone when the element has none of its own),
+     * its results get the same prefix. "" outside a series. */
+    char prefix[16];
+    /* The request prod_open_lab() opened p->app for (its size, camera and
+     * model), so that the next element of a series reuses the lab. */
+    bool lab_opened;
+    int lab_width, lab_height;
+    char lab_camera[256], lab_model[1024];
 };
+
+/* The record `name` of the current element: "k:name" in a series, else name. */
+static const wire_rec_t *in_find(const prod_t *p, const char *name) {
+    if (p->prefix[0]) {
+        char full[WIRE_NAME_MAX + 16];
+        snprintf(full, sizeof full, "%s%s", p->prefix, name);
+        const wire_rec_t *r = wire_find(&p->in, full);
+        if (r) return r;
+    }
+    return wire_find(&p->in, name);
+}
+
+/* A result's name with the element's prefix (names the wire cannot hold
+ * fail the case). */
+static const char *out_name(prod_t *p, const char *name, char *buf, size_t size) {
+    if (!p || !p->prefix[0]) return name;
+    if (snprintf(buf, size, "%s%s", p->prefix, name) >= (int)size) prod_fail(p, "a result name too long: %s", name);
+    return buf;
+}
 
 /* ---- sending ---------------------------------------------------------------------- */
 
@@ -49,19 +77,20 @@ static void send_record(const char *name, wire_type_t type, const void *data, si
 }
 
 void prod_out(prod_t *p, const char *name, const void *data, size_t size) {
-    (void)p;
-    send_record(name, WIRE_BYTES, data, size);
+    char buf[WIRE_NAME_MAX + 1];
+    send_record(out_name(p, name, buf, sizeof buf), WIRE_BYTES, data, size);
 }
 
 void prod_out_text(prod_t *p, const char *name, const char *text) {
-    (void)p;
-    send_record(name, WIRE_TEXT, text, strlen(text));
+    char buf[WIRE_NAME_MAX + 1];
+    send_record(out_name(p, name, buf, sizeof buf), WIRE_TEXT, text, strlen(text));
 }
 
 void prod_out_image(prod_t *p, const char *name, const img_t *img) {
+    char buf[WIRE_NAME_MAX + 1];
     wire_t one = {0};
     if (!wire_add_image(&one, name, img)) prod_fail(p, "no memory for image %s", name);
-    send_record(name, WIRE_IMAGE, one.recs[0].data, one.recs[0].size);
+    send_record(out_name(p, name, buf, sizeof buf), WIRE_IMAGE, one.recs[0].data, one.recs[0].size);
     wire_free(&one);
 }
 
@@ -90,10 +119,10 @@ void prod_fail(prod_t *p, const char *fmt, ...) {
 
 /* ---- inputs ----------------------------------------------------------------------- */
 
-bool prod_has(prod_t *p, const char *name) { return wire_find(&p->in, name) != NULL; }
+bool prod_has(prod_t *p, const char *name) { return in_find(p, name) != NULL; }
 
 const void *prod_in(prod_t *p, const char *name, size_t size) {
-    const wire_rec_t *r = wire_find(&p->in, name);
+    const wire_rec_t *r = in_find(p, name);
     if (!r) prod_fail(p, "case %s: the judge sent no input \"%s\"", p->case_name, name);
     if (r->size != size)
         prod_fail(p, "case %s: input \"%s\" has %zu bytes, %zu expected", p->case_name, name, r->size, size);
@@ -101,7 +130,7 @@ const void *prod_in(prod_t *p, const char *name, size_t size) {
 }
 
 const void *prod_in_array(prod_t *p, const char *name, size_t elem, int *count) {
-    const wire_rec_t *r = wire_find(&p->in, name);
+    const wire_rec_t *r = in_find(p, name);
     if (!r) prod_fail(p, "case %s: the judge sent no input \"%s\"", p->case_name, name);
     if (r->size % elem || r->size / elem > 100000000)
         prod_fail(p, "case %s: input \"%s\" is not an array of %zu-byte elements", p->case_name, name, elem);
@@ -122,7 +151,7 @@ float prod_in_float(prod_t *p, const char *name) {
 }
 
 const char *prod_in_text(prod_t *p, const char *name) {
-    const wire_rec_t *r = wire_find(&p->in, name);
+    const wire_rec_t *r = in_find(p, name);
     return r && r->type == WIRE_TEXT ? r->data : NULL;
 }
 
@@ -131,6 +160,7 @@ const char *prod_in_text(prod_t *p, const char *name) {
 static app_t *open_with(prod_t *p, app_opts_t *o) {
     o->backend = CTX_HEADLESS;
     o->quiet = true;
+    p->lab_opened = false;
     if (p->app) app_close(p->app);
     p->app = app_open(&lab_def, o);
     if (!p->app) prod_fail(p, "the lab did not start: %s", log_last_error());
@@ -147,7 +177,25 @@ app_t *prod_open_lab(prod_t *p) {
     snprintf(sets, sizeof sets, "%s", text ? text : "");
     for (char *line = strtok(sets, "\n"); line && o.set_count < 64; line = strtok(NULL, "\n"))
         o.sets[o.set_count++] = line;
-    return open_with(p, &o);
+    /* The next element of a series at the same size, camera and model: the
+     * lab stays open (opening it is most of a run's time), its parameters
+     * back to their defaults and then the element's. */
+    if (p->app && p->lab_opened && p->lab_width == o.width && p->lab_height == o.height &&
+        !strcmp(p->lab_camera, o.camera ? o.camera : "") && !strcmp(p->lab_model, o.model ? o.model : "")) {
+        const lab_world_t *w = app_world(p->app);
+        par_set_t *params = app_params(p->app), defaults;
+        par_init(&defaults, w->params, w->param_count);
+        for (int i = 0; i < params->count; i++) par_set_value(params, i, defaults.values[i]);
+        for (int i = 0; i < o.set_count; i++)
+            if (!app_set(p->app, o.sets[i])) prod_fail(p, "the lab refused %s: %s", o.sets[i], log_last_error());
+        return p->app;
+    }
+    open_with(p, &o);
+    p->lab_opened = true;
+    p->lab_width = o.width, p->lab_height = o.height;
+    snprintf(p->lab_camera, sizeof p->lab_camera, "%s", o.camera ? o.camera : "");
+    snprintf(p->lab_model, sizeof p->lab_model, "%s", o.model ? o.model : "");
+    return p->app;
 }
 
 app_t *prod_open_plain(prod_t *p, int width, int height) {
@@ -371,7 +419,17 @@ int main(int argc, char **argv) {
     char why[256];
     if (len && !wire_decode(buf, len, &p.in, why, sizeof why)) prod_fail(&p, "the inputs are malformed: %s", why);
     free(buf);
-    found->run(&p);
+    /* A series: the case once per element, each with its own inputs and
+     * results ("k:NAME"), in one process (judge_produce_series). */
+    int series = 0;
+    const wire_rec_t *count = wire_find(&p.in, "series");
+    if (count && (count->size != sizeof series || (memcpy(&series, count->data, sizeof series), series < 1) ||
+                  series > WIRE_SERIES_MAX))
+        prod_fail(&p, "a series of 1 to %d elements", WIRE_SERIES_MAX);
+    for (int k = 0; k < (series ? series : 1); k++) {
+        if (series) snprintf(p.prefix, sizeof p.prefix, "%d:", k);
+        found->run(&p);
+    }
     send_record("", WIRE_END, NULL, 0);
     if (p.app) app_close(p.app);
     wire_free(&p.in);

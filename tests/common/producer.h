@@ -81,7 +81,11 @@ _Noreturn void prod_fail(prod_t *p, const char *fmt, ...) __attribute__((format(
 
 /* The lab opened headless as the judge asked (judge_lab_request: size,
  * camera, parameters, model); fails with the lab's own message (a shader
- * that does not compile, a model refused) when it does not start. */
+ * that does not compile, a model refused) when it does not start. In a
+ * series (judge_produce_series) the elements after the first that ask for
+ * the same size, camera and model get the lab already open, its parameters
+ * reset to their defaults and set to theirs: inputs and results are the
+ * element's own ("k:NAME", which prod_in and prod_out add). */
 app_t *prod_open_lab(prod_t *p);
 /* The lab opened headless at a size with no other options: a GL context
  * with the lab's state. */

@@ -40,6 +40,9 @@ typedef struct wire_t {
 } wire_t;
 
 #define WIRE_NAME_MAX 256
+/* The most elements of a series: requests of one case answered by one run
+ * of the producer (judge_produce_series). */
+#define WIRE_SERIES_MAX 16
 
 void wire_free(wire_t *w); /* safe on a zeroed wire_t */
 

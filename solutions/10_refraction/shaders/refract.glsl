@@ -61,15 +61,18 @@ vec3 shade_single(vec3 i, vec3 n, float ior, int fresnel) {
     return mix_crossing(c, c.tir ? vec3(0.0) : environment(c.refracted));
 }
 
+// One path for both cases, with one look-up for what crosses the inside:
+// a software rasteriser runs both sides of an if, so falling back to
+// shade_single() would pay its look-ups on top of these.
 vec3 shade_two(vec3 p, vec3 i, vec3 n, float ior, int fresnel, vec3 sigma) {
     crossing front = cross_surface(i, n, ior, fresnel);
     vec3 exit_point, exit_normal;
-    if (front.tir || !back_surface(p, front.refracted, exit_point, exit_normal))
-        return shade_single(i, n, ior, fresnel);
-    crossing back = cross_surface(front.refracted, exit_normal, ior, fresnel);
-    vec3 inside = mix_crossing(back, back.tir ? vec3(0.0) : environment(back.refracted));
-    inside *= exp(-sigma * distance(p, exit_point));
-    return mix_crossing(front, inside);
+    bool found = !front.tir && back_surface(p, front.refracted, exit_point, exit_normal);
+    crossing back = cross_surface(front.refracted, found ? exit_normal : -front.refracted, ior, fresnel);
+    vec3 through = environment(found ? back.refracted : front.refracted);
+    vec3 inside = through;
+    if (found) inside = mix_crossing(back, back.tir ? vec3(0.0) : through) * exp(-sigma * distance(p, exit_point));
+    return mix_crossing(front, front.tir ? vec3(0.0) : inside);
 }
 
 vec3 shade_dispersed(vec3 p, vec3 i, vec3 n, vec3 ior_rgb, int fresnel, bool two, vec3 sigma) {
