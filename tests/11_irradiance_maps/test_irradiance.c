@@ -741,23 +741,43 @@ static void look_at(const vec3 eye, const vec3 target, float fov, mat4 view_proj
 /* The objects as the producer renders them, seen from `eye` towards
  * `target`: `output`, looking up the cubes (CUBE_*), with the coefficients
  * l when not NULL. */
-static void render(const char *const *sets, const vec3 eye, const vec3 target, int output, int irradiance, int glossy,
-                   const float (*l)[3], int coeffs, img_t *img) {
+static void render_inputs(const char *const *sets, const vec3 eye, const vec3 target, int output, int irradiance,
+                          int glossy, const float (*l)[3], int coeffs, wire_t *in) {
     app_t *app = judge_open(RENDER_PX, RENDER_PX, NULL, sets);
-    wire_t in = {0}, out;
-    judge_lab_request(app, &in);
+    judge_lab_request(app, in);
     mat4 vp;
     look_at(eye, target, 30.0f, vp);
-    judge_add_view(&in, vp, eye, RENDER_PX, RENDER_PX);
-    wire_add(&in, "output", WIRE_BYTES, &output, sizeof output);
-    wire_add(&in, "irradiance", WIRE_BYTES, &irradiance, sizeof irradiance);
-    wire_add(&in, "glossy", WIRE_BYTES, &glossy, sizeof glossy);
-    if (l) wire_add(&in, "coeffs", WIRE_BYTES, l, sizeof(float[3]) * (size_t)coeffs);
-    produce("objects", &in, 10.0, &out);
-    judge_get_image(&out, "image", RENDER_PX, RENDER_PX, img);
-    cr_assert(img->channels == 4, "the lab's process sent an image of %d channels, not RGBA", img->channels);
-    wire_free(&out);
+    judge_add_view(in, vp, eye, RENDER_PX, RENDER_PX);
+    wire_add(in, "output", WIRE_BYTES, &output, sizeof output);
+    wire_add(in, "irradiance", WIRE_BYTES, &irradiance, sizeof irradiance);
+    wire_add(in, "glossy", WIRE_BYTES, &glossy, sizeof glossy);
+    if (l) wire_add(in, "coeffs", WIRE_BYTES, l, sizeof(float[3]) * (size_t)coeffs);
     app_close(app);
+}
+
+static void render_image(const wire_t *out, img_t *img) {
+    judge_get_image(out, "image", RENDER_PX, RENDER_PX, img);
+    cr_assert(img->channels == 4, "the lab's process sent an image of %d channels, not RGBA", img->channels);
+}
+
+static void render(const char *const *sets, const vec3 eye, const vec3 target, int output, int irradiance, int glossy,
+                   const float (*l)[3], int coeffs, img_t *img) {
+    wire_t in = {0}, out;
+    render_inputs(sets, eye, target, output, irradiance, glossy, l, coeffs, &in);
+    produce("objects", &in, 10.0, &out); /* frees in */
+    render_image(&out, img);
+    wire_free(&out);
+}
+
+/* render() for n settings that differ only in what the lab reads as it
+ * draws (the producer keeps the lab open between them), in one run. */
+static void render_series(const char *const *const *sets, int n, const vec3 eye, const vec3 target, int output,
+                          int irradiance, int glossy, img_t *imgs) {
+    wire_t in[4] = {{0}}, out[4];
+    cr_assert(n <= 4);
+    for (int k = 0; k < n; k++) render_inputs(sets[k], eye, target, output, irradiance, glossy, NULL, 0, &in[k]);
+    judge_produce_series("objects", in, n, 10.0, out);
+    for (int k = 0; k < n; k++) render_image(&out[k], &imgs[k]), wire_free(&in[k]), wire_free(&out[k]);
 }
 
 /* Sphere k of the row: where the ray through pixel (x, y) meets it (its
@@ -899,15 +919,19 @@ Test(render, glossy_reflection_lookup) {
                  "glossy(): the tint times the chain at the mirror direction of v about n, reflect(-v, n) (README, "
                  "Glossy)");
     img_free(&img);
-    static const char *const roughness[3] = {"roughness=0.1", "roughness=0.3", "roughness=0.55"};
     static const double values[3] = {0.1, 0.3, 0.55};
+    static const char *const s0[] = {"object=spheres", "roughness=0.1", "spin=0", NULL};
+    static const char *const s1[] = {"object=spheres", "roughness=0.3", "spin=0", NULL};
+    static const char *const s2[] = {"object=spheres", "roughness=0.55", "spin=0", NULL};
+    const char *const *const rough_sets[3] = {s0, s1, s2};
+    img_t rough[3];
+    render_series(rough_sets, 3, silver_eye, silver_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_LEVELS, rough);
     for (int k = 0; k < 3; k++) {
-        const char *const s2[] = {"object=spheres", roughness[k], "spin=0", NULL};
-        render(s2, silver_eye, silver_target, OUT_RADIANCE, CUBE_DIRECTION, CUBE_LEVELS, NULL, 0, &img);
+        img = rough[k];
         double u[4] = {oracle_level(values[k]), lab11_sphere_albedo[3][0], lab11_sphere_albedo[3][1],
                        lab11_sphere_albedo[3][2]};
         char what[96];
-        snprintf(what, sizeof what, "the silver sphere at %s, a chain whose level k is k / 5", roughness[k]);
+        snprintf(what, sizeof what, "the silver sphere at %s, a chain whose level k is k / 5", rough_sets[k][1]);
         check_sphere(what, &img, 3, silver_eye, silver_target, expect_level, u, 0.004,
                      "glossy(): the chain looked up at glossy_level(roughness), between levels linearly (textureLod)");
         img_free(&img);
