@@ -512,7 +512,8 @@ const shd_t *app_variant(app_t *app, app_variants_t *vs, const char *defines_fmt
     for (int i = 0; i < vs->count; i++)
         if (!strcmp(vs->v[i].defines, defines)) return vs->v[i].shd.id ? &vs->v[i].shd : NULL;
     if (vs->count == APP_VARIANTS_MAX) {
-        log_error("app_variant: %s: more than %d variants asked for", vs->fs, APP_VARIANTS_MAX);
+        if (!vs->full_said) log_error("app_variant: %s: more than %d variants asked for", vs->fs, APP_VARIANTS_MAX);
+        vs->full_said = true; /* once, not every frame */
         return NULL;
     }
     struct app_variant_t *v = &vs->v[vs->count++];

@@ -73,12 +73,12 @@ static budget_t budget_update(double timed_out, double finished_cpu) {
 }
 
 /* The CPU limit of the next producer, and whether it is cut short. */
-static double budget_limit(double wanted, bool *squeezed) {
+static double budget_limit(double wanted, int elements, bool *squeezed) {
     budget_t b = budget_update(0.0, 0.0);
     *squeezed = b.present && b.spent >= budget_total();
     if (!*squeezed) return wanted;
     double limit = 3.0 * b.slowest;
-    return limit < 0.5 ? 0.5 : limit > 1.0 ? 1.0 : limit;
+    return elements * (limit < 0.5 ? 0.5 : limit > 1.0 ? 1.0 : limit);
 }
 
 /* ---- messages --------------------------------------------------------------------- */
@@ -130,7 +130,9 @@ static bool fail(judge_error_t *e, const char *fmt, ...) {
 }
 #define FAIL(...) fail(e, __VA_ARGS__)
 
-bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wire_t *out, judge_error_t *e) {
+/* One run of the producer for `elements` requests (1, or a series'). */
+static bool produce_run(const char *case_name, const wire_t *inputs, double cpu, int elements, wire_t *out,
+                        judge_error_t *e) {
     memset(out, 0, sizeof *out);
     const char *producer = getenv("SHADELAB_PRODUCER");
     if (!producer || *producer != '/')
@@ -143,7 +145,7 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
      * rest get a second of CPU: enough for code that works, little for a
      * loop. */
     bool squeezed;
-    double limit = budget_limit(cpu, &squeezed);
+    double limit = budget_limit(cpu, elements, &squeezed);
 
     wire_t none = {0};
     char *input = NULL;
@@ -207,7 +209,7 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
     budget_update(r.end == SANDBOX_CPU_LIMIT    ? r.cpu_seconds
                   : r.end == SANDBOX_WALL_LIMIT ? r.wall_seconds
                                                 : 0.0,
-                  timed_out ? 0.0 : r.cpu_seconds);
+                  timed_out ? 0.0 : r.cpu_seconds / elements); /* per request: a series counts as its elements */
     /* What each producer costs, for calibrating limits (SHADELAB_PRODUCER_LOG). */
     const char *log = getenv("SHADELAB_PRODUCER_LOG");
     FILE *lf = log && *log ? fopen(log, "a") : NULL;
@@ -249,10 +251,14 @@ bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wir
     return ok;
 }
 
+bool judge_produce_(const char *case_name, const wire_t *inputs, double cpu, wire_t *out, judge_error_t *e) {
+    return produce_run(case_name, inputs, cpu, 1, out, e);
+}
+
 bool judge_produce_series_(const char *case_name, const wire_t *inputs, int count, double cpu_each, wire_t *outs,
                            judge_error_t *e) {
-    for (int k = 0; k < count; k++) memset(&outs[k], 0, sizeof outs[k]);
     if (count < 1 || count > WIRE_SERIES_MAX) return FAIL("a series of %d requests (1 to %d)", count, WIRE_SERIES_MAX);
+    for (int k = 0; k < count; k++) memset(&outs[k], 0, sizeof outs[k]);
     wire_t all = {0}, out = {0};
     bool ok = wire_add(&all, "series", WIRE_BYTES, &count, sizeof count);
     for (int k = 0; k < count && ok; k++)
@@ -263,7 +269,7 @@ bool judge_produce_series_(const char *case_name, const wire_t *inputs, int coun
             ok = wire_add(&all, name, r->type, r->data, r->size);
         }
     if (!ok) return wire_free(&all), FAIL("cannot assemble the series' inputs");
-    ok = judge_produce_(case_name, &all, cpu_each * count, &out, e);
+    ok = produce_run(case_name, &all, cpu_each * count, count, &out, e);
     wire_free(&all);
     if (!ok) return wire_free(&out), false; /* the message is the run's */
     /* Each result to its element by its prefix; the end marker to all. */

@@ -188,6 +188,12 @@ app_t *prod_open_lab(prod_t *p) {
         for (int i = 0; i < params->count; i++) par_set_value(params, i, defaults.values[i]);
         for (int i = 0; i < o.set_count; i++)
             if (!app_set(p->app, o.sets[i])) prod_fail(p, "the lab refused %s: %s", o.sets[i], log_last_error());
+        /* One frame, thrown away: what a lab derives from its parameters
+         * as it draws (meshes, transforms, maps) follows them, as in the
+         * window, before a case that draws without a frame reads it. */
+        img_t frame = {0};
+        if (!app_render(p->app, 0, &frame)) prod_fail(p, "drawing a frame failed: %s", log_last_error());
+        img_free(&frame);
         return p->app;
     }
     open_with(p, &o);
@@ -347,19 +353,22 @@ static void probe_case(prod_t *p) {
     prod_probe_open(p, prod_open_plain(p, 64, 64), frag, width, &probe);
     tex_t textures[8];
     int units = 0;
+    size_t skip = strlen(p->prefix);
     for (int i = 0; i < p->in.count; i++) {
         const wire_rec_t *r = &p->in.recs[i];
-        const char *colon = strchr(r->name, ':');
-        if (!colon || colon - r->name > 3) continue;
+        /* In a series, this element's records only ("k:u1:NAME"). */
+        if (skip && strncmp(r->name, p->prefix, skip)) continue;
+        const char *name = r->name + skip, *colon = strchr(name, ':');
+        if (!colon || colon - name > 3) continue;
         GLint loc = glGetUniformLocation(probe.prog.id, colon + 1);
         int n4 = (int)(r->size / 4);
-        if (!strncmp(r->name, "u1:", 3)) glUniform1fv(loc, n4, r->data);
-        if (!strncmp(r->name, "u2:", 3)) glUniform2fv(loc, n4 / 2, r->data);
-        if (!strncmp(r->name, "u3:", 3)) glUniform3fv(loc, n4 / 3, r->data);
-        if (!strncmp(r->name, "u4:", 3)) glUniform4fv(loc, n4 / 4, r->data);
-        if (!strncmp(r->name, "m4:", 3)) glUniformMatrix4fv(loc, n4 / 16, GL_FALSE, r->data);
-        if (!strncmp(r->name, "i1:", 3)) glUniform1iv(loc, n4, r->data);
-        if (!strncmp(r->name, "tex", 3) && units < 8) {
+        if (!strncmp(name, "u1:", 3)) glUniform1fv(loc, n4, r->data);
+        if (!strncmp(name, "u2:", 3)) glUniform2fv(loc, n4 / 2, r->data);
+        if (!strncmp(name, "u3:", 3)) glUniform3fv(loc, n4 / 3, r->data);
+        if (!strncmp(name, "u4:", 3)) glUniform4fv(loc, n4 / 4, r->data);
+        if (!strncmp(name, "m4:", 3)) glUniformMatrix4fv(loc, n4 / 16, GL_FALSE, r->data);
+        if (!strncmp(name, "i1:", 3)) glUniform1iv(loc, n4, r->data);
+        if (!strncmp(name, "tex", 3) && units < 8) {
             img_t img;
             char why[256];
             if (!wire_image(r, &img, why, sizeof why)) prod_fail(p, "probe: %s", why);

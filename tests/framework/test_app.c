@@ -301,6 +301,9 @@ Test(render, variants_compile_once_per_defines) {
         cr_assert(app_variant(app, &variants, "#define LEVEL 0\n#define UNUSED %d\n", k));
     cr_expect_null(app_variant(app, &variants, "#define LEVEL 0\n#define UNUSED %d\n", -1), "past the limit");
     cr_expect(strstr(log_last_error(), "more than") != NULL, "%s", log_last_error());
+    log_clear_error();
+    cr_expect_null(app_variant(app, &variants, "#define LEVEL 0\n#define UNUSED %d\n", -2));
+    cr_expect_str_empty(log_last_error(), "the limit is said once, not on every call");
     app_close(app);
 }
 

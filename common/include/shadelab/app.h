@@ -233,6 +233,7 @@ bool app_shader_gs(app_t *app, shd_t *shd, const char *vs, const char *gs, const
 typedef struct app_variants_t {
     const char *vs, *gs, *fs; /* the sources (gs optional), set before the first call */
     int count;
+    bool full_said; /* more than APP_VARIANTS_MAX were asked for, and the log said so */
     struct app_variant_t {
         char defines[APP_VARIANT_DEFINES_MAX];
         shd_t shd;

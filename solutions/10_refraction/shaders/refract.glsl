@@ -63,7 +63,8 @@ vec3 shade_single(vec3 i, vec3 n, float ior, int fresnel) {
 
 // One path for both cases, with one look-up for what crosses the inside:
 // a software rasteriser runs both sides of an if, so falling back to
-// shade_single() would pay its look-ups on top of these.
+// shade_single() would pay its look-ups on top of these. At total internal
+// reflection that look-up is along the zero vector, and not used.
 vec3 shade_two(vec3 p, vec3 i, vec3 n, float ior, int fresnel, vec3 sigma) {
     crossing front = cross_surface(i, n, ior, fresnel);
     vec3 exit_point, exit_normal;
