@@ -6,6 +6,19 @@
 #include "shadelab/gl.h"
 #include "shadelab/log.h"
 
+/* A shadow map's depth texture (or array of them): nearest filtering, as
+ * the labs compare single texels (PCF is lab 05's); outside the map the
+ * border reads as far, i.e. lit. */
+static tex_desc_t depth_desc(tex_kind_t kind, int size, int layers, unsigned format) {
+    return (tex_desc_t){.kind = kind,
+                        .width = size,
+                        .height = size,
+                        .layers = layers,
+                        .format = format,
+                        .nearest = true,
+                        .border_white = true};
+}
+
 bool shadow_map_resize(shadow_map_t *m, int size, unsigned format) {
     if (!format) format = GL_DEPTH_COMPONENT24;
     if (m->size == size && m->format == format && m->depth.id) return true;
@@ -13,15 +26,8 @@ bool shadow_map_resize(shadow_map_t *m, int size, unsigned format) {
     tex_destroy(&m->depth);
     m->size = size;
     m->format = format;
-    /* Nearest filtering: the labs compare single texels (PCF is lab 05's);
-     * outside the map the border reads as far, i.e. lit. */
-    return tex_create(&m->depth, &(tex_desc_t){.kind = TEX_DEPTH,
-                                               .width = size,
-                                               .height = size,
-                                               .format = format,
-                                               .nearest = true,
-                                               .border_white = true}) &&
-           fbo_create(&m->fbo, &(fbo_desc_t){.depth = &m->depth});
+    tex_desc_t d = depth_desc(TEX_DEPTH, size, 0, format);
+    return tex_create(&m->depth, &d) && fbo_create(&m->fbo, &(fbo_desc_t){.depth = &m->depth});
 }
 
 void shadow_map_destroy(shadow_map_t *m) {
@@ -38,14 +44,8 @@ bool shadow_array_resize(shadow_array_t *a, int count, int size, unsigned format
         return false;
     }
     shadow_array_destroy(a);
-    if (!tex_create(&a->depth, &(tex_desc_t){.kind = TEX_DEPTH_ARRAY,
-                                             .width = size,
-                                             .height = size,
-                                             .layers = count,
-                                             .format = format,
-                                             .nearest = true,
-                                             .border_white = true}))
-        return false;
+    tex_desc_t d = depth_desc(TEX_DEPTH_ARRAY, size, count, format);
+    if (!tex_create(&a->depth, &d)) return false;
     a->count = count;
     a->size = size;
     a->format = format;
